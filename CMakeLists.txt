@@ -1,0 +1,58 @@
+cmake_minimum_required(VERSION 3.25)
+project(rbc2d VERSION 0.1.0 LANGUAGES C CXX)
+
+# rbc2d: 2D red blood cell suspensions in a channel (LBM + IBM). See README.md and DESIGN.md.
+
+set(CMAKE_CXX_STANDARD 20)
+set(CMAKE_CXX_STANDARD_REQUIRED ON)
+set(CMAKE_CXX_EXTENSIONS OFF)
+set(CMAKE_EXPORT_COMPILE_COMMANDS ON)
+if(NOT CMAKE_BUILD_TYPE)
+  set(CMAKE_BUILD_TYPE Release CACHE STRING "Build type" FORCE)
+endif()
+
+option(RBC_SANITIZE "Build with AddressSanitizer and UndefinedBehaviorSanitizer" OFF)
+option(RBC_NATIVE "Optimise for the build machine (-march=native)" ON)
+
+set(CMAKE_RUNTIME_OUTPUT_DIRECTORY ${CMAKE_BINARY_DIR}/bin)
+
+find_package(Eigen3 3.4 REQUIRED NO_MODULE)
+find_package(HDF5 REQUIRED COMPONENTS C CXX)
+find_package(GSL REQUIRED)
+find_package(CLI11 REQUIRED)
+find_package(tomlplusplus REQUIRED)
+find_package(nlohmann_json 3 REQUIRED)
+find_package(fmt REQUIRED)
+find_package(OpenMP REQUIRED COMPONENTS CXX)
+find_package(GTest REQUIRED)
+find_package(benchmark REQUIRED)
+
+# Warnings as errors on our own code only (third-party headers are included as SYSTEM).
+add_library(rbc_warnings INTERFACE)
+target_compile_options(rbc_warnings INTERFACE
+  -Wall -Wextra -Wpedantic -Wshadow -Wconversion -Wsign-conversion
+  -Wold-style-cast -Wnon-virtual-dtor -Woverloaded-virtual -Wnull-dereference
+  -Werror)
+
+add_library(rbc_options INTERFACE)
+if(RBC_NATIVE)
+  target_compile_options(rbc_options INTERFACE -march=native)
+endif()
+if(RBC_SANITIZE)
+  target_compile_options(rbc_options INTERFACE -fsanitize=address,undefined -fno-omit-frame-pointer
+    -fno-sanitize-recover=undefined)
+  target_link_options(rbc_options INTERFACE -fsanitize=address,undefined)
+endif()
+
+# Provenance: the git version is baked in at configure time and refreshed on every build.
+add_custom_target(rbc_version
+  COMMAND ${CMAKE_COMMAND} -DSRC=${CMAKE_SOURCE_DIR} -DOUT=${CMAKE_BINARY_DIR}/generated/rbc_version.hpp
+          -P ${CMAKE_SOURCE_DIR}/cmake/version.cmake
+  BYPRODUCTS ${CMAKE_BINARY_DIR}/generated/rbc_version.hpp)
+
+add_subdirectory(lib)
+add_subdirectory(stages)
+add_subdirectory(bench)
+
+enable_testing()
+add_subdirectory(tests)
