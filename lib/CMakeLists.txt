@@ -1,10 +1,35 @@
 # The rbc2d library: one concept per folder (DESIGN.md sec. 4), one target.
+# Layers, each using only those after it: plot, run, io, observe, suspension, fluid, analysis,
+# study, units, lattice.
 add_library(rbc
+  analysis/block_average.cpp
+  analysis/steady_state.cpp
   fluid/boundaries.cpp
   fluid/collide_stream.cpp
   fluid/fluid.cpp
+  fluid/health.cpp
   fluid/poiseuille.cpp
   fluid/populations.cpp
+  io/hdf5_file.cpp
+  io/output_file.cpp
+  io/provenance.cpp
+  io/run_files.cpp
+  observe/channel_flow.cpp
+  plot/figure.cpp
+  plot/poiseuille_figure.cpp
+  run/average.cpp
+  run/progress.cpp
+  run/simulate.cpp
+  study/study.cpp
+  suspension/channel.cpp
+  units/lattice_parameters.cpp
+  units/scene.cpp
 )
+add_dependencies(rbc rbc_version)
 target_include_directories(rbc PUBLIC ${CMAKE_CURRENT_SOURCE_DIR} ${CMAKE_BINARY_DIR}/generated)
-target_link_libraries(rbc PUBLIC OpenMP::OpenMP_CXX rbc_options PRIVATE rbc_warnings)
+target_include_directories(rbc SYSTEM PUBLIC ${HDF5_INCLUDE_DIRS} ${GSL_INCLUDE_DIRS})
+target_link_libraries(rbc
+  PUBLIC OpenMP::OpenMP_CXX rbc_options ${HDF5_LIBRARIES} Eigen3::Eigen GSL::gsl fmt::fmt
+         nlohmann_json::nlohmann_json tomlplusplus::tomlplusplus CLI11::CLI11
+  PRIVATE rbc_warnings)
+target_compile_definitions(rbc PUBLIC ${HDF5_DEFINITIONS})

@@ -1,0 +1,88 @@
+#include "io/hdf5_file.hpp"
+
+#include <filesystem>
+#include <stdexcept>
+
+namespace rbc::io {
+
+void write_attribute(H5::H5Object& object, const std::string& name, const std::string& value) {
+  const H5::StrType type(H5::PredType::C_S1, H5T_VARIABLE);
+  object.createAttribute(name, type, H5::DataSpace(H5S_SCALAR)).write(type, value);
+}
+
+void write_attribute(H5::H5Object& object, const std::string& name, double value) {
+  object.createAttribute(name, H5::PredType::NATIVE_DOUBLE, H5::DataSpace(H5S_SCALAR))
+      .write(H5::PredType::NATIVE_DOUBLE, &value);
+}
+
+std::string read_string_attribute(const H5::H5Object& object, const std::string& name) {
+  if (!object.attrExists(name)) throw std::invalid_argument("missing attribute " + name);
+  const H5::Attribute attribute = object.openAttribute(name);
+  std::string value;
+  attribute.read(attribute.getStrType(), value);
+  return value;
+}
+
+double read_double_attribute(const H5::H5Object& object, const std::string& name) {
+  if (!object.attrExists(name)) throw std::invalid_argument("missing attribute " + name);
+  double value = 0.0;
+  object.openAttribute(name).read(H5::PredType::NATIVE_DOUBLE, &value);
+  return value;
+}
+
+GrowingDataset::GrowingDataset(H5::Group& group, const std::string& name, hsize_t width)
+    : width_(width) {
+  const hsize_t dims[2] = {0, width};
+  const hsize_t max_dims[2] = {H5S_UNLIMITED, width};
+  const int rank = width == 1 ? 1 : 2;
+  H5::DSetCreatPropList properties;
+  // ~4 KiB chunks at least: small enough to flush often, large enough not to bloat the file.
+  const hsize_t chunk[2] = {std::max<hsize_t>(1, 512 / width), width};
+  properties.setChunk(rank, chunk);
+  dataset_ = group.createDataSet(name, H5::PredType::NATIVE_DOUBLE,
+                                 H5::DataSpace(rank, dims, max_dims), properties);
+}
+
+void GrowingDataset::append(const double* row) {
+  const int rank = width_ == 1 ? 1 : 2;
+  const hsize_t size[2] = {rows_ + 1, width_};
+  dataset_.extend(size);
+  H5::DataSpace file_space = dataset_.getSpace();
+  const hsize_t offset[2] = {rows_, 0};
+  const hsize_t count[2] = {1, width_};
+  file_space.selectHyperslab(H5S_SELECT_SET, count, offset);
+  const H5::DataSpace memory_space(rank, count);
+  dataset_.write(row, H5::PredType::NATIVE_DOUBLE, memory_space, file_space);
+  ++rows_;
+}
+
+std::vector<double> read_dataset(const H5::Group& group, const std::string& name,
+                                 hsize_t* width) {
+  if (!group.nameExists(name)) throw std::invalid_argument("missing dataset " + name);
+  const H5::DataSet dataset = group.openDataSet(name);
+  const H5::DataSpace space = dataset.getSpace();
+  const int rank = space.getSimpleExtentNdims();
+  if (rank < 1 || rank > 2) throw std::invalid_argument("dataset " + name + " has rank " +
+                                                         std::to_string(rank));
+  hsize_t dims[2] = {0, 1};
+  space.getSimpleExtentDims(dims);
+  if (width) *width = rank == 2 ? dims[1] : 1;
+  std::vector<double> values(static_cast<std::size_t>(dims[0] * (rank == 2 ? dims[1] : 1)));
+  if (!values.empty()) dataset.read(values.data(), H5::PredType::NATIVE_DOUBLE);
+  return values;
+}
+
+H5::H5File open_ours(const std::string& path, const std::string& format) {
+  if (!std::filesystem::exists(path)) throw std::invalid_argument(path + ": no such file");
+  try {
+    if (!H5::H5File::isHdf5(path)) throw std::invalid_argument(path + ": not an HDF5 file");
+    H5::H5File file(path, H5F_ACC_RDONLY);
+    if (!file.attrExists("format") || read_string_attribute(file, "format") != format)
+      throw std::invalid_argument(path + ": not an rbc2d " + format + " file");
+    return file;
+  } catch (const H5::Exception& e) {
+    throw std::invalid_argument(path + ": unreadable HDF5 file (" + e.getDetailMsg() + ")");
+  }
+}
+
+}  // namespace rbc::io

@@ -1,0 +1,24 @@
+#pragma once
+// A figure: the tables behind it, written from avg.json/fit files, and the gnuplot variables
+// its script figures/<name>.gp reads.
+#include <nlohmann/json.hpp>
+#include <map>
+#include <string>
+#include <vector>
+
+namespace rbc::plot {
+
+struct Inputs {
+  std::vector<nlohmann::json> data;  ///< the avg.json or fit files, in command-line order
+  std::vector<std::string> origins;  ///< their paths
+};
+
+/// Writes the figure's tables into `table_dir`; returns gnuplot variables (name -> value text).
+using FigureMaker = std::map<std::string, std::string> (*)(const Inputs&, const std::string& table_dir);
+
+/// The maker of a figure by name, or nullptr.
+FigureMaker figure_maker(const std::string& name);
+/// Names of every figure rbc-plot can make.
+std::vector<std::string> figure_names();
+
+}  // namespace rbc::plot

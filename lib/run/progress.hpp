@@ -1,0 +1,28 @@
+#pragma once
+// Progress of a long run on stderr: step, strain, steps/s, MLUPS, ETA; at most one line every
+// `every` seconds, so logs stay short.
+#include <chrono>
+#include <cstdint>
+#include <ostream>
+
+namespace rbc::run {
+
+class Progress {
+ public:
+  Progress(std::ostream& out, std::int64_t total_steps, double steps_per_strain,
+           double nodes, double every_seconds = 5.0);
+  /// Call after each step; prints when the throttle allows (and at the last step).
+  void update(std::int64_t step);
+
+ private:
+  using Clock = std::chrono::steady_clock;
+  std::ostream& out_;
+  std::int64_t total_;
+  double steps_per_strain_;
+  double nodes_;
+  double every_;
+  Clock::time_point start_;
+  Clock::time_point last_;
+};
+
+}  // namespace rbc::run

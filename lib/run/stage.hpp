@@ -1,0 +1,40 @@
+#pragma once
+// What every stage's main shares: bad input and failed runs end in one line on stderr,
+// "<stage>: <reason>", and a non-zero exit (1: bad input, 3: the run went wrong).
+#include <CLI/CLI.hpp>
+#include <H5Cpp.h>
+
+#include <exception>
+#include <iostream>
+#include <stdexcept>
+
+#include "run/simulate.hpp"
+
+namespace rbc::run {
+
+template <class Body>
+int stage_main(const char* name, int argc, char** argv, CLI::App& app, Body&& body) {
+  H5::Exception::dontPrint();
+  try {
+    app.parse(argc, argv);
+  } catch (const CLI::CallForHelp& e) {
+    return app.exit(e);
+  } catch (const CLI::CallForAllHelp& e) {
+    return app.exit(e);
+  } catch (const CLI::ParseError& e) {
+    std::cerr << name << ": " << e.what() << " (see --help)\n";
+    return 2;
+  }
+  try {
+    body();
+    return 0;
+  } catch (const RunFailure& e) {
+    std::cerr << name << ": run stopped at " << e.what() << "\n";
+    return 3;
+  } catch (const std::exception& e) {
+    std::cerr << name << ": " << e.what() << "\n";
+    return 1;
+  }
+}
+
+}  // namespace rbc::run

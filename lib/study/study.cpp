@@ -1,0 +1,153 @@
+#include "study/study.hpp"
+
+#include <fmt/format.h>
+
+#include <set>
+#include <sstream>
+#include <stdexcept>
+#include <toml++/toml.h>
+
+namespace rbc::study {
+namespace {
+
+[[noreturn]] void fail(const std::string& why) { throw std::invalid_argument(why); }
+
+toml::table parse_file(const std::string& path) {
+  try {
+    return toml::parse_file(path);
+  } catch (const toml::parse_error& e) {
+    fail(fmt::format("{}:{}:{}: malformed TOML: {}", path, e.source().begin.line,
+                     e.source().begin.column, e.description()));
+  }
+}
+
+/// Overlays `top` (sections of scene keys) onto `base`.
+void overlay(toml::table& base, const toml::table& top, const std::string& origin) {
+  for (auto&& [section, node] : top) {
+    const toml::table* keys = node.as_table();
+    if (!keys) fail(origin + ": " + std::string(section.str()) + " must be a table of scene keys");
+    toml::table* target = base[section].as_table();
+    if (!target) fail(origin + ": unknown scene section [" + std::string(section.str()) + "]");
+    for (auto&& [key, value] : *keys) target->insert_or_assign(key, value);
+  }
+}
+
+std::string text_of(const toml::table& t) {
+  std::ostringstream out;
+  out << t;
+  return out.str();
+}
+
+std::string number(double v) { return fmt::format("{}", v); }
+
+// Each scene key as canonical text, in canonical order, for comparing scenes.
+std::vector<std::pair<std::string, std::string>> flat(const units::Scene& s) {
+  std::vector<std::pair<std::string, std::string>> keys;
+  const toml::table t = toml::parse(units::to_toml(s));
+  for (auto&& [section, node] : t)
+    for (auto&& [key, value] : *node.as_table()) {
+      std::ostringstream v;
+      value.visit([&v](auto&& typed) { v << typed; });
+      keys.emplace_back(std::string(section.str()) + "." + std::string(key.str()), v.str());
+    }
+  return keys;
+}
+
+}  // namespace
+
+std::string case_name(const units::Scene& s, const units::Scene& reference) {
+  std::string name = fmt::format("ca{}_lam{}_eps{}_", number(s.flow.capillary),
+                                 number(s.cells.viscosity_contrast), number(s.adhesion.energy));
+  name += s.cells.count ? fmt::format("n{}", *s.cells.count)
+                        : fmt::format("phi{}", number(s.cells.hematocrit));
+  static const std::set<std::string> in_name{"flow.capillary", "cells.viscosity_contrast",
+                                             "adhesion.energy", "cells.hematocrit", "cells.count"};
+  const auto ref = flat(reference);
+  for (const auto& [key, value] : flat(s)) {
+    if (in_name.contains(key)) continue;
+    bool same = false;
+    for (const auto& [rk, rv] : ref) same = same || (rk == key && rv == value);
+    if (same) continue;
+    std::string v = value;
+    std::erase(v, '"');
+    // (appended piecewise: GCC 12 gives a false -Wrestrict on a chained operator+ here)
+    name += '_';
+    name += key.substr(key.find('.') + 1);
+    name += v;
+  }
+  for (char& c : name)
+    if (c == '/' || c == ' ' || c == '"' || c == '\'') c = '-';
+  return name;
+}
+
+Study expand(const std::string& study_path, const std::string& profile_path) {
+  const toml::table study = parse_file(study_path);
+  const toml::table profile = parse_file(profile_path);
+  Study out;
+  for (auto&& [key, node] : study) {
+    const std::string k(key.str());
+    if (k != "study" && k != "base" && k != "sweep")
+      fail(study_path + ": unknown section [" + k + "] (expected study, base, sweep)");
+    if (!node.is_table()) fail(study_path + ": " + k + " must be a table");
+  }
+  if (const auto* meta = study["study"].as_table()) {
+    for (auto&& [key, node] : *meta) {
+      const std::string k(key.str());
+      if (k != "name" && k != "description") fail(study_path + ": unknown key study." + k);
+      if (!node.is_string()) fail(study_path + ": study." + k + " must be a string");
+    }
+    out.name = (*meta)["name"].value_or(std::string());
+    out.description = (*meta)["description"].value_or(std::string());
+  }
+  if (out.name.empty()) fail(study_path + ": study.name is missing");
+
+  toml::table defaults = toml::parse(units::to_toml(units::Scene{}));
+  toml::table reference_table = defaults;
+  overlay(reference_table, profile, profile_path);
+  const units::Scene reference = units::parse_scene(text_of(reference_table), profile_path);
+
+  toml::table base = defaults;
+  if (const auto* b = study["base"].as_table()) overlay(base, *b, study_path + " [base]");
+  overlay(base, profile, profile_path);
+
+  // The sweep: keys "section.key" with arrays of values, expanded as a cartesian product.
+  std::vector<std::pair<std::string, std::vector<toml::node*>>> axes;
+  toml::table sweep;
+  if (const auto* s = study["sweep"].as_table()) sweep = *s;
+  for (auto&& [key, node] : sweep) {
+    const std::string k(key.str());
+    toml::array* values = node.as_array();
+    if (!values || values->empty())
+      fail(study_path + ": sweep." + k + " must be a non-empty array");
+    std::vector<toml::node*> list;
+    for (auto& v : *values) list.push_back(&v);
+    axes.emplace_back(k, list);
+  }
+  std::vector<std::size_t> at(axes.size(), 0);
+  std::set<std::string> names;
+  while (true) {
+    toml::table point = base;
+    for (std::size_t a = 0; a < axes.size(); ++a) {
+      const std::string& key = axes[a].first;
+      const auto dot = key.find('.');
+      if (dot == std::string::npos) fail(study_path + ": sweep key " + key + " must be section.key");
+      toml::table* section = point[key.substr(0, dot)].as_table();
+      if (!section) fail(study_path + ": sweep key " + key + " names no scene section");
+      section->insert_or_assign(key.substr(dot + 1), *axes[a].second[at[a]]);
+    }
+    const std::string origin = study_path + " (case " + std::to_string(out.cases.size() + 1) + ")";
+    Case c;
+    c.scene = units::parse_scene(text_of(point), origin);
+    if (c.scene.cells.count && c.scene.cells.hematocrit > 0)
+      fail(origin + ": give cells.hematocrit or cells.count, not both");
+    c.scene_text = units::to_toml(c.scene);
+    c.name = case_name(c.scene, reference);
+    if (names.insert(c.name).second) out.cases.push_back(std::move(c));
+    std::size_t a = 0;
+    while (a < axes.size() && ++at[a] == axes[a].second.size()) at[a++] = 0;
+    if (a == axes.size()) break;
+  }
+  return out;
+}
+
+}  // namespace rbc::study

@@ -1,0 +1,18 @@
+#pragma once
+// The channel of a scene: periodic in x, walls at y = 0 and y = W, driven by the body force g.
+#include "fluid/fluid.hpp"
+#include "units/lattice_parameters.hpp"
+#include "units/scene.hpp"
+
+namespace rbc::suspension {
+
+fluid::FluidConfig channel_config(const units::Scene& scene, const units::LatticeParameters& p);
+
+/// The seed's initial state: rho = 1 and the cell-free Poiseuille profile u_x = 4 u_m y(W-y)/W^2.
+void start_poiseuille(fluid::Fluid& fluid, const units::LatticeParameters& p);
+
+/// Cell-free flux per unit width P0 / W on this lattice: the exact discrete steady solution
+/// (fluid::lattice_poiseuille_mean), not the continuum 2 u_m / 3 — they differ by BGK's slip.
+double cell_free_mean_velocity(const units::Scene& scene, const units::LatticeParameters& p);
+
+}  // namespace rbc::suspension

@@ -1,0 +1,62 @@
+#pragma once
+// The one place where a scene's physical and dimensionless parameters become lattice units
+// (dx = dt = 1, rho0 = 1). Everything a solver needs follows from
+// (R0, W/R0, L/W, Re, Ca, eps_bar, lambda, tau_out) as in DESIGN.md sec. 2:
+//   W = round(R0 W/R0)           (channel rows; R0 is then W / (W/R0), so W/R0 stays exact)
+//   nu0 = (tau_out - 1/2)/3      u_m = Re nu0 / W        g = 8 eta0 u_m / W^2
+//   <gamma_dot> = 2 u_m / W      kappa = eta0 <gamma_dot> R0^3 / Ca
+//   tau_in = 1/2 + lambda (tau_out - 1/2)
+//   P = 2 pi R0 / sqrt(reduced area), N = round(P / spacing), l0 = P / N, k_b = 4 kappa / l0
+//   eps_adh = eps_bar kappa / R0^2, eps = eps_adh l0^2 / (1.6863 sigma)
+#include <cstdint>
+#include <string>
+#include <utility>
+#include <vector>
+
+#include "units/scene.hpp"
+
+namespace rbc::units {
+
+/// eps_adh / (eps sigma / l0^2) for two flat node lines in the continuum limit (DESIGN.md sec. 1).
+inline constexpr double flat_adhesion_constant = 1.6863;
+/// Largest accepted Mach number u_m / cs (compressibility errors grow as Ma^2).
+inline constexpr double max_mach = 0.1;
+
+struct LatticeParameters {
+  int nx = 0;                     ///< nodes along the channel, L = nx
+  int ny = 0;                     ///< nodes across, W = ny
+  double radius = 0;              ///< R0
+  double tau_out = 0;             ///< relaxation time outside cells
+  double tau_in = 0;              ///< relaxation time inside cells
+  double viscosity = 0;           ///< eta0 = nu0 (rho0 = 1)
+  double max_velocity = 0;        ///< u_m of the cell-free Poiseuille profile
+  double mean_velocity = 0;       ///< ubar0 = 2 u_m / 3
+  double mach = 0;                ///< u_m / cs
+  double force = 0;               ///< body force density g
+  double shear_rate = 0;          ///< <gamma_dot> = 2 u_m / W
+  double bending_modulus = 0;     ///< kappa
+  std::int64_t cells = 0;         ///< number of cells
+  double hematocrit = 0;          ///< achieved phi = n pi R0^2 / (L W)
+  double perimeter = 0;           ///< cell perimeter P
+  int nodes_per_cell = 0;         ///< N
+  double node_spacing = 0;        ///< l0 = P / N
+  double bending_constant = 0;    ///< k_b = 4 kappa / l0
+  double adhesion_density = 0;    ///< eps_adh (energy per length)
+  double sigma = 0;               ///< Lennard-Jones sigma
+  double cutoff = 0;              ///< r_c
+  double lj_epsilon = 0;          ///< Lennard-Jones well depth eps
+  double steps_per_strain = 0;    ///< 1 / <gamma_dot>
+  std::int64_t steps = 0;         ///< run length
+  std::int64_t output_interval = 0;    ///< steps between time-series samples
+  std::int64_t snapshot_interval = 0;  ///< steps between snapshots
+};
+
+/// Derives lattice parameters; throws std::invalid_argument with a one-line reason when the
+/// scene is impossible on a lattice (tau <= 1/2, Mach above max_mach, a hematocrit that gives
+/// no cell, a run too long to count).
+LatticeParameters derive(const Scene& scene);
+
+/// Every derived parameter by name, for run-file attributes and reports.
+std::vector<std::pair<std::string, double>> named_values(const LatticeParameters& p);
+
+}  // namespace rbc::units

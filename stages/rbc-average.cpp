@@ -1,0 +1,26 @@
+// rbc-average raw.h5 -o avg.json : steady-state time averages with standard errors.
+#include <fstream>
+
+#include "io/output_file.hpp"
+#include "io/run_files.hpp"
+#include "run/average.hpp"
+#include "run/stage.hpp"
+
+int main(int argc, char** argv) {
+  CLI::App app{"Time-averages a run over its steady state (avg.json)."};
+  std::string raw, out;
+  bool overwrite = false;
+  rbc::run::AverageOptions options;
+  app.add_option("raw", raw, "raw.h5 written by rbc-simulate")->required();
+  app.add_option("-o,--output", out, "avg.json to write")->required();
+  app.add_option("--steady-from", options.steady_from,
+                 "start of the steady state in strain units (default: detected by MSER-5)")
+      ->check(CLI::NonNegativeNumber);
+  app.add_flag("--overwrite", overwrite, "replace an existing output");
+  return rbc::run::stage_main("rbc-average", argc, argv, app, [&] {
+    const nlohmann::json avg = rbc::run::average(rbc::io::read_raw(raw), options);
+    rbc::io::OutputFile output(out, overwrite);
+    std::ofstream(output.partial()) << avg.dump(1) << "\n";
+    output.commit();
+  });
+}

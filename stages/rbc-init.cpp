@@ -1,0 +1,32 @@
+// rbc-init SCENE.toml -o init.h5 : checks a scene, derives its lattice parameters and writes
+// the initial state of the case.
+#include <fstream>
+#include <sstream>
+
+#include "io/output_file.hpp"
+#include "io/run_files.hpp"
+#include "run/stage.hpp"
+
+int main(int argc, char** argv) {
+  CLI::App app{"Checks a scene and writes the initial state of its case (init.h5)."};
+  std::string scene_path, out;
+  bool overwrite = false;
+  app.add_option("scene", scene_path, "scene file (TOML, DESIGN.md sec. 5)")->required();
+  app.add_option("-o,--output", out, "init.h5 to write")->required();
+  app.add_flag("--overwrite", overwrite, "replace an existing output");
+  return rbc::run::stage_main("rbc-init", argc, argv, app, [&] {
+    rbc::io::CaseHeader header;
+    header.scene = rbc::units::read_scene_file(scene_path);
+    std::ifstream in(scene_path);
+    std::stringstream text;
+    text << in.rdbuf();
+    header.scene_text = text.str();
+    header.parameters = rbc::units::derive(header.scene);
+    if (header.parameters.cells > 0)
+      throw std::invalid_argument(scene_path + ": cells are not placed by this build yet; "
+                                  "only cell-free scenes (hematocrit 0) can be initialised");
+    rbc::io::OutputFile output(out, overwrite);
+    rbc::io::write_init(output.partial(), header, rbc::io::provenance(argc, argv));
+    output.commit();
+  });
+}

@@ -1,0 +1,61 @@
+// rbc-study STUDY.toml --profile P.toml --runs DIR : one scene.toml per case of a study.
+// A scene file is rewritten only when its content changes, so Make reruns exactly the cases
+// whose physics changed.
+#include <filesystem>
+#include <fstream>
+#include <iostream>
+#include <sstream>
+
+#include "run/stage.hpp"
+#include "study/study.hpp"
+
+namespace fs = std::filesystem;
+
+namespace {
+
+std::string read(const fs::path& p) {
+  std::ifstream in(p);
+  std::stringstream s;
+  s << in.rdbuf();
+  return s.str();
+}
+
+void write_if_changed(const fs::path& p, const std::string& text) {
+  if (fs::exists(p) && read(p) == text) return;
+  const fs::path partial = p.string() + ".partial";
+  std::ofstream(partial) << text;
+  fs::rename(partial, p);
+}
+
+}  // namespace
+
+int main(int argc, char** argv) {
+  CLI::App app{"Expands a study under a profile into one scene.toml per case."};
+  std::string study_path, profile, runs, make_fragment;
+  app.add_option("study", study_path, "study file (study/<figure>.toml)")
+      ->required()->check(CLI::ExistingFile);
+  app.add_option("--profile", profile, "profile file (study/profiles/<name>.toml)")
+      ->required()->check(CLI::ExistingFile);
+  app.add_option("--runs", runs, "directory of the profile's cases (runs/<profile>)")->required();
+  app.add_option("--make", make_fragment,
+                 "also write a Make fragment defining <study>_CASES (always rewritten)");
+  return rbc::run::stage_main("rbc-study", argc, argv, app, [&] {
+    const rbc::study::Study study = rbc::study::expand(study_path, profile);
+    std::string list;
+    for (const auto& c : study.cases) {
+      const fs::path dir = fs::path(runs) / c.name;
+      fs::create_directories(dir);
+      write_if_changed(dir / "scene.toml",
+                       "# written by rbc-study: edit the study or profile, not this file\n" +
+                           c.scene_text);
+      list += " " + dir.string();
+      std::cout << dir.string() << "\n";
+    }
+    if (!make_fragment.empty()) {
+      const fs::path partial = make_fragment + ".partial";
+      std::ofstream(partial) << "# written by rbc-study from " << study_path << "\n"
+                             << study.name << "_CASES :=" << list << "\n";
+      fs::rename(partial, make_fragment);
+    }
+  });
+}
