@@ -69,15 +69,10 @@ void rows(const Populations& src, Populations& dst, const FluidConfig& config,
         const double omega_minus = 1.0 / (trt_magic / (1.0 / omega - 0.5) + 0.5);
         const double source_plus = 1.0 - 0.5 * omega;
         const double source_minus = 1.0 - 0.5 * omega_minus;
-        {
-          const double feq0 = d2q9::w[0] * rho * (1.0 - 1.5 * uu);
-          const double guo0 = d2q9::w[0] * (-3.0 * uf);
-          out[0][x] = f[0] - omega * (f[0] - feq0) + source_plus * guo0;
-        }
-        constexpr std::array<std::size_t, 4> first{1, 2, 5, 6};
-#pragma GCC unroll 4
-        for (std::size_t k = 0; k < 4; ++k) {
-          const std::size_t i = first[k];
+        // Every population with its opposite: each pair is evaluated from both ends, which
+        // costs a few flops but keeps the loop over i uniform, so the x loop vectorises.
+#pragma GCC unroll 9
+        for (std::size_t i = 0; i < Q; ++i) {
           const std::size_t o = d2q9::opposite[i];
           const double cu = d2q9::cx[i] * ux + d2q9::cy[i] * uy;
           const double cf = d2q9::cx[i] * fx + d2q9::cy[i] * fy;
@@ -85,11 +80,8 @@ void rows(const Populations& src, Populations& dst, const FluidConfig& config,
           const double feq_minus = d2q9::w[i] * rho * 3.0 * cu;
           const double guo_plus = d2q9::w[i] * (9.0 * cu * cf - 3.0 * uf);
           const double guo_minus = d2q9::w[i] * 3.0 * cf;
-          const double sym = -omega * (0.5 * (f[i] + f[o]) - feq_plus) + source_plus * guo_plus;
-          const double anti =
-              -omega_minus * (0.5 * (f[i] - f[o]) - feq_minus) + source_minus * guo_minus;
-          out[i][x] = f[i] + sym + anti;
-          out[o][x] = f[o] + sym - anti;
+          out[i][x] = f[i] - omega * (0.5 * (f[i] + f[o]) - feq_plus) + source_plus * guo_plus -
+                      omega_minus * (0.5 * (f[i] - f[o]) - feq_minus) + source_minus * guo_minus;
         }
       }
     }
