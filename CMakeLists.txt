@@ -32,7 +32,9 @@ add_library(rbc_warnings INTERFACE)
 target_compile_options(rbc_warnings INTERFACE
   -Wall -Wextra -Wpedantic -Wshadow -Wconversion -Wsign-conversion
   -Wold-style-cast -Wnon-virtual-dtor -Woverloaded-virtual -Wnull-dereference
-  -Werror)
+  -Werror
+  # GCC 12 reports false -Wrestrict on std::string concatenation (GCC bug 105329).
+  $<$<CXX_COMPILER_ID:GNU>:-Wno-restrict>)
 
 add_library(rbc_options INTERFACE)
 if(RBC_NATIVE)

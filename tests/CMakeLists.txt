@@ -1,0 +1,27 @@
+# Tests mirror the library: tests/unit (fast, exact), tests/validation (physics against
+# analytic results), tests/pipeline (stages chained on tiny inputs). Labels select them:
+#   ctest -L unit | -L validation | -L pipeline
+include(GoogleTest)
+
+function(rbc_test name label)
+  add_executable(${name} ${ARGN})
+  target_link_libraries(${name} PRIVATE rbc rbc_warnings GTest::gtest_main)
+  gtest_discover_tests(${name} PROPERTIES LABELS ${label} DISCOVERY_TIMEOUT 60)
+endfunction()
+
+rbc_test(unit_lattice unit unit/lattice_test.cpp)
+rbc_test(unit_units unit unit/units_test.cpp unit/scene_test.cpp)
+rbc_test(unit_analysis unit unit/analysis_test.cpp)
+rbc_test(unit_io unit unit/io_test.cpp)
+rbc_test(unit_study unit unit/study_test.cpp)
+rbc_test(validation_fluid validation
+  validation/poiseuille_test.cpp validation/couette_test.cpp validation/shear_wave_test.cpp
+  validation/two_viscosity_test.cpp validation/conservation_test.cpp)
+
+rbc_test(pipeline_stages pipeline pipeline/cell_free_test.cpp pipeline/bad_input_test.cpp)
+target_compile_definitions(pipeline_stages PRIVATE RBC_BIN_DIR="${CMAKE_BINARY_DIR}/bin"
+                                                   RBC_SOURCE_DIR="${CMAKE_SOURCE_DIR}")
+add_dependencies(pipeline_stages rbc-study rbc-init rbc-simulate rbc-average rbc-plot)
+# Eigen's AVX-512 complex kernels trip GCC 12's -Wmaybe-uninitialized inside Eigen itself.
+set_source_files_properties(validation/shear_wave_test.cpp PROPERTIES COMPILE_OPTIONS
+                            -Wno-maybe-uninitialized)

@@ -70,6 +70,7 @@ std::string case_name(const units::Scene& s, const units::Scene& reference) {
     if (same) continue;
     std::string v = value;
     std::erase(v, '"');
+    std::erase(v, '\'');
     // (appended piecewise: GCC 12 gives a false -Wrestrict on a chained operator+ here)
     name += '_';
     name += key.substr(key.find('.') + 1);

@@ -1,0 +1,96 @@
+// Run files: round trip, and refusal of missing, foreign and corrupt files.
+#include <gtest/gtest.h>
+
+#include <filesystem>
+#include <fstream>
+
+#include "io/output_file.hpp"
+#include "io/run_files.hpp"
+
+namespace rbc::io {
+namespace {
+
+namespace fs = std::filesystem;
+
+struct TempDir {
+  fs::path path = fs::temp_directory_path() /
+                  ("rbc_io_test_" + std::to_string(::testing::UnitTest::GetInstance()->random_seed()) +
+                   "_" + ::testing::UnitTest::GetInstance()->current_test_info()->name());
+  TempDir() { fs::create_directories(path); }
+  ~TempDir() { fs::remove_all(path); }
+};
+
+CaseHeader header() {
+  CaseHeader h;
+  h.scene_text = "# a comment kept verbatim\n[flow]\ncapillary = 9.0\n";
+  h.scene = units::parse_scene(h.scene_text, "x");
+  h.parameters = units::derive(h.scene);
+  return h;
+}
+
+TEST(RunFiles, InitAndRawRoundTrip) {
+  H5::Exception::dontPrint();
+  TempDir dir;
+  const std::string init = (dir.path / "init.h5").string();
+  write_init(init, header(), {"v", "cmd", "date"});
+  const CaseHeader back = read_init(init);
+  EXPECT_EQ(back.scene_text, header().scene_text);
+  EXPECT_EQ(back.parameters.ny, 60);
+
+  const std::string raw = (dir.path / "raw.h5").string();
+  {
+    RawWriter w(raw, back, {"v", "cmd", "date"});
+    for (int r = 0; r < 3; ++r)
+      w.append({double(r), 0.1 * r, 1e-3 * r, 14400.0, 0.01, std::vector<double>(60, r)});
+    w.close();
+  }
+  const RawSeries s = read_raw(raw);
+  ASSERT_EQ(s.rows(), 3u);
+  EXPECT_DOUBLE_EQ(s.strain[2], 0.2);
+  EXPECT_DOUBLE_EQ(s.velocity_profile[2 * 60 + 5], 2.0);
+  EXPECT_THROW(read_init(raw), std::invalid_argument);  // a raw file is not an init file
+}
+
+TEST(RunFiles, RefusesMissingForeignAndCorruptFiles) {
+  H5::Exception::dontPrint();
+  TempDir dir;
+  EXPECT_THROW(read_init((dir.path / "none.h5").string()), std::invalid_argument);
+  const std::string text = (dir.path / "text.h5").string();
+  std::ofstream(text) << "not hdf5";
+  EXPECT_THROW(read_init(text), std::invalid_argument);
+  const std::string foreign = (dir.path / "foreign.h5").string();
+  H5::H5File(foreign, H5F_ACC_TRUNC).close();
+  try {
+    read_raw(foreign);
+    FAIL();
+  } catch (const std::invalid_argument& e) {
+    EXPECT_NE(std::string(e.what()).find("not an rbc2d"), std::string::npos) << e.what();
+  }
+  // A truncated copy of a good file.
+  const std::string good = (dir.path / "good.h5").string();
+  write_init(good, header(), {"v", "c", "d"});
+  const auto size = fs::file_size(good);
+  fs::copy_file(good, dir.path / "cut.h5");
+  fs::resize_file(dir.path / "cut.h5", size / 2);
+  EXPECT_THROW(read_init((dir.path / "cut.h5").string()), std::invalid_argument);
+}
+
+TEST(OutputFile, NeverOverwritesUnlessAsked) {
+  TempDir dir;
+  const std::string path = (dir.path / "out.txt").string();
+  std::ofstream(path) << "precious";
+  EXPECT_THROW(OutputFile(path, false), std::invalid_argument);
+  {
+    OutputFile o(path, true);
+    std::ofstream(o.partial()) << "half";
+  }  // not committed: the old file stays, the partial one is gone
+  std::ifstream in(path);
+  std::string content;
+  in >> content;
+  EXPECT_EQ(content, "precious");
+  EXPECT_FALSE(fs::exists(path + ".partial"));
+  EXPECT_THROW(OutputFile((dir.path / "no/such/dir/x").string(), false), std::invalid_argument);
+}
+
+}  // namespace
+}  // namespace rbc::io

@@ -1,0 +1,77 @@
+// Study expansion: cartesian sweeps, profile precedence, names derived from parameters.
+#include <gtest/gtest.h>
+
+#include <filesystem>
+#include <fstream>
+#include <set>
+
+#include "study/study.hpp"
+
+namespace rbc::study {
+namespace {
+
+namespace fs = std::filesystem;
+
+struct Files {
+  fs::path dir = fs::temp_directory_path() /
+                 ("rbc_study_test_" +
+                  std::string(::testing::UnitTest::GetInstance()->current_test_info()->name()));
+  Files() { fs::create_directories(dir); }
+  ~Files() { fs::remove_all(dir); }
+  std::string write(const std::string& name, const std::string& text) {
+    std::ofstream(dir / name) << text;
+    return (dir / name).string();
+  }
+};
+
+TEST(Study, CartesianSweepUnderAProfile) {
+  Files f;
+  const auto study = f.write("s.toml", R"([study]
+name = "fig"
+[base.flow]
+capillary = 25.0
+[base.run]
+strain = 999.0
+[sweep]
+"cells.hematocrit" = [0.1, 0.2]
+"adhesion.energy" = [0.0, 36.81, 73.63]
+)");
+  const auto profile = f.write("p.toml", "[numerics]\nradius_lattice = 5.0\n[run]\nstrain = 2.0\n");
+  const Study s = expand(study, profile);
+  EXPECT_EQ(s.name, "fig");
+  ASSERT_EQ(s.cases.size(), 6u);
+  for (const Case& c : s.cases) {
+    EXPECT_DOUBLE_EQ(c.scene.run.strain, 2.0);  // the profile overrides the study's base
+    EXPECT_DOUBLE_EQ(c.scene.numerics.radius_lattice, 5.0);
+    EXPECT_DOUBLE_EQ(c.scene.flow.capillary, 25.0);
+  }
+  std::set<std::string> names;
+  for (const Case& c : s.cases) names.insert(c.name);
+  EXPECT_TRUE(names.contains("ca25_lam1_eps0_phi0.2"));
+  EXPECT_TRUE(names.contains("ca25_lam1_eps36.81_phi0.1"));
+  EXPECT_TRUE(names.contains("ca25_lam1_eps73.63_phi0.2"));
+}
+
+TEST(Study, NonDefaultKeysEnterTheName) {
+  units::Scene reference;
+  units::Scene s;
+  s.flow.reynolds = 0.5;
+  s.numerics.collision = "bgk";
+  EXPECT_EQ(case_name(s, reference), "ca25_lam1_eps0_phi0_reynolds0.5_collisionbgk");
+}
+
+TEST(Study, BadStudiesAreRefused) {
+  Files f;
+  const auto profile = f.write("p.toml", "");
+  EXPECT_THROW(expand(f.write("a.toml", "[study]\nname = \"x\"\n[sweep]\n\"flow.capilary\" = [1.0]\n"),
+                      profile),
+               std::invalid_argument);
+  EXPECT_THROW(expand(f.write("b.toml", "[sweep]\n\"flow.capillary\" = [1.0]\n"), profile),
+               std::invalid_argument);  // no name
+  EXPECT_THROW(expand(f.write("c.toml", "[study]\nname = \"x\"\n[sweep]\n\"flow.capillary\" = []\n"),
+                      profile),
+               std::invalid_argument);
+}
+
+}  // namespace
+}  // namespace rbc::study
