@@ -1,0 +1,93 @@
+# rbc2d: the whole study, from raw runs to figures (DESIGN.md sec. 4-5).
+#   make figures        every figure for PROFILE (default quick)
+#   make figure-NAME    one figure, e.g. make figure-poiseuille PROFILE=smoke
+#   make test           build and run every test (CTest)
+#   make test-sanitize  the same under AddressSanitizer + UndefinedBehaviorSanitizer
+#   make build          build only
+#   make bench          run the benchmarks (build/bin/rbc-bench)
+# Knobs: PROFILE=smoke|quick|paper, JOBS (parallel runs), LAUNCH (prefix for each simulation,
+# e.g. LAUNCH="srun -n1 -c1").
+
+PROFILE ?= quick
+JOBS    ?= 2
+LAUNCH  ?=
+BUILD   ?= build
+BIN     := $(BUILD)/bin
+RUNS    := runs/$(PROFILE)
+PROFILE_FILE := study/profiles/$(PROFILE).toml
+STUDIES := poiseuille
+FIGURES := poiseuille
+
+# Debian 12 packages the project needs (installed with apt-get when missing).
+PACKAGES := cmake g++ make libeigen3-dev libhdf5-dev libgsl-dev gnuplot-nox libcli11-dev \
+            libtomlplusplus-dev nlohmann-json3-dev libfmt-dev libgtest-dev libgmock-dev \
+            libbenchmark-dev
+
+.PHONY: all build deps test test-sanitize figures bench clean clean-runs $(FIGURES:%=figure-%)
+.DELETE_ON_ERROR:
+# Keep every run file: init.h5 and raw.h5 are intermediate to Make but are results to us.
+.SECONDARY:
+
+all: build
+
+deps:
+	@missing=$$(for p in $(PACKAGES); do dpkg-query -W -f='$${Status}' $$p 2>/dev/null | \
+	  grep -q "install ok installed" || echo $$p; done); \
+	if [ -n "$$missing" ]; then \
+	  echo "installing:$$missing"; \
+	  if [ "$$(id -u)" != 0 ]; then echo "need root to apt-get install:$$missing" >&2; exit 1; fi; \
+	  apt-get update -qq && DEBIAN_FRONTEND=noninteractive apt-get install -y -qq $$missing; \
+	fi
+
+$(BUILD)/CMakeCache.txt: | deps
+	cmake -S . -B $(BUILD) -DCMAKE_BUILD_TYPE=Release
+
+build: deps $(BUILD)/CMakeCache.txt
+	cmake --build $(BUILD) -j $(JOBS)
+
+test: build
+	cd $(BUILD) && ctest --output-on-failure -j $(JOBS)
+
+build-sanitize/CMakeCache.txt: | deps
+	cmake -S . -B build-sanitize -DCMAKE_BUILD_TYPE=RelWithDebInfo -DRBC_SANITIZE=ON
+
+test-sanitize: deps build-sanitize/CMakeCache.txt
+	cmake --build build-sanitize -j $(JOBS)
+	cd build-sanitize && ASAN_OPTIONS=detect_leaks=1 UBSAN_OPTIONS=print_stacktrace=1 \
+	  ctest --output-on-failure -j $(JOBS)
+
+bench: build
+	$(BIN)/rbc-bench
+
+figures: $(FIGURES:%=figure-%)
+
+# The studies' case lists; rebuilt (with their scene files) when a study or the profile
+# changes. Only read when a goal needs runs, so `make test` does not expand studies.
+ifneq ($(filter figures figure-% validate,$(MAKECMDGOALS)),)
+include $(STUDIES:%=$(RUNS)/%.mk)
+endif
+
+$(RUNS)/%.mk: study/%.toml $(PROFILE_FILE) | build
+	@mkdir -p $(RUNS)
+	$(BIN)/rbc-study $< --profile $(PROFILE_FILE) --runs $(RUNS) --make $@ > /dev/null
+
+# The stages, chained by files. Binaries are order-only prerequisites: rebuilding the code
+# does not rerun finished cases (make clean-runs does); a changed scene does.
+$(RUNS)/%/init.h5: $(RUNS)/%/scene.toml | build
+	$(BIN)/rbc-init $< -o $@ --overwrite
+
+$(RUNS)/%/raw.h5: $(RUNS)/%/init.h5 | build
+	$(LAUNCH) $(BIN)/rbc-simulate $< -o $@ --overwrite --progress-every 30
+
+$(RUNS)/%/avg.json: $(RUNS)/%/raw.h5 | build
+	$(BIN)/rbc-average $< -o $@ --overwrite
+
+figure-poiseuille: figures/poiseuille.pdf
+figures/poiseuille.pdf: $(poiseuille_CASES:%=%/avg.json) figures/poiseuille.gp | build
+	$(BIN)/rbc-plot poiseuille $(filter %.json,$^) -o $@ --overwrite
+
+clean-runs:
+	rm -rf $(RUNS)
+
+clean:
+	rm -rf $(BUILD) build-sanitize
