@@ -22,6 +22,7 @@ rbc_test(pipeline_stages pipeline pipeline/cell_free_test.cpp pipeline/bad_input
 target_compile_definitions(pipeline_stages PRIVATE RBC_BIN_DIR="${CMAKE_BINARY_DIR}/bin"
                                                    RBC_SOURCE_DIR="${CMAKE_SOURCE_DIR}")
 add_dependencies(pipeline_stages rbc-study rbc-init rbc-simulate rbc-average rbc-plot)
-# Eigen's AVX-512 complex kernels trip GCC 12's -Wmaybe-uninitialized inside Eigen itself.
+# Eigen's AVX-512 complex kernels trip GCC 12's (maybe-)uninitialized warnings inside the
+# intrinsics headers (seen with -O2 -fsanitize=address).
 set_source_files_properties(validation/shear_wave_test.cpp PROPERTIES COMPILE_OPTIONS
-                            -Wno-maybe-uninitialized)
+                            "-Wno-maybe-uninitialized;-Wno-uninitialized")
