@@ -18,21 +18,34 @@ namespace {
 
 using d2q9::Q;
 
-double measured_viscosity(Collision collision, double tau, int wavelength) {
-  FluidConfig c;
-  c.nx = 1;
-  c.ny = wavelength;
-  c.collision = collision;
-  c.tau = tau;
-  c.cross = CrossBoundary::periodic;
-  Fluid fluid(c);
-  const double k = 2.0 * std::numbers::pi / wavelength;
-  fluid.initialise([&](int, int y) { return Moments{1.0, 1e-4 * std::sin(k * y), 0.0}; });
-  const auto amplitude = [&] {
+/// u_x = U sin(k y) in a fully periodic box one node long, and its sine amplitude.
+struct ShearWave {
+  ShearWave(Collision collision, double tau, int wavelength)
+      : k(2.0 * std::numbers::pi / wavelength), fluid([&] {
+          FluidConfig c;
+          c.nx = 1;
+          c.ny = wavelength;
+          c.collision = collision;
+          c.tau = tau;
+          c.cross = CrossBoundary::periodic;
+          return c;
+        }()) {
+    fluid.initialise([&](int, int y) { return Moments{1.0, 1e-4 * std::sin(k * y), 0.0}; });
+  }
+  double amplitude() const {
     double a = 0.0;
-    for (int y = 0; y < wavelength; ++y) a += fluid.moments(0, y).ux * std::sin(k * y);
+    for (int y = 0; y < fluid.ny(); ++y) a += fluid.moments(0, y).ux * std::sin(k * y);
     return a;
-  };
+  }
+  double k;
+  Fluid fluid;
+};
+
+double measured_viscosity(Collision collision, double tau, int wavelength) {
+  ShearWave wave(collision, tau, wavelength);
+  Fluid& fluid = wave.fluid;
+  const double k = wave.k;
+  const auto amplitude = [&] { return wave.amplitude(); };
   const double nominal = d2q9::viscosity(tau);
   // Let the non-hydrodynamic modes die out, then time the decay over a fixed factor.
   const int settle = static_cast<int>(std::ceil(40.0 * tau));
@@ -44,21 +57,13 @@ double measured_viscosity(Collision collision, double tau, int wavelength) {
 }
 
 int sign_changes(Collision collision, double tau, int wavelength, int steps) {
-  FluidConfig c;
-  c.nx = 1;
-  c.ny = wavelength;
-  c.collision = collision;
-  c.tau = tau;
-  c.cross = CrossBoundary::periodic;
-  Fluid fluid(c);
-  const double k = 2.0 * std::numbers::pi / wavelength;
-  fluid.initialise([&](int, int y) { return Moments{1.0, 1e-4 * std::sin(k * y), 0.0}; });
+  ShearWave wave(collision, tau, wavelength);
+  Fluid& fluid = wave.fluid;
   int changes = 0;
   double last = 1.0;
   for (int s = 0; s < steps; ++s) {
     fluid.step();
-    double a = 0.0;
-    for (int y = 0; y < wavelength; ++y) a += fluid.moments(0, y).ux * std::sin(k * y);
+    const double a = wave.amplitude();
     changes += (a < 0) != (last < 0);
     last = a;
   }
