@@ -1,19 +1,25 @@
 # The rbc2d library: one concept per folder (DESIGN.md sec. 4), one target.
-# Layers, each using only those after it: plot, run, io, observe, suspension, fluid, analysis,
-# study, units, lattice.
+# Layers, each using only those after it: plot, run, io, observe, suspension, ibm, contact,
+# fluid, membrane, analysis, study, units, lattice.
 add_library(rbc
   analysis/block_average.cpp
   analysis/steady_state.cpp
+  contact/wall_repulsion.hpp
   fluid/boundaries.cpp
   fluid/collide_stream.cpp
   fluid/fluid.cpp
   fluid/health.cpp
   fluid/poiseuille.cpp
   fluid/populations.cpp
+  ibm/kernel.cpp
+  ibm/stencil.cpp
   io/hdf5_file.cpp
   io/output_file.cpp
   io/provenance.cpp
   io/run_files.cpp
+  membrane/cell_geometry.cpp
+  membrane/cell_shape.cpp
+  membrane/membrane_model.cpp
   observe/channel_flow.cpp
   plot/figure.cpp
   plot/poiseuille_figure.cpp
@@ -21,7 +27,9 @@ add_library(rbc
   run/progress.cpp
   run/simulate.cpp
   study/study.cpp
+  suspension/cells.cpp
   suspension/channel.cpp
+  suspension/suspension.cpp
   units/lattice_parameters.cpp
   units/scene.cpp
 )

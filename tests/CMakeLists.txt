@@ -14,6 +14,8 @@ rbc_test(unit_units unit unit/units_test.cpp unit/scene_test.cpp)
 rbc_test(unit_analysis unit unit/analysis_test.cpp)
 rbc_test(unit_io unit unit/io_test.cpp)
 rbc_test(unit_study unit unit/study_test.cpp)
+rbc_test(unit_membrane unit unit/membrane_test.cpp)
+rbc_test(unit_ibm unit unit/ibm_test.cpp)
 rbc_test(validation_fluid validation
   validation/poiseuille_test.cpp validation/couette_test.cpp validation/shear_wave_test.cpp
   validation/two_viscosity_test.cpp validation/conservation_test.cpp)

@@ -31,6 +31,8 @@ void rows(const Populations& src, Populations& dst, const FluidConfig& config,
     const double* fx_node = HasForce ? fields.force_x + row : nullptr;
     const double* fy_node = HasForce ? fields.force_y + row : nullptr;
     const double* tau_node = HasTau ? fields.tau + row : nullptr;
+    double* ux_node = HasForce ? fields.velocity_x + row : nullptr;
+    double* uy_node = HasForce ? fields.velocity_y + row : nullptr;
 
 #pragma omp simd
     for (int x = 0; x < nx; ++x) {
@@ -49,6 +51,10 @@ void rows(const Populations& src, Populations& dst, const FluidConfig& config,
       // Velocity with the half-force correction (Guo, Zheng, Shi, PRE 65, 046308, 2002).
       const double ux = (f[1] - f[3] + f[5] - f[6] - f[7] + f[8] + 0.5 * fx) * inv_rho;
       const double uy = (f[2] - f[4] + f[5] + f[6] - f[7] - f[8] + 0.5 * fy) * inv_rho;
+      if constexpr (HasForce) {
+        ux_node[x] = ux;
+        uy_node[x] = uy;
+      }
       const double uu = ux * ux + uy * uy;
       const double uf = ux * fx + uy * fy;
       const double omega = HasTau ? 1.0 / tau_node[x] : uniform_omega;

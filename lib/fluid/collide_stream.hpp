@@ -15,6 +15,10 @@ struct NodeFields {
   const double* force_x = nullptr;  ///< added to the uniform body force
   const double* force_y = nullptr;
   const double* tau = nullptr;      ///< replaces the uniform relaxation time
+  /// Written where force_x is set: the velocity (sum f_i c_i + F/2)/rho at each node before
+  /// collision, the one the collision used (the immersed boundary interpolates it).
+  double* velocity_x = nullptr;
+  double* velocity_y = nullptr;
 };
 
 /// Collide-stream rows [y_begin, y_end) of `src` into `dst`.

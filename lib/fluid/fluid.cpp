@@ -35,13 +35,19 @@ Fluid::Fluid(const FluidConfig& config)
   initialise([](int, int) { return Moments{1.0, 0.0, 0.0}; });
 }
 
+void Fluid::allocate_force_fields() {
+  if (!force_x_.empty()) return;
+  for (std::vector<double>* v : {&force_x_, &force_y_, &velocity_x_, &velocity_y_})
+    v->assign(current_.size(), 0.0);
+}
+
 std::span<double> Fluid::force_x() {
-  if (force_x_.empty()) force_x_.assign(current_.size(), 0.0);
+  allocate_force_fields();
   return force_x_;
 }
 
 std::span<double> Fluid::force_y() {
-  if (force_y_.empty()) force_y_.assign(current_.size(), 0.0);
+  allocate_force_fields();
   return force_y_;
 }
 
@@ -53,13 +59,11 @@ std::span<double> Fluid::tau() {
 void Fluid::drop_tau_field() { std::vector<double>().swap(tau_); }
 
 void Fluid::step() {
-  if (!force_x_.empty() || !force_y_.empty()) {  // the kernel reads both or neither
-    force_x();
-    force_y();
-  }
-  const NodeFields fields{force_x_.empty() ? nullptr : force_x_.data(),
-                          force_y_.empty() ? nullptr : force_y_.data(),
-                          tau_.empty() ? nullptr : tau_.data()};
+  const bool forced = !force_x_.empty();
+  const NodeFields fields{forced ? force_x_.data() : nullptr, forced ? force_y_.data() : nullptr,
+                          tau_.empty() ? nullptr : tau_.data(),
+                          forced ? velocity_x_.data() : nullptr,
+                          forced ? velocity_y_.data() : nullptr};
   const int ny = config_.ny;
   // Each thread takes one contiguous band of rows, so a given thread count always splits the
   // lattice the same way (and results are bitwise reproducible).

@@ -8,6 +8,8 @@
 //   1. the caller sets the per-node force field for time t (zero without cells);
 //   2. step(): pull f_i(x - c_i), take rho and u = (sum f_i c_i + F/2)/rho, relax towards
 //      equilibrium with Guo's forcing, write to the other buffer, swap, fill its ghosts.
+//      With a per-node force field, u(t) is also kept (velocity_x/y) for the immersed boundary:
+//      it is the velocity of time t consistent with the force of time t.
 #include <span>
 #include <vector>
 
@@ -43,9 +45,14 @@ class Fluid {
     refresh_ghosts();
   }
 
-  /// Per-node force density added to the uniform body force; allocated on first use.
+  /// Per-node force density added to the uniform body force; allocated on first use (with the
+  /// velocity fields below).
   std::span<double> force_x();
   std::span<double> force_y();
+  /// Velocity (sum f_i c_i + F/2)/rho of every node at the start of the last step(), the one
+  /// its collision used; written only while a force field exists (else empty).
+  std::span<const double> velocity_x() const { return velocity_x_; }
+  std::span<const double> velocity_y() const { return velocity_y_; }
   /// Per-node relaxation time (viscosity contrast); allocated on first use, filled with tau.
   std::span<double> tau();
   void drop_tau_field();
@@ -66,12 +73,15 @@ class Fluid {
  private:
   double node_force_x(int x, int y) const;
   double node_force_y(int x, int y) const;
+  void allocate_force_fields();
 
   FluidConfig config_;
   Populations current_;
   Populations next_;
   std::vector<double> force_x_;
   std::vector<double> force_y_;
+  std::vector<double> velocity_x_;
+  std::vector<double> velocity_y_;
   std::vector<double> tau_;
 };
 

@@ -1,0 +1,82 @@
+#pragma once
+// Cells in a lattice Boltzmann fluid, coupled by the immersed-boundary method.
+//
+// One time step t -> t+1, in this order (Krueger et al. 2017, sec. 11.3):
+//   1. node forces f(X(t)): membrane (stretching, area, bending) and wall repulsion;
+//   2. spread them onto the lattice force field F(x, t) with the kernel at X(t);
+//   3. fluid step: u(x, t) = (sum f_i c_i + F/2)/rho is the velocity the collision uses and the
+//      one kept for step 4 (the half-force correction makes it the physical velocity at t);
+//      collide with Guo's forcing, stream;
+//   4. interpolate u(x, t) at X(t) with the same stencils and move the nodes:
+//      X(t+1) = X(t) + u(X(t)) dt (no slip: the membrane moves with the fluid);
+//   5. with a viscosity contrast, re-mark the nodes inside cells with tau_in.
+// Guards (step 4): a node moving more than 0.5 lattice units in one step, or crossing a wall,
+// stops the run with a StepFailure naming the cell, the node and the cause.
+#include <optional>
+#include <stdexcept>
+#include <vector>
+
+#include "contact/wall_repulsion.hpp"
+#include "fluid/fluid.hpp"
+#include "ibm/interior.hpp"
+#include "ibm/kernel.hpp"
+#include "ibm/stencil.hpp"
+#include "membrane/membrane_model.hpp"
+#include "suspension/cells.hpp"
+
+namespace rbc::suspension {
+
+/// Largest distance a membrane node may travel in one time step.
+inline constexpr double max_node_step = 0.5;
+
+class StepFailure : public std::runtime_error {
+  using std::runtime_error::runtime_error;
+};
+
+struct CouplingConfig {
+  membrane::MembraneModel membrane;
+  ibm::Kernel kernel = ibm::Kernel::peskin4;
+  double wall_strength = 0;  ///< wall repulsion at the wall (range: the kernel's half-width)
+  double tau_in = 0;         ///< inside cells; equal to the fluid's tau: no interior marking
+};
+
+/// Largest relative drifts of area |s - s0|/s0 and perimeter |P - N l0|/(N l0) over all cells.
+struct ShapeDrift {
+  double area = 0;
+  double perimeter = 0;
+  std::size_t worst_area_cell = 0;
+  std::size_t worst_perimeter_cell = 0;
+};
+
+class Suspension {
+ public:
+  Suspension(const fluid::FluidConfig& fluid, Cells cells, const CouplingConfig& coupling);
+
+  void step();  ///< throws StepFailure
+
+  fluid::Fluid& fluid() { return fluid_; }
+  const fluid::Fluid& fluid() const { return fluid_; }
+  const Cells& cells() const { return cells_; }
+  /// Node velocities u(X(t)) of the last step.
+  std::span<const membrane::Vec2> node_velocities() const { return velocities_; }
+  const CouplingConfig& coupling() const { return coupling_; }
+  ShapeDrift shape_drift() const;
+  /// Interior nodes (with a viscosity contrast; else empty).
+  std::span<const std::size_t> interior() const;
+
+ private:
+  void compute_forces();
+  void mark_interior();
+
+  fluid::Fluid fluid_;
+  Cells cells_;
+  CouplingConfig coupling_;
+  ibm::LatticeShape lattice_;
+  std::optional<contact::WallRepulsion> walls_;
+  std::optional<ibm::InteriorMap> interior_;
+  std::vector<membrane::Vec2> forces_;
+  std::vector<membrane::Vec2> velocities_;
+  std::vector<ibm::Stencil> stencils_;
+};
+
+}  // namespace rbc::suspension

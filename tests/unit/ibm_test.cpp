@@ -1,0 +1,200 @@
+// Immersed-boundary kernels and stencils (weights, exactness on linear fields, conservation of
+// force and torque, adjointness, walls) and the inside/outside fill against exact geometry.
+#include <gtest/gtest.h>
+
+#include <cmath>
+#include <numbers>
+#include <random>
+#include <set>
+#include <vector>
+
+#include "ibm/interior.hpp"
+#include "ibm/kernel.hpp"
+#include "ibm/stencil.hpp"
+#include "membrane/cell_shape.hpp"
+
+namespace rbc::ibm {
+namespace {
+
+using membrane::Vec2;
+
+const Kernel kernels[] = {Kernel::peskin2, Kernel::peskin3, Kernel::peskin4};
+const LatticeShape lattice{24, 20};
+
+std::vector<Vec2> random_points(unsigned seed, int n, double y_lo, double y_hi) {
+  std::mt19937 rng(seed);
+  std::uniform_real_distribution<double> x(0.0, lattice.nx), y(y_lo, y_hi);
+  std::vector<Vec2> p(static_cast<std::size_t>(n));
+  for (Vec2& v : p) v = {x(rng), y(rng)};
+  return p;
+}
+
+struct Field {
+  std::vector<double> x, y;
+  Field() : x(static_cast<std::size_t>((lattice.nx + 2) * (lattice.ny + 2)), 0.0), y(x) {}
+  FieldRef ref() { return {x.data(), y.data()}; }
+  ConstFieldRef cref() const { return {x.data(), y.data()}; }
+};
+
+TEST(Kernel, OneDimensionalMomentsAndSupport) {
+  for (const Kernel k : kernels) {
+    EXPECT_EQ(weight(k, support(k)), 0.0);
+    EXPECT_NEAR(weight(k, support(k) - 1e-9), 0.0, 1e-4);
+    for (double x = 0.0; x < 1.0; x += 0.0625) {
+      double sum = 0.0, first = 0.0, even = 0.0;
+      for (int j = -4; j <= 4; ++j) {
+        const double w = weight(k, x - j);
+        sum += w;
+        first += (j - x) * w;
+        even += (j % 2 == 0) ? w : 0.0;
+      }
+      EXPECT_NEAR(sum, 1.0, 1e-14) << to_string(k) << " at " << x;
+      EXPECT_NEAR(first, 0.0, 1e-14) << to_string(k) << " at " << x;
+      // Peskin's even-odd condition (no checkerboard decoupling) holds for the 4-point kernel.
+      if (k == Kernel::peskin4) {
+        EXPECT_NEAR(even, 0.5, 1e-14) << x;
+      }
+    }
+  }
+  EXPECT_EQ(parse_kernel("peskin3"), Kernel::peskin3);
+  EXPECT_THROW(parse_kernel("gauss"), std::invalid_argument);
+}
+
+TEST(Stencil, WeightsSumToOneAndLinearFieldsAreInterpolatedExactly) {
+  for (const Kernel k : kernels) {
+    Field u;
+    for (int y = 0; y < lattice.ny; ++y)
+      for (int x = 0; x < lattice.nx; ++x) {
+        u.x[lattice.index(x, y)] = 0.3 + 0.02 * (x + 0.5) - 0.05 * (y + 0.5);
+        u.y[lattice.index(x, y)] = -0.1 + 0.04 * (x + 0.5) + 0.01 * (y + 0.5);
+      }
+    // Away from the walls and from the periodic edge, where the field above is not linear.
+    for (const Vec2 p : random_points(3, 200, 3.0, lattice.ny - 3.0)) {
+      if (p.x < 3.0 || p.x > lattice.nx - 3.0) continue;
+      const Stencil s = make_stencil(k, p, lattice);
+      double sum = 0.0;
+      for (int e = 0; e < s.size; ++e) sum += s.weight[static_cast<std::size_t>(e)];
+      EXPECT_NEAR(sum, 1.0, 1e-14);
+      const Vec2 v = interpolate(s, u.cref());
+      EXPECT_NEAR(v.x, 0.3 + 0.02 * p.x - 0.05 * p.y, 1e-14) << to_string(k);
+      EXPECT_NEAR(v.y, -0.1 + 0.04 * p.x + 0.01 * p.y, 1e-14) << to_string(k);
+    }
+  }
+}
+
+TEST(Stencil, SpreadingConservesForceAndTorque) {
+  for (const Kernel k : kernels) {
+    const std::vector<Vec2> points = random_points(5, 50, 3.0, lattice.ny - 3.0);
+    Field f;
+    Vec2 total;
+    double torque = 0.0;
+    for (std::size_t m = 0; m < points.size(); ++m) {
+      const Vec2 p{std::clamp(points[m].x, 3.0, lattice.nx - 3.0), points[m].y};
+      const Vec2 force{std::sin(1.0 * static_cast<double>(m)), std::cos(2.0 * static_cast<double>(m))};
+      spread(make_stencil(k, p, lattice), force, f.ref());
+      total += force;
+      torque += cross(p, force);
+    }
+    Vec2 grid_total;
+    double grid_torque = 0.0;
+    for (int y = 0; y < lattice.ny; ++y)
+      for (int x = 0; x < lattice.nx; ++x) {
+        const Vec2 F{f.x[lattice.index(x, y)], f.y[lattice.index(x, y)]};
+        grid_total += F;
+        grid_torque += cross(Vec2{x + 0.5, y + 0.5}, F);
+      }
+    EXPECT_NEAR(grid_total.x, total.x, 1e-12) << to_string(k);
+    EXPECT_NEAR(grid_total.y, total.y, 1e-12) << to_string(k);
+    EXPECT_NEAR(grid_torque, torque, 1e-11) << to_string(k);
+  }
+}
+
+// sum_x F(x).u(x) = sum_m f_m.U_m for any u and f, including nodes across the periodic edge
+// and next to the walls (where both operations drop the same out-of-wall weights).
+TEST(Stencil, SpreadingAndInterpolationAreAdjoint) {
+  std::mt19937 rng(11);
+  std::uniform_real_distribution<double> value(-1.0, 1.0);
+  for (const Kernel k : kernels) {
+    Field u, F;
+    for (double& v : u.x) v = value(rng);
+    for (double& v : u.y) v = value(rng);
+    double nodes_side = 0.0;
+    for (const Vec2 p : random_points(13, 60, 0.2, lattice.ny - 0.2)) {
+      const Stencil s = make_stencil(k, p, lattice);
+      const Vec2 f{value(rng), value(rng)};
+      spread(s, f, F.ref());
+      nodes_side += dot(f, interpolate(s, u.cref()));
+    }
+    double lattice_side = 0.0;
+    for (std::size_t n = 0; n < u.x.size(); ++n) lattice_side += F.x[n] * u.x[n] + F.y[n] * u.y[n];
+    EXPECT_NEAR(lattice_side, nodes_side, 1e-12) << to_string(k);
+  }
+}
+
+TEST(Stencil, NeverReachesPastTheWallsOrOutsideTheColumns) {
+  for (const Kernel k : kernels)
+    for (const Vec2 p : {Vec2{0.1, 0.05}, Vec2{23.9, 19.95}, Vec2{12.0, 1.2}, Vec2{-0.3, 10.0}}) {
+      const Stencil s = make_stencil(k, p, lattice);
+      for (int e = 0; e < s.size; ++e) {
+        const std::size_t n = s.node[static_cast<std::size_t>(e)];
+        const auto row = static_cast<int>(n) / (lattice.nx + 2) - 1;
+        const auto column = static_cast<int>(n) % (lattice.nx + 2) - 1;
+        EXPECT_GE(row, 0);
+        EXPECT_LT(row, lattice.ny);
+        EXPECT_GE(column, 0);
+        EXPECT_LT(column, lattice.nx);
+      }
+    }
+}
+
+// Inside/outside fill against exact geometry: circles and ellipses (finely resolved polygons)
+// at sub-lattice offsets; lattice nodes within 1e-3 of the curve are not judged.
+TEST(Interior, MatchesExactCirclesAndEllipsesAtSubLatticeOffsets) {
+  const LatticeShape big{64, 48};
+  std::vector<std::vector<double>> scratch;
+  for (const double dx : {0.0, 0.13, 0.5, 0.77})
+    for (const auto& [a, b] : {std::pair{7.3, 7.3}, std::pair{10.2, 4.1}, std::pair{3.0, 9.5}}) {
+      const Vec2 c{30.0 + dx, 20.0 + 0.61 * dx};
+      std::vector<Vec2> r = membrane::ellipse(a, b, 4000);
+      for (Vec2& p : r) p += c;
+      std::set<std::pair<int, int>> found;
+      for_each_inside(std::span<const Vec2>(r), big, scratch,
+                      [&](int x, int y) { EXPECT_TRUE(found.emplace(x, y).second); });
+      int exact = 0, mismatch = 0;
+      for (int y = 0; y < big.ny; ++y)
+        for (int x = 0; x < big.nx; ++x) {
+          const double q = std::pow((x + 0.5 - c.x) / a, 2) + std::pow((y + 0.5 - c.y) / b, 2);
+          if (std::abs(q - 1.0) < 1e-3) continue;
+          exact += q < 1.0;
+          mismatch += (q < 1.0) != found.contains({x, y});
+        }
+      EXPECT_EQ(mismatch, 0) << a << " x " << b << " offset " << dx;
+      EXPECT_NEAR(static_cast<double>(found.size()), std::numbers::pi * a * b, 2.0 * (a + b));
+      EXPECT_GT(exact, 0);
+    }
+}
+
+TEST(Interior, WrapsAcrossThePeriodicEdgeAndResetsTheOldInterior) {
+  const LatticeShape big{40, 30};
+  std::vector<Vec2> r = membrane::ellipse(5.0, 5.0, 200);
+  for (Vec2& p : r) p += Vec2{1.0, 15.0};  // straddles x = 0
+  std::vector<double> tau(static_cast<std::size_t>((big.nx + 2) * (big.ny + 2)), 1.0);
+  InteriorMap map(big, 5.5, 1.0);
+  map.update(std::vector{std::span<const Vec2>(r)}, tau);
+  int left = 0, right = 0;
+  for (const std::size_t n : map.inside()) {
+    EXPECT_EQ(tau[n], 5.5);
+    const int column = static_cast<int>(n) % (big.nx + 2) - 1;
+    (column < 20 ? left : right) += 1;
+  }
+  EXPECT_GT(right, 10);  // the part beyond x = 0 landed at the far end
+  EXPECT_GT(left, 10);
+  for (Vec2& p : r) p += Vec2{18.0, 0.0};
+  map.update(std::vector{std::span<const Vec2>(r)}, tau);
+  std::size_t marked = 0;
+  for (const double t : tau) marked += t == 5.5;
+  EXPECT_EQ(marked, map.inside().size());  // the old interior went back to tau_out
+}
+
+}  // namespace
+}  // namespace rbc::ibm
