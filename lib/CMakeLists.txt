@@ -20,6 +20,7 @@ add_library(rbc
   membrane/cell_geometry.cpp
   membrane/cell_shape.cpp
   membrane/membrane_model.cpp
+  observe/cell_sample.cpp
   observe/channel_flow.cpp
   plot/figure.cpp
   plot/poiseuille_figure.cpp
@@ -29,6 +30,7 @@ add_library(rbc
   study/study.cpp
   suspension/cells.cpp
   suspension/channel.cpp
+  suspension/placement.cpp
   suspension/suspension.cpp
   units/lattice_parameters.cpp
   units/scene.cpp

@@ -6,6 +6,7 @@
 #include "io/output_file.hpp"
 #include "io/run_files.hpp"
 #include "run/stage.hpp"
+#include "suspension/placement.hpp"
 
 int main(int argc, char** argv) {
   CLI::App app{"Checks a scene and writes the initial state of its case (init.h5)."};
@@ -22,11 +23,10 @@ int main(int argc, char** argv) {
     text << in.rdbuf();
     header.scene_text = text.str();
     header.parameters = rbc::units::derive(header.scene);
-    if (header.parameters.cells > 0)
-      throw std::invalid_argument(scene_path + ": cells are not placed by this build yet; "
-                                  "only cell-free scenes (hematocrit 0) can be initialised");
+    const std::vector<rbc::membrane::Vec2> nodes =
+        rbc::suspension::initial_cells(header.scene, header.parameters);
     rbc::io::OutputFile output(out, overwrite);
-    rbc::io::write_init(output.partial(), header, rbc::io::provenance(argc, argv));
+    rbc::io::write_init(output.partial(), header, rbc::io::provenance(argc, argv), nodes);
     output.commit();
   });
 }

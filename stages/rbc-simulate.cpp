@@ -29,7 +29,7 @@ int main(int argc, char** argv) {
     rbc::io::OutputFile output(out, overwrite);
     {
       rbc::io::RawWriter raw(output.partial(), header, rbc::io::provenance(argc, argv));
-      rbc::run::simulate(header, options, raw, std::cerr);
+      rbc::run::simulate(header, rbc::io::read_initial_nodes(init), options, raw, std::cerr);
       raw.close();
     }
     output.commit();

@@ -40,13 +40,38 @@ auto guarded(const std::string& path, Fn&& fn) {
 
 }  // namespace
 
-void write_init(const std::string& path, const CaseHeader& header, const Provenance& p) {
+void write_init(const std::string& path, const CaseHeader& header, const Provenance& p,
+                const std::vector<membrane::Vec2>& nodes) {
+  const units::LatticeParameters& lp = header.parameters;
+  if (nodes.size() != static_cast<std::size_t>(lp.cells * lp.nodes_per_cell))
+    throw std::logic_error("initial nodes do not match the cell and node counts");
   guarded(path, [&] {
     H5::H5File file(path, H5F_ACC_TRUNC);
     write_header(file, "rbc2d-init", header, p);
     H5::Group cells = file.createGroup("cells");
-    write_attribute(cells, "count", static_cast<double>(header.parameters.cells));
+    write_attribute(cells, "count", static_cast<double>(lp.cells));
+    write_attribute(cells, "nodes_per_cell", static_cast<double>(lp.nodes_per_cell));
+    GrowingDataset data(cells, "nodes", 2);
+    for (const membrane::Vec2& r : nodes) {
+      const double row[2] = {r.x, r.y};
+      data.append(row);
+    }
     return 0;
+  });
+}
+
+std::vector<membrane::Vec2> read_initial_nodes(const std::string& path) {
+  return guarded(path, [&] {
+    const H5::H5File file = open_ours(path, "rbc2d-init");
+    const CaseHeader h = read_header(file, path);
+    hsize_t width = 0;
+    const std::vector<double> xy = read_dataset(file.openGroup("cells"), "nodes", &width);
+    const auto expected = static_cast<std::size_t>(h.parameters.cells * h.parameters.nodes_per_cell);
+    if (width != 2 || xy.size() != 2 * expected)
+      throw std::invalid_argument("cells/nodes does not hold the scene's cells (corrupt file?)");
+    std::vector<membrane::Vec2> nodes(expected);
+    for (std::size_t k = 0; k < expected; ++k) nodes[k] = {xy[2 * k], xy[2 * k + 1]};
+    return nodes;
   });
 }
 
@@ -58,7 +83,9 @@ CaseHeader read_init(const std::string& path) {
 }
 
 RawWriter::RawWriter(const std::string& path, const CaseHeader& header, const Provenance& p)
-    : profile_width_(static_cast<std::size_t>(header.parameters.ny)) {
+    : profile_width_(static_cast<std::size_t>(header.parameters.ny)),
+      cells_(static_cast<std::size_t>(header.parameters.cells)),
+      nodes_(cells_ * static_cast<std::size_t>(header.parameters.nodes_per_cell)) {
   guarded(path, [&] {
     file_ = H5::H5File(path, H5F_ACC_TRUNC);
     write_header(file_, "rbc2d-raw", header, p);
@@ -69,19 +96,68 @@ RawWriter::RawWriter(const std::string& path, const CaseHeader& header, const Pr
     mass_ = std::make_unique<GrowingDataset>(series_, "mass", 1);
     max_mach_ = std::make_unique<GrowingDataset>(series_, "max_mach", 1);
     profile_ = std::make_unique<GrowingDataset>(series_, "velocity_profile", profile_width_);
+    if (cells_ > 0) {
+      const auto per_cell = [&](const char* name) {
+        return std::make_unique<GrowingDataset>(series_, name, cells_);
+      };
+      cell_x_ = per_cell("cell_x");
+      cell_y_ = per_cell("cell_y");
+      cell_vx_ = per_cell("cell_vx");
+      cell_vy_ = per_cell("cell_vy");
+      cell_angle_ = per_cell("cell_angle");
+      cell_phase_ = per_cell("cell_phase");
+      area_drift_ = std::make_unique<GrowingDataset>(series_, "area_drift", 1);
+      perimeter_drift_ = std::make_unique<GrowingDataset>(series_, "perimeter_drift", 1);
+      concentration_ =
+          std::make_unique<GrowingDataset>(series_, "concentration_profile", profile_width_);
+      H5::Group snapshots = file_.createGroup("snapshots");
+      snapshot_strain_ = std::make_unique<GrowingDataset>(snapshots, "strain", 1);
+      snapshot_nodes_ = std::make_unique<GrowingDataset>(snapshots, "nodes", 2 * nodes_);
+    }
     return 0;
   });
 }
 
 void RawWriter::append(const SeriesRow& row) {
+  // Every check before the first write, so a refused row leaves the series aligned.
   if (row.velocity_profile.size() != profile_width_)
     throw std::logic_error("velocity profile has the wrong number of rows");
+  const observe::CellSample& c = row.cells;
+  if (cells_ > 0) {
+    for (const std::vector<double>* v : {&c.x, &c.y, &c.vx, &c.vy, &c.angle, &c.phase})
+      if (v->size() != cells_) throw std::logic_error("cell rows have the wrong number of cells");
+    if (c.concentration_profile.size() != profile_width_)
+      throw std::logic_error("concentration profile has the wrong number of rows");
+  }
   step_->append(row.step);
   strain_->append(row.strain);
   mean_velocity_->append(row.mean_velocity);
   mass_->append(row.mass);
   max_mach_->append(row.max_mach);
   profile_->append(row.velocity_profile.data());
+  if (cells_ > 0) {
+    cell_x_->append(c.x.data());
+    cell_y_->append(c.y.data());
+    cell_vx_->append(c.vx.data());
+    cell_vy_->append(c.vy.data());
+    cell_angle_->append(c.angle.data());
+    cell_phase_->append(c.phase.data());
+    area_drift_->append(c.area_drift);
+    perimeter_drift_->append(c.perimeter_drift);
+    concentration_->append(c.concentration_profile.data());
+  }
+  file_.flush(H5F_SCOPE_GLOBAL);
+}
+
+void RawWriter::append_snapshot(double strain, std::span<const membrane::Vec2> nodes) {
+  if (nodes.size() != nodes_) throw std::logic_error("snapshot has the wrong number of nodes");
+  std::vector<double> xy(2 * nodes_);
+  for (std::size_t k = 0; k < nodes_; ++k) {
+    xy[2 * k] = nodes[k].x;
+    xy[2 * k + 1] = nodes[k].y;
+  }
+  snapshot_strain_->append(strain);
+  snapshot_nodes_->append(xy.data());
   file_.flush(H5F_SCOPE_GLOBAL);
 }
 
@@ -105,6 +181,32 @@ RawSeries read_raw(const std::string& path) {
         s.max_mach.size() != n || s.velocity_profile.size() != n * width ||
         width != static_cast<hsize_t>(s.header.parameters.ny))
       throw std::invalid_argument("time series have inconsistent lengths (truncated file?)");
+    const std::size_t cells = s.cells();
+    if (cells > 0) {
+      bool ok = true;
+      const auto per_cell = [&](const char* name, std::vector<double>& into) {
+        hsize_t w = 0;
+        into = read_dataset(series, name, &w);
+        ok = ok && w == cells && into.size() == n * cells;
+      };
+      per_cell("cell_x", s.cell_x);
+      per_cell("cell_y", s.cell_y);
+      per_cell("cell_vx", s.cell_vx);
+      per_cell("cell_vy", s.cell_vy);
+      per_cell("cell_angle", s.cell_angle);
+      per_cell("cell_phase", s.cell_phase);
+      s.area_drift = read_dataset(series, "area_drift");
+      s.perimeter_drift = read_dataset(series, "perimeter_drift");
+      s.concentration_profile = read_dataset(series, "concentration_profile", &width);
+      const H5::Group snapshots = file.openGroup("snapshots");
+      s.snapshot_strain = read_dataset(snapshots, "strain");
+      s.snapshot_nodes = read_dataset(snapshots, "nodes", &width);
+      const auto nodes = cells * static_cast<std::size_t>(s.header.parameters.nodes_per_cell);
+      ok = ok && s.area_drift.size() == n && s.perimeter_drift.size() == n &&
+           s.concentration_profile.size() == n * static_cast<std::size_t>(s.header.parameters.ny) &&
+           s.snapshot_nodes.size() == s.snapshot_strain.size() * 2 * nodes;
+      if (!ok) throw std::invalid_argument("cell series have inconsistent lengths (truncated file?)");
+    }
     return s;
   });
 }

@@ -1,15 +1,21 @@
 #pragma once
 // The two HDF5 files of a case (DESIGN.md sec. 4-5):
 //   init.h5  format "rbc2d-init": scene text verbatim, derived lattice parameters, provenance,
-//            the initial cells (group "cells"; none in a cell-free scene).
+//            the initial cells (group "cells": "nodes", one row (x, y) per membrane node, cell
+//            after cell; attributes count and nodes_per_cell).
 //   raw.h5   format "rbc2d-raw": the same header, then chunked extendible time series in
-//            group "series" (one row per output interval).
+//            group "series" (one row per output interval; with cells also one column per cell
+//            in cell_x, cell_y, cell_vx, cell_vy, cell_angle, cell_phase and the rows of
+//            concentration_profile), and membrane snapshots in group "snapshots" (strain, and
+//            nodes: one row of all (x, y) per snapshot).
 #include <memory>
 #include <string>
 #include <vector>
 
 #include "io/hdf5_file.hpp"
 #include "io/provenance.hpp"
+#include "membrane/vec2.hpp"
+#include "observe/cell_sample.hpp"
 #include "units/lattice_parameters.hpp"
 #include "units/scene.hpp"
 
@@ -24,9 +30,13 @@ struct CaseHeader {
   units::LatticeParameters parameters;
 };
 
-void write_init(const std::string& path, const CaseHeader& header, const Provenance& p);
+/// `nodes` holds parameters.cells x parameters.nodes_per_cell membrane nodes.
+void write_init(const std::string& path, const CaseHeader& header, const Provenance& p,
+                const std::vector<membrane::Vec2>& nodes);
 /// Reads init.h5; the scene is re-parsed and re-derived from its verbatim text.
 CaseHeader read_init(const std::string& path);
+/// The initial membrane nodes of init.h5 (checked against the header's cell and node counts).
+std::vector<membrane::Vec2> read_initial_nodes(const std::string& path);
 
 /// One row of the channel time series.
 struct SeriesRow {
@@ -36,26 +46,38 @@ struct SeriesRow {
   double mass = 0;
   double max_mach = 0;
   std::vector<double> velocity_profile;
+  observe::CellSample cells;  ///< empty without cells
 };
 
 class RawWriter {
  public:
   RawWriter(const std::string& path, const CaseHeader& header, const Provenance& p);
   void append(const SeriesRow& row);  // flushed to disk at once
+  void append_snapshot(double strain, std::span<const membrane::Vec2> nodes);
   void close();
 
  private:
   H5::H5File file_;
   H5::Group series_;
   std::unique_ptr<GrowingDataset> step_, strain_, mean_velocity_, mass_, max_mach_, profile_;
+  std::unique_ptr<GrowingDataset> cell_x_, cell_y_, cell_vx_, cell_vy_, cell_angle_, cell_phase_,
+      area_drift_, perimeter_drift_, concentration_, snapshot_strain_, snapshot_nodes_;
   std::size_t profile_width_;
+  std::size_t cells_;
+  std::size_t nodes_;
 };
 
 struct RawSeries {
   CaseHeader header;
   std::vector<double> step, strain, mean_velocity, mass, max_mach;
   std::vector<double> velocity_profile;  ///< rows x ny, row-major
+  // With cells (else empty): rows x cells, row-major; concentration rows x ny.
+  std::vector<double> cell_x, cell_y, cell_vx, cell_vy, cell_angle, cell_phase;
+  std::vector<double> area_drift, perimeter_drift, concentration_profile;
+  std::vector<double> snapshot_strain;
+  std::vector<double> snapshot_nodes;  ///< snapshots x (2 x all nodes): x0 y0 x1 y1 ...
   std::size_t rows() const { return step.size(); }
+  std::size_t cells() const { return static_cast<std::size_t>(header.parameters.cells); }
 };
 
 RawSeries read_raw(const std::string& path);

@@ -4,6 +4,7 @@
 
 #include <algorithm>
 #include <cmath>
+#include <numbers>
 #include <stdexcept>
 
 #include "analysis/block_average.hpp"
@@ -17,6 +18,35 @@ using nlohmann::json;
 
 json estimate(const analysis::Estimate& e) { return {{"mean", e.mean}, {"stderr", e.stderr_}}; }
 
+// Per-sample mean over cells of a rows x cells series.
+std::vector<double> cell_mean(const std::vector<double>& v, std::size_t rows, std::size_t cells) {
+  std::vector<double> m(rows, 0.0);
+  for (std::size_t r = 0; r < rows; ++r)
+    for (std::size_t c = 0; c < cells; ++c) m[r] += v[r * cells + c] / static_cast<double>(cells);
+  return m;
+}
+
+// Inclination folded into (-pi/2, pi/2]: the angle of a tank-treading cell; meaningless for a
+// tumbling one, whose unwrapped angle turns steadily instead (see angle_rate).
+double folded(double angle) { return angle - std::numbers::pi * std::round(angle / std::numbers::pi); }
+
+// Least-squares slope of y against x.
+double slope(std::span<const double> x, std::span<const double> y) {
+  double mx = 0, my = 0;
+  for (std::size_t i = 0; i < x.size(); ++i) {
+    mx += x[i];
+    my += y[i];
+  }
+  mx /= static_cast<double>(x.size());
+  my /= static_cast<double>(x.size());
+  double sxy = 0, sxx = 0;
+  for (std::size_t i = 0; i < x.size(); ++i) {
+    sxy += (x[i] - mx) * (y[i] - my);
+    sxx += (x[i] - mx) * (x[i] - mx);
+  }
+  return sxy / sxx;
+}
+
 }  // namespace
 
 json average(const io::RawSeries& raw, const AverageOptions& options) {
@@ -25,6 +55,16 @@ json average(const io::RawSeries& raw, const AverageOptions& options) {
   const std::size_t n = raw.rows();
   if (n < 8) throw std::invalid_argument(fmt::format("only {} samples: too few to average", n));
 
+  const std::size_t cells = raw.cells();
+  const bool shear = scene.flow.kind == "shear";
+  const std::vector<double> cell_vx = cell_mean(raw.cell_vx, n, cells);
+  std::vector<double> inclination(n, 0.0);
+  for (std::size_t r = 0; r < n && cells > 0; ++r)
+    for (std::size_t c = 0; c < cells; ++c)
+      inclination[r] += folded(raw.cell_angle[r * cells + c]) / static_cast<double>(cells);
+
+  // The steady state starts where the slowest of the flux, the cells' velocity (channel) or
+  // the cells' inclination (shear) has settled.
   std::size_t first = 0;
   if (options.steady_from) {
     first = static_cast<std::size_t>(
@@ -32,6 +72,8 @@ json average(const io::RawSeries& raw, const AverageOptions& options) {
         raw.strain.begin());
   } else {
     first = analysis::mser_truncation(raw.mean_velocity);
+    if (cells > 0)
+      first = std::max(first, analysis::mser_truncation(shear ? inclination : cell_vx));
   }
   if (n - first < 8)
     throw std::invalid_argument(fmt::format("steady part has {} samples: too few", n - first));
@@ -46,15 +88,21 @@ json average(const io::RawSeries& raw, const AverageOptions& options) {
       cell_free / flow.mean, cell_free * flow.stderr_ / (flow.mean * flow.mean)};
 
   const std::size_t ny = static_cast<std::size_t>(p.ny);
-  json y = json::array(), u = json::array(), u_err = json::array(), phi = json::array();
+  json y = json::array(), u = json::array(), u_err = json::array(), phi = json::array(),
+       phi_err = json::array();
   for (std::size_t j = 0; j < ny; ++j) {
-    std::vector<double> column;
-    for (std::size_t r = first; r < n; ++r) column.push_back(raw.velocity_profile[r * ny + j]);
+    std::vector<double> column, covered;
+    for (std::size_t r = first; r < n; ++r) {
+      column.push_back(raw.velocity_profile[r * ny + j]);
+      covered.push_back(cells > 0 ? raw.concentration_profile[r * ny + j] : 0.0);
+    }
     const analysis::Estimate e = analysis::block_average(column);
+    const analysis::Estimate c = analysis::block_average(covered);
     y.push_back((static_cast<double>(j) + 0.5) / p.ny);
     u.push_back(e.mean / p.max_velocity);
     u_err.push_back(e.stderr_ / p.max_velocity);
-    phi.push_back(0.0);  // no cells in this build
+    phi.push_back(c.mean);
+    phi_err.push_back(c.stderr_);
   }
 
   const double mass0 = raw.mass.front();
@@ -73,22 +121,58 @@ json average(const io::RawSeries& raw, const AverageOptions& options) {
                  {"tau_out", p.tau_out}};
   avg["hematocrit"] = p.hematocrit;
   avg["cells"] = p.cells;
+  avg["flow"] = scene.flow.kind;
   avg["steady_from"] = raw.strain[first];
   avg["samples"] = n - first;
   avg["strain"] = raw.strain.back();
-  // Without cells there is no cell flux; cell velocity and [eta] are undefined (null).
   avg["flux_ratio"] = estimate({0.0, 0.0});
   avg["cell_velocity"] = nullptr;
   avg["relative_viscosity"] = estimate(relative_viscosity);
   avg["normalized_viscosity"] = nullptr;
   avg["suspension_flux"] = estimate({flow.mean * p.ny, flow.stderr_ * p.ny});
   avg["cell_free_flux"] = cell_free * p.ny;
-  avg["concentration_profile"] = {{"y", y}, {"phi", phi}};
+  avg["dynamics"] = nullptr;
+  if (shear) {  // no flux to normalise: the channel observables are undefined
+    avg["flux_ratio"] = nullptr;
+    avg["relative_viscosity"] = nullptr;
+    avg["suspension_flux"] = nullptr;
+    avg["cell_free_flux"] = nullptr;
+  }
+  if (cells > 0) {
+    if (!shear) {
+      // Qc/Q0 = phi <v_c> / ubar0 (centroid form) with ubar0 = P0/W, and
+      // [eta] = (eta_eff/eta0 - 1)/phi.
+      const analysis::Estimate v = analysis::block_average(steady(cell_vx));
+      avg["cell_velocity"] = estimate({v.mean / cell_free, v.stderr_ / cell_free});
+      avg["flux_ratio"] =
+          estimate({p.hematocrit * v.mean / cell_free, p.hematocrit * v.stderr_ / cell_free});
+      avg["normalized_viscosity"] =
+          estimate({(relative_viscosity.mean - 1.0) / p.hematocrit,
+                    relative_viscosity.stderr_ / p.hematocrit});
+    }
+    // Single-cell dynamics, averaged over cells: the inclination of a tank-treading cell, and
+    // the rates (per strain unit) at which the long axis and the membrane (node 0) turn; a
+    // tumbling cell's axis turns at a rate comparable to the membrane's, a tank-treading one's
+    // not at all.
+    const std::vector<double> angle = cell_mean(raw.cell_angle, n, cells);
+    const std::vector<double> phase = cell_mean(raw.cell_phase, n, cells);
+    const analysis::Estimate incl = analysis::block_average(steady(inclination));
+    const std::vector<double> lateral = cell_mean(raw.cell_y, n, cells);
+    const analysis::Estimate y_c = analysis::block_average(steady(lateral));
+    avg["dynamics"] = {{"inclination", estimate(incl)},
+                       {"angle_rate", slope(steady(raw.strain), steady(angle))},
+                       {"membrane_rate", slope(steady(raw.strain), steady(phase))},
+                       {"lateral_position", estimate({y_c.mean / p.ny, y_c.stderr_ / p.ny})}};
+  }
+  avg["concentration_profile"] = {{"y", y}, {"phi", phi}, {"stderr", phi_err}};
   avg["velocity_profile"] = {{"y", y}, {"u", u}, {"stderr", u_err}, {"scale", "u_x / u_m"}};
   avg["aggregation"] = {{"clusters", 0}, {"mean_cluster_size", nullptr},
                         {"aggregated_fraction", nullptr}, {"breakups_per_strain", nullptr}};
-  avg["quality"] = {{"area_drift", 0.0},
-                    {"perimeter_drift", 0.0},
+  const auto largest = [](const std::vector<double>& v) {
+    return v.empty() ? 0.0 : *std::max_element(v.begin(), v.end());
+  };
+  avg["quality"] = {{"area_drift", largest(raw.area_drift)},
+                    {"perimeter_drift", largest(raw.perimeter_drift)},
                     {"max_mach", *std::max_element(raw.max_mach.begin(), raw.max_mach.end())},
                     {"mass_drift", mass_drift}};
   return avg;

@@ -6,18 +6,17 @@
 #include <cmath>
 
 #include "fluid/health.hpp"
+#include "observe/cell_sample.hpp"
 #include "observe/channel_flow.hpp"
 #include "run/progress.hpp"
 #include "suspension/channel.hpp"
+#include "suspension/suspension.hpp"
 
 namespace rbc::run {
 
-void simulate(const io::CaseHeader& header, const SimulateOptions& options, io::RawWriter& raw,
-              std::ostream& log) {
+void simulate(const io::CaseHeader& header, const std::vector<membrane::Vec2>& initial_nodes,
+              const SimulateOptions& options, io::RawWriter& raw, std::ostream& log) {
   const units::LatticeParameters& p = header.parameters;
-  if (p.cells > 0)
-    throw std::invalid_argument(fmt::format(
-        "scene has {} cells: this build simulates the cell-free channel only", p.cells));
   const double strain = options.strain.value_or(header.scene.run.strain);
   const double output_every = options.output_every.value_or(header.scene.run.output_every);
   if (!(strain > 0) || !(output_every > 0) || output_every > strain)
@@ -27,28 +26,62 @@ void simulate(const io::CaseHeader& header, const SimulateOptions& options, io::
       1, static_cast<std::int64_t>(std::round(output_every * p.steps_per_strain)));
 
   omp_set_num_threads(options.threads);
-  fluid::Fluid fluid(suspension::channel_config(header.scene, p));
-  suspension::start_poiseuille(fluid, p);
+  suspension::Suspension suspension(
+      suspension::channel_config(header.scene, p),
+      suspension::Cells(p.nodes_per_cell, initial_nodes),
+      suspension::coupling_config(header.scene, p));
+  suspension::start_flow(suspension.fluid(), header.scene, p);
+  const fluid::Fluid& fluid = suspension.fluid();
+  const bool with_cells = p.cells > 0;
   Progress progress(log, steps, p.steps_per_strain, static_cast<double>(p.nx) * p.ny,
                     options.progress_every > 0 ? options.progress_every : 1e300);
 
+  observe::CellSample previous;
+  const auto where = [&](std::int64_t step) {
+    return fmt::format("step {} (strain {:.4g})", step, static_cast<double>(step) / p.steps_per_strain);
+  };
   const auto record = [&](std::int64_t step) {
     observe::ChannelFlowSample s = observe::sample_channel_flow(fluid);
-    const double t = static_cast<double>(step) / p.steps_per_strain;
     if (const auto bad = fluid::find_bad_population(fluid))
-      throw RunFailure(fmt::format("step {} (strain {:.4g}): {}", step, t, *bad));
+      throw RunFailure(fmt::format("{}: {}", where(step), *bad));
     if (s.max_mach > runaway_mach)
-      throw RunFailure(fmt::format("step {} (strain {:.4g}): Mach number {:.3g} exceeds {}: the "
-                                   "flow ran away (lower flow.reynolds)",
-                                   step, t, s.max_mach, runaway_mach));
-    raw.append({static_cast<double>(step), t, s.mean_velocity, s.mass, s.max_mach,
-                std::move(s.velocity)});
+      throw RunFailure(fmt::format("{}: Mach number {:.3g} exceeds {}: the flow ran away (lower "
+                                   "flow.reynolds)",
+                                   where(step), s.max_mach, runaway_mach));
+    io::SeriesRow row{static_cast<double>(step), static_cast<double>(step) / p.steps_per_strain,
+                      s.mean_velocity, s.mass, s.max_mach, std::move(s.velocity), {}};
+    if (with_cells) {
+      row.cells = observe::sample_cells(suspension, previous);
+      const suspension::ShapeDrift d = suspension.shape_drift();
+      if (d.area > suspension::max_area_drift)
+        throw RunFailure(fmt::format("{}: cell {} lost {:.3g} % of its area (limit {} %): raise "
+                                     "numerics.area or the resolution",
+                                     where(step), d.worst_area_cell, 100 * d.area,
+                                     100 * suspension::max_area_drift));
+      if (d.perimeter > suspension::max_perimeter_drift)
+        throw RunFailure(fmt::format("{}: cell {} perimeter drifted {:.3g} % (limit {} %): raise "
+                                     "numerics.stretching or the resolution",
+                                     where(step), d.worst_perimeter_cell, 100 * d.perimeter,
+                                     100 * suspension::max_perimeter_drift));
+      previous = row.cells;
+    }
+    raw.append(row);
+  };
+  const auto snapshot = [&](std::int64_t step) {
+    if (with_cells) raw.append_snapshot(static_cast<double>(step) / p.steps_per_strain,
+                                        suspension.cells().nodes());
   };
 
   record(0);
+  snapshot(0);
   for (std::int64_t step = 1; step <= steps; ++step) {
-    fluid.step();
+    try {
+      suspension.step();
+    } catch (const suspension::StepFailure& e) {
+      throw RunFailure(fmt::format("{}: {}", where(step), e.what()));
+    }
     if (step % interval == 0) record(step);
+    if (step % p.snapshot_interval == 0) snapshot(step);
     progress.update(step);
   }
 }

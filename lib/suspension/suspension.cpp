@@ -22,7 +22,8 @@ Suspension::Suspension(const fluid::FluidConfig& fluid, Cells cells, const Coupl
   if (fluid.cross == fluid::CrossBoundary::walls)
     walls_ = contact::WallRepulsion{static_cast<double>(fluid.ny), ibm::support(coupling.kernel),
                                     coupling.wall_strength};
-  fluid_.force_x();  // the coupled step always runs with a force field
+  if (cells_.count() == 0) return;  // the cell-free channel: the plain fluid step
+  fluid_.force_x();                  // the coupled step always runs with a force field
   if (coupling.tau_in != fluid.tau) {
     interior_.emplace(lattice_, coupling.tau_in, fluid.tau);
     mark_interior();
@@ -50,6 +51,10 @@ std::span<const std::size_t> Suspension::interior() const {
 }
 
 void Suspension::step() {
+  if (cells_.count() == 0) {
+    fluid_.step();
+    return;
+  }
   compute_forces();
 
   const std::span<double> fx = fluid_.force_x();

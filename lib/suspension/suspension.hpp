@@ -10,6 +10,7 @@
 //   4. interpolate u(x, t) at X(t) with the same stencils and move the nodes:
 //      X(t+1) = X(t) + u(X(t)) dt (no slip: the membrane moves with the fluid);
 //   5. with a viscosity contrast, re-mark the nodes inside cells with tau_in.
+// Without cells a step is the plain fluid step (no force or velocity fields).
 // Guards (step 4): a node moving more than 0.5 lattice units in one step, or crossing a wall,
 // stops the run with a StepFailure naming the cell, the node and the cause.
 #include <optional>
@@ -28,6 +29,11 @@ namespace rbc::suspension {
 
 /// Largest distance a membrane node may travel in one time step.
 inline constexpr double max_node_step = 0.5;
+/// Shape drifts at which a run is stopped: ten times the quality targets (area 0.1 %,
+/// perimeter 1 %) that the default stiffnesses meet; beyond these the membrane model has
+/// broken down and the results mean nothing. Smaller drifts are reported in avg.json.
+inline constexpr double max_area_drift = 0.01;
+inline constexpr double max_perimeter_drift = 0.1;
 
 class StepFailure : public std::runtime_error {
   using std::runtime_error::runtime_error;

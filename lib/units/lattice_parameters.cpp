@@ -48,7 +48,11 @@ LatticeParameters derive(const Scene& s) {
                      "numerics.tau_out)",
                      p.mach, max_mach));
   p.mean_velocity = 2.0 * p.max_velocity / 3.0;
-  p.force = 8.0 * p.viscosity * p.max_velocity / (rows * rows);
+  // Channel: the body force of Poiseuille flow with maximum u_m. Shear: walls at -+u_m give
+  // the same mean shear rate 2 u_m / W.
+  const bool shear = s.flow.kind == "shear";
+  p.force = shear ? 0.0 : 8.0 * p.viscosity * p.max_velocity / (rows * rows);
+  p.wall_speed = shear ? p.max_velocity : 0.0;
   p.shear_rate = 2.0 * p.max_velocity / rows;
   p.bending_modulus = p.viscosity * p.shear_rate * std::pow(p.radius, 3) / s.flow.capillary;
 
@@ -70,6 +74,11 @@ LatticeParameters derive(const Scene& s) {
   p.nodes_per_cell = std::max(8, static_cast<int>(std::round(p.perimeter / s.numerics.node_spacing)));
   p.node_spacing = p.perimeter / p.nodes_per_cell;
   p.bending_constant = 4.0 * p.bending_modulus / p.node_spacing;
+  const double scale = membrane_force_scale(p.bending_modulus, p.radius, s.flow.capillary);
+  p.stretching_constant = s.numerics.stretching * scale;
+  p.area_constant = s.numerics.area * scale;
+  p.cell_area = cell_area;
+  p.wall_repulsion = wall_repulsion_strain * p.stretching_constant / p.node_spacing;
   p.adhesion_density = s.adhesion.energy * p.bending_modulus / (p.radius * p.radius);
   p.sigma = s.adhesion.sigma * p.node_spacing;
   p.cutoff = s.adhesion.cutoff * p.sigma;
@@ -103,6 +112,11 @@ std::vector<std::pair<std::string, double>> named_values(const LatticeParameters
           {"nodes_per_cell", d(p.nodes_per_cell)},
           {"node_spacing", p.node_spacing},
           {"bending_constant", p.bending_constant},
+          {"stretching_constant", p.stretching_constant},
+          {"area_constant", p.area_constant},
+          {"cell_area", p.cell_area},
+          {"wall_repulsion", p.wall_repulsion},
+          {"wall_speed", p.wall_speed},
           {"adhesion_density", p.adhesion_density},
           {"sigma", p.sigma},
           {"cutoff", p.cutoff},

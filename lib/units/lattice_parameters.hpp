@@ -7,6 +7,8 @@
 //   <gamma_dot> = 2 u_m / W      kappa = eta0 <gamma_dot> R0^3 / Ca
 //   tau_in = 1/2 + lambda (tau_out - 1/2)
 //   P = 2 pi R0 / sqrt(reduced area), N = round(P / spacing), l0 = P / N, k_b = 4 kappa / l0
+//   k_l = K_l F, k_s = K_s F with F = (kappa / R0) max(1, Ca)  (membrane_force_scale)
+//   wall repulsion at the wall: wall_repulsion_strain k_l / l0
 //   eps_adh = eps_bar kappa / R0^2, eps = eps_adh l0^2 / (1.6863 sigma)
 #include <cstdint>
 #include <string>
@@ -19,6 +21,17 @@ namespace rbc::units {
 
 /// eps_adh / (eps sigma / l0^2) for two flat node lines in the continuum limit (DESIGN.md sec. 1).
 inline constexpr double flat_adhesion_constant = 1.6863;
+/// The wall pushes a node with the force that stretches an edge by this strain (5 %): far above
+/// the membrane's working tensions (perimeter drifts stay below 1 %), so nodes stay off the wall.
+inline constexpr double wall_repulsion_strain = 0.05;
+
+/// The membrane's force scale (energy): the larger of the bending scale kappa/R0 and the viscous
+/// scale eta0 <gamma_dot> R0^2 = Ca kappa / R0. Stretching and area stiffnesses are given in its
+/// units, so one pair of dimensionless values holds perimeter and area at every Ca.
+inline double membrane_force_scale(double kappa, double radius, double capillary) {
+  return kappa / radius * (capillary > 1.0 ? capillary : 1.0);
+}
+
 /// Largest accepted Mach number u_m / cs (compressibility errors grow as Ma^2).
 inline constexpr double max_mach = 0.1;
 
@@ -32,7 +45,7 @@ struct LatticeParameters {
   double max_velocity = 0;        ///< u_m of the cell-free Poiseuille profile
   double mean_velocity = 0;       ///< ubar0 = 2 u_m / 3
   double mach = 0;                ///< u_m / cs
-  double force = 0;               ///< body force density g
+  double force = 0;               ///< body force density g (0 in shear flow)
   double shear_rate = 0;          ///< <gamma_dot> = 2 u_m / W
   double bending_modulus = 0;     ///< kappa
   std::int64_t cells = 0;         ///< number of cells
@@ -41,6 +54,11 @@ struct LatticeParameters {
   int nodes_per_cell = 0;         ///< N
   double node_spacing = 0;        ///< l0 = P / N
   double bending_constant = 0;    ///< k_b = 4 kappa / l0
+  double stretching_constant = 0; ///< k_l
+  double area_constant = 0;       ///< k_s
+  double cell_area = 0;           ///< s0 = pi R0^2
+  double wall_repulsion = 0;      ///< wall force on a node at the wall
+  double wall_speed = 0;          ///< shear flow: walls move at -+ wall_speed (= u_m); else 0
   double adhesion_density = 0;    ///< eps_adh (energy per length)
   double sigma = 0;               ///< Lennard-Jones sigma
   double cutoff = 0;              ///< r_c

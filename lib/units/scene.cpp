@@ -59,7 +59,10 @@ std::map<std::string, Table> schema(Scene& s) {
         {"hematocrit", number(s.cells.hematocrit)},
         {"count", optional_integer(s.cells.count)},
         {"seed", integer(s.cells.seed)}}},
-      {"flow", {{"capillary", number(s.flow.capillary)}, {"reynolds", number(s.flow.reynolds)}}},
+      {"flow",
+       {{"kind", text(s.flow.kind)},
+        {"capillary", number(s.flow.capillary)},
+        {"reynolds", number(s.flow.reynolds)}}},
       {"adhesion",
        {{"energy", number(s.adhesion.energy)},
         {"sigma", number(s.adhesion.sigma)},
@@ -69,7 +72,9 @@ std::map<std::string, Table> schema(Scene& s) {
         {"collision", text(s.numerics.collision)},
         {"kernel", text(s.numerics.kernel)},
         {"tau_out", number(s.numerics.tau_out)},
-        {"node_spacing", number(s.numerics.node_spacing)}}},
+        {"node_spacing", number(s.numerics.node_spacing)},
+        {"stretching", number(s.numerics.stretching)},
+        {"area", number(s.numerics.area)}}},
       {"run",
        {{"strain", number(s.run.strain)},
         {"output_every", number(s.run.output_every)},
@@ -96,14 +101,16 @@ void validate(const Scene& s) {
   require(s.cells.radius_um > 0, "cells.radius_um must be positive");
   require(s.cells.radius_um < 0.5 * s.channel.width_um,
           "cells.radius_um must be below half the channel width");
-  require(s.cells.reduced_area > 0 && s.cells.reduced_area <= 1,
-          "cells.reduced_area must lie in (0, 1]");
+  require(s.cells.reduced_area > 0 && s.cells.reduced_area < 1,
+          "cells.reduced_area must lie in (0, 1) (a polygon cannot be a circle)");
   require(s.cells.viscosity_contrast > 0, "cells.viscosity_contrast must be positive");
   require(s.cells.hematocrit >= 0 && s.cells.hematocrit < 1, "cells.hematocrit must lie in [0, 1)");
   require(!s.cells.count || *s.cells.count >= 0, "cells.count must not be negative");
   require(!(s.cells.count && s.cells.hematocrit > 0),
           "give cells.hematocrit or cells.count, not both");
   require(s.cells.seed >= 0, "cells.seed must not be negative");
+  require(s.flow.kind == "channel" || s.flow.kind == "shear",
+          "flow.kind must be \"channel\" or \"shear\"");
   require(s.flow.capillary > 0, "flow.capillary must be positive");
   require(s.flow.reynolds > 0, "flow.reynolds must be positive");
   require(s.adhesion.energy >= 0, "adhesion.energy must not be negative");
@@ -117,6 +124,8 @@ void validate(const Scene& s) {
           "numerics.kernel must be \"peskin4\", \"peskin3\" or \"peskin2\"");
   require(s.numerics.tau_out > 0.5, "numerics.tau_out must exceed 1/2 (positive viscosity)");
   require(s.numerics.node_spacing > 0, "numerics.node_spacing must be positive");
+  require(s.numerics.stretching > 0, "numerics.stretching must be positive");
+  require(s.numerics.area > 0, "numerics.area must be positive");
   require(s.run.strain > 0, "run.strain must be positive");
   require(s.run.output_every > 0 && s.run.output_every <= s.run.strain,
           "run.output_every must be positive and at most run.strain");
@@ -190,6 +199,7 @@ std::string to_toml(const Scene& s) {
     line("hematocrit", s.cells.hematocrit);
   line("seed", s.cells.seed);
   out += "\n[flow]\n";
+  line("kind", s.flow.kind);
   line("capillary", s.flow.capillary);
   line("reynolds", s.flow.reynolds);
   out += "\n[adhesion]\n";
@@ -202,6 +212,8 @@ std::string to_toml(const Scene& s) {
   line("kernel", s.numerics.kernel);
   line("tau_out", s.numerics.tau_out);
   line("node_spacing", s.numerics.node_spacing);
+  line("stretching", s.numerics.stretching);
+  line("area", s.numerics.area);
   out += "\n[run]\n";
   line("strain", s.run.strain);
   line("output_every", s.run.output_every);

@@ -21,6 +21,9 @@ struct Scene {
     std::int64_t seed = 1;            ///< placement seed
   } cells;
   struct Flow {
+    /// "channel": body-force-driven Poiseuille flow (the seed's); "shear": walls moving at
+    /// -+u_m (linear shear of rate <gamma_dot> = 2 u_m / W), for single-cell tests.
+    std::string kind = "channel";
     double capillary = 25.0;  ///< Ca = eta0 <gamma_dot> R0^3 / kappa
     double reynolds = 0.1;    ///< Re = u_m W / nu0 (numerical: small enough not to matter)
   } flow;
@@ -35,6 +38,11 @@ struct Scene {
     std::string kernel = "peskin4"; ///< immersed-boundary delta: peskin4, peskin3, peskin2
     double tau_out = 1.0;           ///< relaxation time of the suspending fluid
     double node_spacing = 1.0;      ///< target membrane node spacing, lattice units
+    /// Stretching and area stiffnesses k_l, k_s in units of max(kappa, eta0 <gamma_dot> R0^3)/R0
+    /// = (kappa/R0) max(1, Ca): the larger of the bending and viscous force scales, so the
+    /// perimeter and area hold equally well from Ca = 0.9 to 90 (units/lattice_parameters.hpp).
+    double stretching = 100.0;
+    double area = 1e5;
   } numerics;
   struct Run {
     double strain = 50.0;         ///< run length in strain units <gamma_dot> t

@@ -32,7 +32,7 @@ TEST(RunFiles, InitAndRawRoundTrip) {
   H5::Exception::dontPrint();
   TempDir dir;
   const std::string init = (dir.path / "init.h5").string();
-  write_init(init, header(), {"v", "cmd", "date"});
+  write_init(init, header(), {"v", "cmd", "date"}, {});
   const CaseHeader back = read_init(init);
   EXPECT_EQ(back.scene_text, header().scene_text);
   EXPECT_EQ(back.parameters.ny, 60);
@@ -41,7 +41,7 @@ TEST(RunFiles, InitAndRawRoundTrip) {
   {
     RawWriter w(raw, back, {"v", "cmd", "date"});
     for (int r = 0; r < 3; ++r)
-      w.append({double(r), 0.1 * r, 1e-3 * r, 14400.0, 0.01, std::vector<double>(60, r)});
+      w.append({double(r), 0.1 * r, 1e-3 * r, 14400.0, 0.01, std::vector<double>(60, r), {}});
     w.close();
   }
   const RawSeries s = read_raw(raw);
@@ -49,6 +49,42 @@ TEST(RunFiles, InitAndRawRoundTrip) {
   EXPECT_DOUBLE_EQ(s.strain[2], 0.2);
   EXPECT_DOUBLE_EQ(s.velocity_profile[2 * 60 + 5], 2.0);
   EXPECT_THROW(read_init(raw), std::invalid_argument);  // a raw file is not an init file
+}
+
+TEST(RunFiles, CellsRoundTrip) {
+  H5::Exception::dontPrint();
+  TempDir dir;
+  CaseHeader h;
+  h.scene_text = "[cells]\ncount = 1\n";
+  h.scene = units::parse_scene(h.scene_text, "x");
+  h.parameters = units::derive(h.scene);
+  const auto n = static_cast<std::size_t>(h.parameters.nodes_per_cell);
+  std::vector<membrane::Vec2> nodes(n);
+  for (std::size_t k = 0; k < n; ++k) nodes[k] = {1.0 * static_cast<double>(k), 2.5};
+  const std::string init = (dir.path / "init.h5").string();
+  write_init(init, h, {"v", "c", "d"}, nodes);
+  EXPECT_EQ(read_initial_nodes(init), nodes);
+  EXPECT_THROW(write_init(init, h, {"v", "c", "d"}, {}), std::logic_error);
+
+  const std::string raw = (dir.path / "raw.h5").string();
+  {
+    RawWriter w(raw, h, {"v", "c", "d"});
+    observe::CellSample c{{1.0}, {2.0}, {3.0}, {4.0}, {5.0}, {6.0}, 1e-4, 2e-3,
+                          std::vector<double>(60, 0.25)};
+    w.append({0.0, 0.0, 1e-3, 14400.0, 0.01, std::vector<double>(60, 1.0), c});
+    w.append_snapshot(0.0, nodes);
+    EXPECT_THROW(w.append({0.0, 0.0, 1e-3, 14400.0, 0.01, std::vector<double>(60, 1.0), {}}),
+                 std::logic_error);  // a row without its cells
+    w.close();
+  }
+  const RawSeries s = read_raw(raw);
+  ASSERT_EQ(s.rows(), 1u);
+  EXPECT_EQ(s.cell_angle, std::vector<double>{5.0});
+  EXPECT_EQ(s.perimeter_drift, std::vector<double>{2e-3});
+  EXPECT_DOUBLE_EQ(s.concentration_profile[59], 0.25);
+  ASSERT_EQ(s.snapshot_nodes.size(), 2 * n);
+  EXPECT_DOUBLE_EQ(s.snapshot_nodes[2 * 3], 3.0);
+  EXPECT_DOUBLE_EQ(s.snapshot_nodes[2 * 3 + 1], 2.5);
 }
 
 TEST(RunFiles, RefusesMissingForeignAndCorruptFiles) {
@@ -68,7 +104,7 @@ TEST(RunFiles, RefusesMissingForeignAndCorruptFiles) {
   }
   // A truncated copy of a good file.
   const std::string good = (dir.path / "good.h5").string();
-  write_init(good, header(), {"v", "c", "d"});
+  write_init(good, header(), {"v", "c", "d"}, {});
   const auto size = fs::file_size(good);
   fs::copy_file(good, dir.path / "cut.h5");
   fs::resize_file(dir.path / "cut.h5", size / 2);

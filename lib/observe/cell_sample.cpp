@@ -1,0 +1,52 @@
+#include "observe/cell_sample.hpp"
+
+#include <cmath>
+#include <numbers>
+
+#include "ibm/interior.hpp"
+#include "membrane/cell_geometry.hpp"
+
+namespace rbc::observe {
+
+CellSample sample_cells(const suspension::Suspension& s, const CellSample& previous) {
+  const suspension::Cells& cells = s.cells();
+  const std::size_t n = cells.count();
+  const bool first = previous.x.size() != n;
+  CellSample r;
+  const std::span<const membrane::Vec2> velocities = s.node_velocities();
+  for (std::size_t c = 0; c < n; ++c) {
+    const auto nodes = cells.cell(c);
+    const membrane::Vec2 centre = membrane::centroid(nodes);
+    membrane::Vec2 v;
+    for (std::size_t k = 0; k < nodes.size(); ++k) v += velocities[c * nodes.size() + k];
+    v *= 1.0 / static_cast<double>(nodes.size());
+    double angle = membrane::orientation(nodes).angle;
+    double phase = std::atan2(nodes[0].y - centre.y, nodes[0].x - centre.x);
+    if (!first) {
+      angle = membrane::unwrap_axis_angle(angle, previous.angle[c]);
+      const double turn = 2.0 * std::numbers::pi;
+      phase += turn * std::round((previous.phase[c] - phase) / turn);
+    }
+    r.x.push_back(centre.x);
+    r.y.push_back(centre.y);
+    r.vx.push_back(v.x);
+    r.vy.push_back(v.y);
+    r.angle.push_back(angle);
+    r.phase.push_back(phase);
+  }
+  const suspension::ShapeDrift drift = s.shape_drift();
+  r.area_drift = drift.area;
+  r.perimeter_drift = drift.perimeter;
+
+  const fluid::Fluid& f = s.fluid();
+  const ibm::LatticeShape lattice{f.nx(), f.ny()};
+  r.concentration_profile.assign(static_cast<std::size_t>(f.ny()), 0.0);
+  std::vector<std::vector<double>> scratch;
+  for (std::size_t c = 0; c < n; ++c)
+    ibm::for_each_inside(cells.cell(c), lattice, scratch, [&](int, int y) {
+      r.concentration_profile[static_cast<std::size_t>(y)] += 1.0 / f.nx();
+    });
+  return r;
+}
+
+}  // namespace rbc::observe

@@ -1,0 +1,26 @@
+#pragma once
+// Per-cell observables of a suspension at one instant: centroid, mean node
+// velocity, inclination and membrane phase (unwrapped against the previous sample, which must
+// be recent enough that neither turned by more than pi/2 in between), the largest area and
+// perimeter drifts, and the concentration profile (fraction of each lattice row inside cells).
+#include <vector>
+
+#include "suspension/suspension.hpp"
+
+namespace rbc::observe {
+
+/// Each vector has one entry per cell.
+struct CellSample {
+  std::vector<double> x, y;      ///< centroid (unwrapped: x keeps counting past L)
+  std::vector<double> vx, vy;    ///< mean node velocity
+  std::vector<double> angle;     ///< long-axis inclination to x, unwrapped over time
+  std::vector<double> phase;     ///< angle of node 0 about the centroid, unwrapped
+  double area_drift = 0;         ///< largest |s - s0|/s0 over cells
+  double perimeter_drift = 0;    ///< largest |P - P0|/P0 over cells
+  std::vector<double> concentration_profile;  ///< fraction of each lattice row inside cells
+};
+
+/// `previous` is the last sample (or empty for the first).
+CellSample sample_cells(const suspension::Suspension& s, const CellSample& previous);
+
+}  // namespace rbc::observe
