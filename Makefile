@@ -2,7 +2,10 @@
 #   make figures        every figure for PROFILE (default quick)
 #   make figure-NAME    one figure, e.g. make figure-poiseuille PROFILE=smoke
 #   make test           build and run every test (CTest)
-#   make test-sanitize  the same under AddressSanitizer + UndefinedBehaviorSanitizer
+#   make test-sanitize  unit and pipeline tests under AddressSanitizer + UndefinedBehaviorSanitizer
+#                       (validation runs in the release build only: under the sanitizers its long
+#                       runs take most of an hour; the pipeline tests run the same coupled code
+#                       on small cases)
 #   make build          build only
 #   make bench          run the benchmarks (build/bin/rbc-bench)
 # Knobs: PROFILE=smoke|quick|paper, JOBS (parallel runs), LAUNCH (prefix for each simulation,
@@ -54,7 +57,7 @@ build-sanitize/CMakeCache.txt: | deps
 test-sanitize: deps build-sanitize/CMakeCache.txt
 	cmake --build build-sanitize -j $(JOBS)
 	cd build-sanitize && ASAN_OPTIONS=detect_leaks=1 UBSAN_OPTIONS=print_stacktrace=1 \
-	  ctest --output-on-failure -j $(JOBS)
+	  ctest --output-on-failure -j $(JOBS) -L 'unit|pipeline'
 
 bench: build
 	$(BIN)/rbc-bench

@@ -19,6 +19,7 @@ rbc_test(unit_ibm unit unit/ibm_test.cpp)
 rbc_test(validation_fluid validation
   validation/poiseuille_test.cpp validation/couette_test.cpp validation/shear_wave_test.cpp
   validation/two_viscosity_test.cpp validation/conservation_test.cpp)
+rbc_test(validation_single_cell validation validation/single_cell_test.cpp)
 
 rbc_test(pipeline_stages pipeline pipeline/cell_free_test.cpp pipeline/bad_input_test.cpp)
 target_compile_definitions(pipeline_stages PRIVATE RBC_BIN_DIR="${CMAKE_BINARY_DIR}/bin"

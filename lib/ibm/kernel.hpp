@@ -37,4 +37,15 @@ inline double weight(Kernel k, double r) {
   return 0.0;
 }
 
+/// The four Peskin 4-point weights of a point a fraction t in [0, 1) of the way from node j to
+/// node j + 1, for nodes j - 1, j, j + 1, j + 2. All four share one square root:
+/// phi(t), phi(1 - t), phi(1 + t) and phi(2 - t) all contain sqrt(1 + 4t - 4t^2).
+inline void peskin4_weights(double t, double* w) {
+  const double q = std::sqrt(1.0 + 4.0 * t - 4.0 * t * t);
+  w[0] = 0.125 * (3.0 - 2.0 * t - q);
+  w[1] = 0.125 * (3.0 - 2.0 * t + q);
+  w[2] = 0.125 * (1.0 + 2.0 * t + q);
+  w[3] = 0.125 * (1.0 + 2.0 * t - q);
+}
+
 }  // namespace rbc::ibm

@@ -25,11 +25,15 @@ struct LatticeShape {
   }
 };
 
+/// Separable: node (a, b) of the stencil is at field index row[b] + column[a] with weight
+/// wx[a] wy[b].
 struct Stencil {
   static constexpr int max_width = 4;
-  std::array<std::size_t, max_width * max_width> node{};  ///< field index, row-major (b, a)
-  std::array<double, max_width * max_width> weight{};
-  int size = 0;  ///< width^2 entries in use
+  std::array<std::size_t, max_width> column{};  ///< x + 1 (wrapped)
+  std::array<std::size_t, max_width> row{};     ///< (y + 1)(nx + 2) (clamped; weight 0 past a wall)
+  std::array<double, max_width> wx{};
+  std::array<double, max_width> wy{};
+  int width = 0;
 };
 
 Stencil make_stencil(Kernel k, membrane::Vec2 p, const LatticeShape& lattice);
@@ -44,21 +48,27 @@ struct ConstFieldRef {
 };
 
 inline void spread(const Stencil& s, membrane::Vec2 f, FieldRef field) {
-  for (int k = 0; k < s.size; ++k) {
-    const std::size_t n = s.node[static_cast<std::size_t>(k)];
-    const double w = s.weight[static_cast<std::size_t>(k)];
-    field.x[n] += w * f.x;
-    field.y[n] += w * f.y;
+  for (std::size_t b = 0; b < static_cast<std::size_t>(s.width); ++b) {
+    const double fx = s.wy[b] * f.x, fy = s.wy[b] * f.y;
+    for (std::size_t a = 0; a < static_cast<std::size_t>(s.width); ++a) {
+      const std::size_t n = s.row[b] + s.column[a];
+      field.x[n] += s.wx[a] * fx;
+      field.y[n] += s.wx[a] * fy;
+    }
   }
 }
 
 inline membrane::Vec2 interpolate(const Stencil& s, ConstFieldRef field) {
   membrane::Vec2 u;
-  for (int k = 0; k < s.size; ++k) {
-    const std::size_t n = s.node[static_cast<std::size_t>(k)];
-    const double w = s.weight[static_cast<std::size_t>(k)];
-    u.x += w * field.x[n];
-    u.y += w * field.y[n];
+  for (std::size_t b = 0; b < static_cast<std::size_t>(s.width); ++b) {
+    double ux = 0.0, uy = 0.0;
+    for (std::size_t a = 0; a < static_cast<std::size_t>(s.width); ++a) {
+      const std::size_t n = s.row[b] + s.column[a];
+      ux += s.wx[a] * field.x[n];
+      uy += s.wx[a] * field.y[n];
+    }
+    u.x += s.wy[b] * ux;
+    u.y += s.wy[b] * uy;
   }
   return u;
 }

@@ -56,6 +56,11 @@ TEST(Kernel, OneDimensionalMomentsAndSupport) {
       }
     }
   }
+  for (double t = 0.0; t < 1.0; t += 0.03125) {  // the fast path equals the definition
+    double w[4];
+    peskin4_weights(t, w);
+    for (int j = 0; j < 4; ++j) EXPECT_NEAR(w[j], weight(Kernel::peskin4, j - 1 - t), 1e-15) << t;
+  }
   EXPECT_EQ(parse_kernel("peskin3"), Kernel::peskin3);
   EXPECT_THROW(parse_kernel("gauss"), std::invalid_argument);
 }
@@ -73,7 +78,8 @@ TEST(Stencil, WeightsSumToOneAndLinearFieldsAreInterpolatedExactly) {
       if (p.x < 3.0 || p.x > lattice.nx - 3.0) continue;
       const Stencil s = make_stencil(k, p, lattice);
       double sum = 0.0;
-      for (int e = 0; e < s.size; ++e) sum += s.weight[static_cast<std::size_t>(e)];
+      for (std::size_t b = 0; b < 4; ++b)
+        for (std::size_t a = 0; a < 4; ++a) sum += s.wx[a] * s.wy[b];  // unused entries are 0
       EXPECT_NEAR(sum, 1.0, 1e-14);
       const Vec2 v = interpolate(s, u.cref());
       EXPECT_NEAR(v.x, 0.3 + 0.02 * p.x - 0.05 * p.y, 1e-14) << to_string(k);
@@ -135,10 +141,10 @@ TEST(Stencil, NeverReachesPastTheWallsOrOutsideTheColumns) {
   for (const Kernel k : kernels)
     for (const Vec2 p : {Vec2{0.1, 0.05}, Vec2{23.9, 19.95}, Vec2{12.0, 1.2}, Vec2{-0.3, 10.0}}) {
       const Stencil s = make_stencil(k, p, lattice);
-      for (int e = 0; e < s.size; ++e) {
-        const std::size_t n = s.node[static_cast<std::size_t>(e)];
-        const auto row = static_cast<int>(n) / (lattice.nx + 2) - 1;
-        const auto column = static_cast<int>(n) % (lattice.nx + 2) - 1;
+      EXPECT_EQ(s.width, width(k));
+      for (std::size_t e = 0; e < static_cast<std::size_t>(s.width); ++e) {
+        const auto row = static_cast<int>(s.row[e]) / (lattice.nx + 2) - 1;
+        const auto column = static_cast<int>(s.column[e]) - 1;
         EXPECT_GE(row, 0);
         EXPECT_LT(row, lattice.ny);
         EXPECT_GE(column, 0);

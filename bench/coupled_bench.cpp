@@ -1,0 +1,146 @@
+// rbc-bench, coupled step: 30 cells of R0 = 8 in the seed's 240 x 60 channel (phi = 0.42),
+// the whole immersed-boundary step against the fluid step with a force field, and each of the
+// immersed-boundary parts alone (one thread). MLUPS counts fluid nodes (DESIGN.md sec. 5).
+#include <benchmark/benchmark.h>
+#include <omp.h>
+
+#include "ibm/interior.hpp"
+#include "ibm/stencil.hpp"
+#include "membrane/cell_shape.hpp"
+#include "suspension/channel.hpp"
+
+namespace {
+
+using namespace rbc;
+
+struct Setup {
+  units::Scene scene;
+  units::LatticeParameters p;
+  std::vector<membrane::Vec2> nodes;
+};
+
+// Two rows of 15 cells, long axes across the channel: 30 cells, phi = 30 pi 64 / 14400 = 0.42.
+Setup dense(double lambda) {
+  Setup s;
+  s.scene.cells.count = 30;
+  s.scene.cells.viscosity_contrast = lambda;
+  s.p = units::derive(s.scene);
+  const double pi = 3.14159265358979323846;
+  for (int row = 0; row < 2; ++row)
+    for (int column = 0; column < 15; ++column) {
+      const auto cell = membrane::reduced_area_cell(
+          s.scene.cells.reduced_area, s.p.radius, s.p.nodes_per_cell,
+          {16.0 * column + 8.0, row == 0 ? 15.5 : 44.5}, 0.5 * pi + 0.1 * (column % 3));
+      s.nodes.insert(s.nodes.end(), cell.begin(), cell.end());
+    }
+  return s;
+}
+
+void count(benchmark::State& state, double nodes) {
+  state.counters["MLUPS"] = benchmark::Counter(nodes * 1e-6 * static_cast<double>(state.iterations()),
+                                               benchmark::Counter::kIsRate);
+}
+
+void coupled_step(benchmark::State& state, double lambda) {
+  omp_set_num_threads(static_cast<int>(state.range(0)));
+  const Setup s = dense(lambda);
+  suspension::Suspension sus(suspension::channel_config(s.scene, s.p),
+                             suspension::Cells(s.p.nodes_per_cell, s.nodes),
+                             suspension::coupling_config(s.scene, s.p));
+  suspension::start_flow(sus.fluid(), s.scene, s.p);
+  for (auto _ : state) sus.step();
+  count(state, static_cast<double>(s.p.nx) * s.p.ny);
+  state.counters["membrane_nodes"] = static_cast<double>(s.nodes.size());
+}
+
+void fluid_step_forced(benchmark::State& state, double lambda) {
+  omp_set_num_threads(static_cast<int>(state.range(0)));
+  const Setup s = dense(lambda);
+  fluid::Fluid f(suspension::channel_config(s.scene, s.p));
+  f.force_x();
+  if (lambda != 1.0) f.tau();
+  for (auto _ : state) f.step();
+  count(state, static_cast<double>(s.p.nx) * s.p.ny);
+}
+
+// The parts, one thread, on the same 30 cells.
+void ibm_membrane_forces(benchmark::State& state) {
+  const Setup s = dense(1.0);
+  const suspension::CouplingConfig c = suspension::coupling_config(s.scene, s.p);
+  std::vector<membrane::Vec2> f(s.nodes.size());
+  const auto n = static_cast<std::size_t>(s.p.nodes_per_cell);
+  for (auto _ : state) {
+    std::fill(f.begin(), f.end(), membrane::Vec2{});
+    for (std::size_t k = 0; k < 30; ++k)
+      membrane::add_membrane_forces(c.membrane, std::span(s.nodes).subspan(k * n, n),
+                                    std::span(f).subspan(k * n, n));
+    benchmark::DoNotOptimize(f.data());
+  }
+  state.counters["ns_per_node"] = benchmark::Counter(
+      static_cast<double>(s.nodes.size()) * static_cast<double>(state.iterations()),
+      benchmark::Counter::kIsRate | benchmark::Counter::kInvert);
+}
+
+void ibm_stencil_and_spread(benchmark::State& state) {
+  const Setup s = dense(1.0);
+  const ibm::LatticeShape lattice{s.p.nx, s.p.ny};
+  std::vector<double> fx(static_cast<std::size_t>((s.p.nx + 2) * (s.p.ny + 2))), fy(fx);
+  std::vector<ibm::Stencil> stencils(s.nodes.size());
+  for (auto _ : state) {
+    for (std::size_t k = 0; k < s.nodes.size(); ++k) {
+      stencils[k] = ibm::make_stencil(ibm::Kernel::peskin4, s.nodes[k], lattice);
+      ibm::spread(stencils[k], {1e-6, 2e-6}, {fx.data(), fy.data()});
+    }
+    benchmark::DoNotOptimize(fx.data());
+  }
+  state.counters["ns_per_node"] = benchmark::Counter(
+      static_cast<double>(s.nodes.size()) * static_cast<double>(state.iterations()),
+      benchmark::Counter::kIsRate | benchmark::Counter::kInvert);
+}
+
+void ibm_interpolate(benchmark::State& state) {
+  const Setup s = dense(1.0);
+  const ibm::LatticeShape lattice{s.p.nx, s.p.ny};
+  std::vector<double> ux(static_cast<std::size_t>((s.p.nx + 2) * (s.p.ny + 2)), 1e-3), uy(ux);
+  std::vector<ibm::Stencil> stencils;
+  for (const auto& r : s.nodes) stencils.push_back(ibm::make_stencil(ibm::Kernel::peskin4, r, lattice));
+  std::vector<membrane::Vec2> nodes = s.nodes;
+  for (auto _ : state) {
+    for (std::size_t k = 0; k < nodes.size(); ++k)
+      nodes[k] += 1e-12 * ibm::interpolate(stencils[k], {ux.data(), uy.data()});
+    benchmark::DoNotOptimize(nodes.data());
+  }
+  state.counters["ns_per_node"] = benchmark::Counter(
+      static_cast<double>(s.nodes.size()) * static_cast<double>(state.iterations()),
+      benchmark::Counter::kIsRate | benchmark::Counter::kInvert);
+}
+
+void ibm_interior(benchmark::State& state) {
+  const Setup s = dense(10.0);
+  const ibm::LatticeShape lattice{s.p.nx, s.p.ny};
+  std::vector<double> tau(static_cast<std::size_t>((s.p.nx + 2) * (s.p.ny + 2)), 1.0);
+  ibm::InteriorMap map(lattice, 5.5, 1.0);
+  const suspension::Cells cells(s.p.nodes_per_cell, s.nodes);
+  for (auto _ : state) {
+    map.update(cells.spans(), tau);
+    benchmark::DoNotOptimize(tau.data());
+  }
+  state.counters["ns_per_node"] = benchmark::Counter(
+      static_cast<double>(s.nodes.size()) * static_cast<double>(state.iterations()),
+      benchmark::Counter::kIsRate | benchmark::Counter::kInvert);
+}
+
+void threads(benchmark::internal::Benchmark* b) {
+  b->Arg(1)->Arg(2)->ArgName("threads")->UseRealTime()->MinTime(0.5);
+}
+
+}  // namespace
+
+BENCHMARK_CAPTURE(fluid_step_forced, lambda1, 1.0)->Apply(threads);
+BENCHMARK_CAPTURE(coupled_step, lambda1, 1.0)->Apply(threads);
+BENCHMARK_CAPTURE(fluid_step_forced, lambda10, 10.0)->Apply(threads);
+BENCHMARK_CAPTURE(coupled_step, lambda10, 10.0)->Apply(threads);
+BENCHMARK(ibm_membrane_forces)->MinTime(0.3);
+BENCHMARK(ibm_stencil_and_spread)->MinTime(0.3);
+BENCHMARK(ibm_interpolate)->MinTime(0.3);
+BENCHMARK(ibm_interior)->MinTime(0.3);
