@@ -18,8 +18,8 @@ BUILD   ?= build
 BIN     := $(BUILD)/bin
 RUNS    := runs/$(PROFILE)
 PROFILE_FILE := study/profiles/$(PROFILE).toml
-STUDIES := poiseuille
-FIGURES := poiseuille
+STUDIES := poiseuille single-cell
+FIGURES := poiseuille single-cell
 
 # Debian 12 packages the project needs (installed with apt-get when missing).
 PACKAGES := cmake g++ make libeigen3-dev libhdf5-dev libgsl-dev gnuplot-nox libcli11-dev \
@@ -88,6 +88,11 @@ $(RUNS)/%/avg.json: $(RUNS)/%/raw.h5 | build
 figure-poiseuille: figures/poiseuille.pdf
 figures/poiseuille.pdf: $(poiseuille_CASES:%=%/avg.json) figures/poiseuille.gp | build
 	$(BIN)/rbc-plot poiseuille $(filter %.json,$^) -o $@ --overwrite
+
+figure-single-cell: figures/single-cell.pdf
+figures/single-cell.pdf: $(single-cell_CASES:%=%/raw.h5) $(single-cell_CASES:%=%/avg.json) \
+                         figures/single-cell.gp | build
+	$(BIN)/rbc-plot single-cell $(filter %.h5,$^) -o $@ --overwrite
 
 clean-runs:
 	rm -rf $(RUNS)

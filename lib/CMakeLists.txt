@@ -12,7 +12,6 @@ add_library(rbc
   fluid/poiseuille.cpp
   fluid/populations.cpp
   ibm/kernel.cpp
-  ibm/stencil.cpp
   io/hdf5_file.cpp
   io/output_file.cpp
   io/provenance.cpp
@@ -24,6 +23,7 @@ add_library(rbc
   observe/channel_flow.cpp
   plot/figure.cpp
   plot/poiseuille_figure.cpp
+  plot/single_cell_figure.cpp
   run/average.cpp
   run/progress.cpp
   run/simulate.cpp

@@ -25,7 +25,9 @@ int main(int argc, char** argv) {
   std::vector<std::string> inputs;
   bool overwrite = false;
   app.add_option("figure", name, "figure name")->required();
-  app.add_option("data", inputs, "avg.json or fit files")->required()->check(CLI::ExistingFile);
+  app.add_option("data", inputs, "avg.json or fit files (raw.h5 for shape and time-series figures)")
+      ->required()
+      ->check(CLI::ExistingFile);
   app.add_option("-o,--output", out, "figure PDF to write (a PNG is written beside it)")
       ->required();
   app.add_option("--script", script, "gnuplot script (default: figures/<figure>.gp)");
@@ -43,6 +45,10 @@ int main(int argc, char** argv) {
       throw std::invalid_argument(out + ": the output must be a .pdf");
     rbc::plot::Inputs in;
     for (const auto& path : inputs) {
+      if (fs::path(path).extension() == ".h5") {
+        in.raws.push_back(path);
+        continue;
+      }
       std::ifstream file(path);
       try {
         in.data.push_back(nlohmann::json::parse(file));
@@ -60,8 +66,8 @@ int main(int argc, char** argv) {
     fs::create_directories(tables);
     const auto variables = maker(in, tables.string());
     for (const auto& [terminal, target] :
-         {std::pair{"pdfcairo size 5in,3.5in", pdf_file.partial()},
-          std::pair{"pngcairo size 1000,700", png_file.partial()}}) {
+         {std::pair{"pdfcairo enhanced size 5in,3.5in", pdf_file.partial()},
+          std::pair{"pngcairo enhanced size 1000,700", png_file.partial()}}) {
       // Variables, terminal and output go in a preamble file run before the figure's script.
       const std::string preamble = (tables / (name + ".preamble.gp")).string();
       {

@@ -3,10 +3,13 @@
 #   ctest -L unit | -L validation | -L pipeline
 include(GoogleTest)
 
+# One OpenMP thread per test unless a test asks for more: ctest -j runs tests side by side, and
+# oversubscribed cores make OpenMP barriers (several per coupled step) crawl.
 function(rbc_test name label)
   add_executable(${name} ${ARGN})
   target_link_libraries(${name} PRIVATE rbc rbc_warnings GTest::gtest_main)
-  gtest_discover_tests(${name} PROPERTIES LABELS ${label} DISCOVERY_TIMEOUT 60)
+  gtest_discover_tests(${name} PROPERTIES LABELS ${label} ENVIRONMENT OMP_NUM_THREADS=1
+                       DISCOVERY_TIMEOUT 60)
 endfunction()
 
 rbc_test(unit_lattice unit unit/lattice_test.cpp)
@@ -16,12 +19,14 @@ rbc_test(unit_io unit unit/io_test.cpp)
 rbc_test(unit_study unit unit/study_test.cpp)
 rbc_test(unit_membrane unit unit/membrane_test.cpp)
 rbc_test(unit_ibm unit unit/ibm_test.cpp)
+rbc_test(unit_suspension unit unit/suspension_test.cpp)
 rbc_test(validation_fluid validation
   validation/poiseuille_test.cpp validation/couette_test.cpp validation/shear_wave_test.cpp
   validation/two_viscosity_test.cpp validation/conservation_test.cpp)
 rbc_test(validation_single_cell validation validation/single_cell_test.cpp)
 
-rbc_test(pipeline_stages pipeline pipeline/cell_free_test.cpp pipeline/bad_input_test.cpp)
+rbc_test(pipeline_stages pipeline pipeline/cell_free_test.cpp pipeline/bad_input_test.cpp
+  pipeline/single_cell_test.cpp)
 target_compile_definitions(pipeline_stages PRIVATE RBC_BIN_DIR="${CMAKE_BINARY_DIR}/bin"
                                                    RBC_SOURCE_DIR="${CMAKE_SOURCE_DIR}")
 add_dependencies(pipeline_stages rbc-study rbc-init rbc-simulate rbc-average rbc-plot)

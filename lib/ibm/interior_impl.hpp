@@ -6,9 +6,9 @@
 
 namespace rbc::ibm {
 
-template <class Inside>
-void for_each_inside(std::span<const membrane::Vec2> r, const LatticeShape& lattice,
-                     std::vector<std::vector<double>>& rows, Inside&& inside) {
+template <class Run>
+void for_each_inside_run(std::span<const membrane::Vec2> r, const LatticeShape& lattice,
+                         std::vector<std::vector<double>>& rows, Run&& run) {
   double lo = std::numeric_limits<double>::infinity(), hi = -lo;
   for (const membrane::Vec2& p : r) {
     lo = std::min(lo, p.y);
@@ -40,11 +40,24 @@ void for_each_inside(std::span<const membrane::Vec2> r, const LatticeShape& latt
     const int y = j_first + static_cast<int>(k);
     for (std::size_t c = 0; c + 1 < xs.size(); c += 2) {
       // Columns whose centre i + 1/2 lies in [xs[c], xs[c+1]).
-      const int i_first = static_cast<int>(std::ceil(xs[c] - 0.5));
-      const int i_end = static_cast<int>(std::ceil(xs[c + 1] - 0.5));
-      for (int i = i_first; i < i_end; ++i) inside(((i % lattice.nx) + lattice.nx) % lattice.nx, y);
+      int i_first = static_cast<int>(std::ceil(xs[c] - 0.5));
+      const int length = std::min(lattice.nx, static_cast<int>(std::ceil(xs[c + 1] - 0.5)) - i_first);
+      if (length <= 0) continue;
+      i_first %= lattice.nx;
+      if (i_first < 0) i_first += lattice.nx;
+      const int i_end = i_first + length;  // split where the run wraps past x = L
+      run(y, i_first, std::min(i_end, lattice.nx));
+      if (i_end > lattice.nx) run(y, 0, i_end - lattice.nx);
     }
   }
+}
+
+template <class Inside>
+void for_each_inside(std::span<const membrane::Vec2> r, const LatticeShape& lattice,
+                     std::vector<std::vector<double>>& rows, Inside&& inside) {
+  for_each_inside_run(r, lattice, rows, [&](int y, int x_begin, int x_end) {
+    for (int x = x_begin; x < x_end; ++x) inside(x, y);
+  });
 }
 
 }  // namespace rbc::ibm

@@ -3,10 +3,12 @@
 namespace rbc::plot {
 
 std::map<std::string, std::string> poiseuille_figure(const Inputs&, const std::string&);
+std::map<std::string, std::string> single_cell_figure(const Inputs&, const std::string&);
 
 namespace {
 const std::map<std::string, FigureMaker>& registry() {
-  static const std::map<std::string, FigureMaker> makers{{"poiseuille", &poiseuille_figure}};
+  static const std::map<std::string, FigureMaker> makers{{"poiseuille", &poiseuille_figure},
+                                                         {"single-cell", &single_cell_figure}};
   return makers;
 }
 }  // namespace

@@ -1,6 +1,6 @@
 #pragma once
-// A figure: the tables behind it, written from avg.json/fit files, and the gnuplot variables
-// its script figures/<name>.gp reads.
+// A figure: the tables behind it, written from avg.json/fit files (or, for figures of shapes
+// and time series, raw.h5 files), and the gnuplot variables its script figures/<name>.gp reads.
 #include <nlohmann/json.hpp>
 #include <map>
 #include <string>
@@ -11,6 +11,7 @@ namespace rbc::plot {
 struct Inputs {
   std::vector<nlohmann::json> data;  ///< the avg.json or fit files, in command-line order
   std::vector<std::string> origins;  ///< their paths
+  std::vector<std::string> raws;     ///< raw.h5 files, in command-line order
 };
 
 /// Writes the figure's tables into `table_dir`; returns gnuplot variables (name -> value text).

@@ -46,9 +46,18 @@ std::vector<std::pair<std::string, std::string>> flat(const units::Scene& s) {
   const toml::table t = toml::parse(units::to_toml(s));
   for (auto&& [section, node] : t)
     for (auto&& [key, value] : *node.as_table()) {
-      std::ostringstream v;
-      value.visit([&v](auto&& typed) { v << typed; });
-      keys.emplace_back(std::string(section.str()) + "." + std::string(key.str()), v.str());
+      // Numbers in shortest round-trip form (toml++'s own printing gives 3.2000000000000002).
+      std::string v;
+      if (const auto d = value.as_floating_point()) {
+        v = number(d->get());
+      } else if (const auto i = value.as_integer()) {
+        v = fmt::format("{}", i->get());
+      } else {
+        std::ostringstream text;
+        value.visit([&text](auto&& typed) { text << typed; });
+        v = text.str();
+      }
+      keys.emplace_back(std::string(section.str()) + "." + std::string(key.str()), v);
     }
   return keys;
 }
@@ -87,8 +96,8 @@ Study expand(const std::string& study_path, const std::string& profile_path) {
   Study out;
   for (auto&& [key, node] : study) {
     const std::string k(key.str());
-    if (k != "study" && k != "base" && k != "sweep")
-      fail(study_path + ": unknown section [" + k + "] (expected study, base, sweep)");
+    if (k != "study" && k != "base" && k != "pinned" && k != "sweep")
+      fail(study_path + ": unknown section [" + k + "] (expected study, base, pinned, sweep)");
     if (!node.is_table()) fail(study_path + ": " + k + " must be a table");
   }
   if (const auto* meta = study["study"].as_table()) {
@@ -110,6 +119,7 @@ Study expand(const std::string& study_path, const std::string& profile_path) {
   toml::table base = defaults;
   if (const auto* b = study["base"].as_table()) overlay(base, *b, study_path + " [base]");
   overlay(base, profile, profile_path);
+  if (const auto* p = study["pinned"].as_table()) overlay(base, *p, study_path + " [pinned]");
 
   // The sweep: keys "section.key" with arrays of values, expanded as a cartesian product.
   std::vector<std::pair<std::string, std::vector<toml::node*>>> axes;

@@ -1,11 +1,14 @@
 #pragma once
 // A study (study/<figure>.toml) names a sweep; a profile (study/profiles/<p>.toml) sets the
 // numerics and run length. Expanding the two gives one scene per case:
-//     defaults  <-  study [base]  <-  profile  <-  one point of the study's [sweep]
-// A profile overrides the study's base (it decides cost); a sweep point overrides both.
+//     defaults  <-  study [base]  <-  profile  <-  study [pinned]  <-  one point of [sweep]
+// A profile overrides the study's base (it decides cost); [pinned] holds the few keys a figure's
+// physics cannot do without whatever the profile (e.g. the resolution at which a lambda = 10
+// cell tumbles at all); a sweep point overrides everything.
 // Study file:
 //     [study]  name = "...", description = "..."
 //     [base.<section>]  key = value ...         (scene keys)
+//     [pinned.<section>]  key = value ...       (scene keys, over the profile)
 //     [sweep]  "<section>.<key>" = [v1, v2, ...] (cartesian product over all listed keys)
 #include <string>
 #include <vector>

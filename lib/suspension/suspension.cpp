@@ -4,6 +4,7 @@
 
 #include <algorithm>
 #include <cmath>
+#include <omp.h>
 
 #include "membrane/cell_geometry.hpp"
 
@@ -31,14 +32,16 @@ Suspension::Suspension(const fluid::FluidConfig& fluid, Cells cells, const Coupl
 }
 
 void Suspension::compute_forces() {
-  std::fill(forces_.begin(), forces_.end(), Vec2{});
   const std::size_t n = cells_.nodes_per_cell();
-  for (std::size_t c = 0; c < cells_.count(); ++c)
-    membrane::add_membrane_forces(coupling_.membrane, cells_.cell(c),
-                                  std::span<Vec2>(forces_).subspan(c * n, n));
-  if (walls_) {
-    const auto nodes = cells_.nodes();
-    for (std::size_t k = 0; k < nodes.size(); ++k) forces_[k] += walls_->force(nodes[k]);
+  const auto count = static_cast<std::ptrdiff_t>(cells_.count());
+#pragma omp for schedule(static)
+  for (std::ptrdiff_t c = 0; c < count; ++c) {
+    const auto cell = static_cast<std::size_t>(c);
+    const std::span<Vec2> f = std::span<Vec2>(forces_).subspan(cell * n, n);
+    std::fill(f.begin(), f.end(), Vec2{});
+    membrane::add_membrane_forces(coupling_.membrane, cells_.cell(cell), f);
+    if (walls_)
+      for (std::size_t k = 0; k < n; ++k) f[k] += walls_->force(cells_.cell(cell)[k]);
   }
 }
 
@@ -46,51 +49,85 @@ void Suspension::mark_interior() {
   if (interior_) interior_->update(cells_.spans(), fluid_.tau());
 }
 
-std::span<const std::size_t> Suspension::interior() const {
-  return interior_ ? interior_->inside() : std::span<const std::size_t>{};
-}
+std::size_t Suspension::interior_nodes() const { return interior_ ? interior_->count() : 0; }
 
 void Suspension::step() {
   if (cells_.count() == 0) {
     fluid_.step();
     return;
   }
-  compute_forces();
-
+  const std::span<Vec2> nodes = cells_.nodes();
+  const auto count = static_cast<std::ptrdiff_t>(nodes.size());
   const std::span<double> fx = fluid_.force_x();
   const std::span<double> fy = fluid_.force_y();
-  std::fill(fx.begin(), fx.end(), 0.0);
-  std::fill(fy.begin(), fy.end(), 0.0);
-  const std::span<Vec2> nodes = cells_.nodes();
-  for (std::size_t k = 0; k < nodes.size(); ++k) {
-    stencils_[k] = ibm::make_stencil(coupling_.kernel, nodes[k], lattice_);
-    ibm::spread(stencils_[k], forces_[k], {fx.data(), fy.data()});
+  const auto stride = static_cast<std::size_t>(lattice_.nx + 2);
+
+  // Steps 1-2. Forces and stencils are independent per cell and node. Spreading is split by
+  // bands of rows, the same bands the fluid kernel gives each thread: every thread visits all
+  // nodes in storage order but adds only into its own rows, so each field entry is summed in
+  // the same order at any thread count (bitwise reproducible) and without races.
+#pragma omp parallel
+  {
+    compute_forces();
+#pragma omp for schedule(static)
+    for (std::ptrdiff_t k = 0; k < count; ++k) {
+      const auto node = static_cast<std::size_t>(k);
+      stencils_[node] = ibm::make_stencil(coupling_.kernel, nodes[node], lattice_);
+    }
+    const int t = omp_get_thread_num(), threads = omp_get_num_threads();
+    const std::size_t first = static_cast<std::size_t>(lattice_.ny * t / threads + 1) * stride;
+    const std::size_t end = static_cast<std::size_t>(lattice_.ny * (t + 1) / threads + 1) * stride;
+    std::fill(fx.begin() + static_cast<std::ptrdiff_t>(first), fx.begin() + static_cast<std::ptrdiff_t>(end), 0.0);
+    std::fill(fy.begin() + static_cast<std::ptrdiff_t>(first), fy.begin() + static_cast<std::ptrdiff_t>(end), 0.0);
+    for (std::size_t k = 0; k < nodes.size(); ++k) {
+      const ibm::Stencil& st = stencils_[k];
+      if (st.row[0] >= end || st.row[static_cast<std::size_t>(st.width - 1)] < first) continue;
+      if (st.row[0] >= first && st.row[static_cast<std::size_t>(st.width - 1)] < end) {
+        ibm::spread(st, forces_[k], {fx.data(), fy.data()});
+      } else {  // straddles a band edge: the rows of this band only (even adding zero to a
+                // neighbour's row would race with it)
+        ibm::spread_rows_within(st, forces_[k], {fx.data(), fy.data()}, first, end);
+      }
+    }
   }
 
-  fluid_.step();
+  fluid_.step();  // step 3
 
+  // Step 4. Guards are collected per node and reported after the loop (no throw inside a
+  // parallel region); the first offending node in storage order is named.
   const ibm::ConstFieldRef u{fluid_.velocity_x().data(), fluid_.velocity_y().data()};
   const double width = fluid_.ny();
-  for (std::size_t k = 0; k < nodes.size(); ++k) {
-    const Vec2 v = ibm::interpolate(stencils_[k], u);
-    velocities_[k] = v;
-    nodes[k] += v;
-    const double moved = membrane::norm(v);
-    if (!(moved <= max_node_step))
-      throw StepFailure(fmt::format(
-          "cell {} node {} moved {:.3g} lattice units in one step (limit {}) near ({:.4g}, "
-          "{:.4g}): forces too strong for the fluid to follow (raise the resolution)",
-          k / cells_.nodes_per_cell(), k % cells_.nodes_per_cell(), moved, max_node_step,
-          nodes[k].x, nodes[k].y));
-    if (walls_ && !(nodes[k].y > 0.0 && nodes[k].y < width))
-      throw StepFailure(fmt::format(
-          "cell {} node {} crossed the wall y = {} (now at y = {:.4g}): wall repulsion too weak "
-          "for this flow",
-          k / cells_.nodes_per_cell(), k % cells_.nodes_per_cell(), nodes[k].y < width / 2 ? 0.0 : width,
-          nodes[k].y));
+  std::ptrdiff_t first_bad = count;
+#pragma omp parallel for schedule(static) reduction(min : first_bad)
+  for (std::ptrdiff_t k = 0; k < count; ++k) {
+    const auto node = static_cast<std::size_t>(k);
+    const Vec2 v = ibm::interpolate(stencils_[node], u);
+    velocities_[node] = v;
+    nodes[node] += v;
+    const bool too_fast = !(membrane::norm(v) <= max_node_step);
+    const bool crossed = walls_ && !(nodes[node].y > 0.0 && nodes[node].y < width);
+    if ((too_fast || crossed) && k < first_bad) first_bad = k;
   }
+  if (first_bad < count) report_failure(static_cast<std::size_t>(first_bad));
 
-  mark_interior();
+  mark_interior();  // step 5
+}
+
+void Suspension::report_failure(std::size_t k) const {
+  const Vec2 r = cells_.nodes()[k];
+  const Vec2 v = velocities_[k];
+  const std::size_t cell = k / cells_.nodes_per_cell(), node = k % cells_.nodes_per_cell();
+  const double moved = membrane::norm(v);
+  if (!(moved <= max_node_step))
+    throw StepFailure(fmt::format(
+        "cell {} node {} moved {:.3g} lattice units in one step (limit {}) near ({:.4g}, "
+        "{:.4g}): forces too strong for the fluid to follow (raise the resolution)",
+        cell, node, moved, max_node_step, r.x, r.y));
+  const double width = fluid_.ny();
+  throw StepFailure(fmt::format(
+      "cell {} node {} crossed the wall y = {} (now at y = {:.4g}): wall repulsion too weak for "
+      "this flow",
+      cell, node, r.y < width / 2 ? 0.0 : width, r.y));
 }
 
 ShapeDrift Suspension::shape_drift() const {

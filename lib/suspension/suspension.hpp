@@ -67,12 +67,13 @@ class Suspension {
   std::span<const membrane::Vec2> node_velocities() const { return velocities_; }
   const CouplingConfig& coupling() const { return coupling_; }
   ShapeDrift shape_drift() const;
-  /// Interior nodes (with a viscosity contrast; else empty).
-  std::span<const std::size_t> interior() const;
+  /// Number of lattice nodes marked inside cells (0 without a viscosity contrast).
+  std::size_t interior_nodes() const;
 
  private:
-  void compute_forces();
+  void compute_forces();  // inside a parallel region
   void mark_interior();
+  [[noreturn]] void report_failure(std::size_t node) const;
 
   fluid::Fluid fluid_;
   Cells cells_;

@@ -188,18 +188,19 @@ TEST(Interior, WrapsAcrossThePeriodicEdgeAndResetsTheOldInterior) {
   InteriorMap map(big, 5.5, 1.0);
   map.update(std::vector{std::span<const Vec2>(r)}, tau);
   int left = 0, right = 0;
-  for (const std::size_t n : map.inside()) {
-    EXPECT_EQ(tau[n], 5.5);
-    const int column = static_cast<int>(n) % (big.nx + 2) - 1;
-    (column < 20 ? left : right) += 1;
-  }
+  for (const auto& [first, end] : map.inside())
+    for (std::size_t n = first; n < end; ++n) {
+      EXPECT_EQ(tau[n], 5.5);
+      const int column = static_cast<int>(n) % (big.nx + 2) - 1;
+      (column < 20 ? left : right) += 1;
+    }
   EXPECT_GT(right, 10);  // the part beyond x = 0 landed at the far end
   EXPECT_GT(left, 10);
   for (Vec2& p : r) p += Vec2{18.0, 0.0};
   map.update(std::vector{std::span<const Vec2>(r)}, tau);
   std::size_t marked = 0;
   for (const double t : tau) marked += t == 5.5;
-  EXPECT_EQ(marked, map.inside().size());  // the old interior went back to tau_out
+  EXPECT_EQ(marked, map.count());  // the old interior went back to tau_out
 }
 
 }  // namespace

@@ -52,6 +52,24 @@ strain = 999.0
   EXPECT_TRUE(names.contains("ca25_lam1_eps73.63_phi0.2"));
 }
 
+TEST(Study, PinnedKeysOverrideTheProfile) {
+  Files f;
+  const auto study = f.write("s.toml", R"([study]
+name = "fig"
+[base.numerics]
+radius_lattice = 3.0
+[pinned.numerics]
+radius_lattice = 10.0
+[sweep]
+"cells.count" = [1]
+)");
+  const auto profile = f.write("p.toml", "[numerics]\nradius_lattice = 5.0\n[run]\nstrain = 2.0\n");
+  const Study s = expand(study, profile);
+  ASSERT_EQ(s.cases.size(), 1u);
+  EXPECT_DOUBLE_EQ(s.cases[0].scene.numerics.radius_lattice, 10.0);
+  EXPECT_DOUBLE_EQ(s.cases[0].scene.run.strain, 2.0);
+}
+
 TEST(Study, NonDefaultKeysEnterTheName) {
   units::Scene reference;
   units::Scene s;
