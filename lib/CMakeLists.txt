@@ -4,6 +4,8 @@
 add_library(rbc
   analysis/block_average.cpp
   analysis/steady_state.cpp
+  contact/adhesion.cpp
+  contact/cell_list.cpp
   contact/wall_repulsion.hpp
   fluid/boundaries.cpp
   fluid/collide_stream.cpp
@@ -32,6 +34,7 @@ add_library(rbc
   suspension/channel.cpp
   suspension/placement.cpp
   suspension/suspension.cpp
+  units/flat_adhesion.cpp
   units/lattice_parameters.cpp
   units/scene.cpp
 )

@@ -20,10 +20,12 @@ rbc_test(unit_study unit unit/study_test.cpp)
 rbc_test(unit_membrane unit unit/membrane_test.cpp)
 rbc_test(unit_ibm unit unit/ibm_test.cpp)
 rbc_test(unit_suspension unit unit/suspension_test.cpp)
+rbc_test(unit_contact unit unit/contact_test.cpp)
 rbc_test(validation_fluid validation
   validation/poiseuille_test.cpp validation/couette_test.cpp validation/shear_wave_test.cpp
   validation/two_viscosity_test.cpp validation/conservation_test.cpp)
 rbc_test(validation_single_cell validation validation/single_cell_test.cpp)
+rbc_test(validation_doublet validation validation/doublet_test.cpp)
 
 rbc_test(pipeline_stages pipeline pipeline/cell_free_test.cpp pipeline/bad_input_test.cpp
   pipeline/single_cell_test.cpp)

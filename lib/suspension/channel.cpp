@@ -23,6 +23,7 @@ CouplingConfig coupling_config(const units::Scene& scene, const units::LatticePa
                 p.cell_area};
   c.kernel = ibm::parse_kernel(scene.numerics.kernel);
   c.wall_strength = p.wall_repulsion;
+  c.pairs = {p.lj_epsilon, p.sigma, p.cutoff, p.contact_epsilon};
   c.tau_in = p.tau_in;
   return c;
 }

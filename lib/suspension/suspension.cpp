@@ -6,6 +6,7 @@
 #include <cmath>
 #include <omp.h>
 
+#include "contact/adhesion.hpp"
 #include "membrane/cell_geometry.hpp"
 
 namespace rbc::suspension {
@@ -25,6 +26,9 @@ Suspension::Suspension(const fluid::FluidConfig& fluid, Cells cells, const Coupl
                                     coupling.wall_strength};
   if (cells_.count() == 0) return;  // the cell-free channel: the plain fluid step
   fluid_.force_x();                  // the coupled step always runs with a force field
+  if (cells_.count() > 1 && coupling.pairs.range() > 0)
+    neighbours_.emplace(static_cast<double>(fluid.nx), static_cast<double>(fluid.ny),
+                        coupling.pairs.range());
   if (coupling.tau_in != fluid.tau) {
     interior_.emplace(lattice_, coupling.tau_in, fluid.tau);
     mark_interior();
@@ -42,6 +46,12 @@ void Suspension::compute_forces() {
     membrane::add_membrane_forces(coupling_.membrane, cells_.cell(cell), f);
     if (walls_)
       for (std::size_t k = 0; k < n; ++k) f[k] += walls_->force(cells_.cell(cell)[k]);
+  }
+  // Pairs between cells: one thread, in the cell list's fixed order (reproducible).
+#pragma omp single
+  if (neighbours_) {
+    neighbours_->build(cells_.nodes());
+    contact::add_pair_forces(cells_.nodes(), n, coupling_.pairs, *neighbours_, forces_);
   }
 }
 

@@ -2,7 +2,8 @@
 // Cells in a lattice Boltzmann fluid, coupled by the immersed-boundary method.
 //
 // One time step t -> t+1, in this order (Krueger et al. 2017, sec. 11.3):
-//   1. node forces f(X(t)): membrane (stretching, area, bending) and wall repulsion;
+//   1. node forces f(X(t)): membrane (stretching, area, bending), wall repulsion, and between
+//      nodes of different cells adhesion and contact (contact/pair_potential.hpp);
 //   2. spread them onto the lattice force field F(x, t) with the kernel at X(t);
 //   3. fluid step: u(x, t) = (sum f_i c_i + F/2)/rho is the velocity the collision uses and the
 //      one kept for step 4 (the half-force correction makes it the physical velocity at t);
@@ -17,6 +18,8 @@
 #include <stdexcept>
 #include <vector>
 
+#include "contact/cell_list.hpp"
+#include "contact/pair_potential.hpp"
 #include "contact/wall_repulsion.hpp"
 #include "fluid/fluid.hpp"
 #include "ibm/interior.hpp"
@@ -43,6 +46,7 @@ struct CouplingConfig {
   membrane::MembraneModel membrane;
   ibm::Kernel kernel = ibm::Kernel::peskin4;
   double wall_strength = 0;  ///< wall repulsion at the wall (range: the kernel's half-width)
+  contact::PairPotential pairs;  ///< adhesion and contact between cells
   double tau_in = 0;         ///< inside cells; equal to the fluid's tau: no interior marking
 };
 
@@ -81,6 +85,7 @@ class Suspension {
   ibm::LatticeShape lattice_;
   std::optional<contact::WallRepulsion> walls_;
   std::optional<ibm::InteriorMap> interior_;
+  std::optional<contact::CellList> neighbours_;  ///< with two cells or more
   std::vector<membrane::Vec2> forces_;
   std::vector<membrane::Vec2> velocities_;
   std::vector<ibm::Stencil> stencils_;

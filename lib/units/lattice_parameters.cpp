@@ -2,6 +2,8 @@
 
 #include <fmt/format.h>
 
+#include "units/flat_adhesion.hpp"
+
 #include <cmath>
 #include <numbers>
 #include <stdexcept>
@@ -82,9 +84,14 @@ LatticeParameters derive(const Scene& s) {
   p.adhesion_density = s.adhesion.energy * p.bending_modulus / (p.radius * p.radius);
   p.sigma = s.adhesion.sigma * p.node_spacing;
   p.cutoff = s.adhesion.cutoff * p.sigma;
-  p.lj_epsilon = p.adhesion_density * p.node_spacing * p.node_spacing /
-                 (flat_adhesion_constant * p.sigma);
+  const FlatAdhesion flat = flat_adhesion(1.0 / s.adhesion.sigma, s.adhesion.cutoff);
+  p.adhesion_constant = flat.constant;
+  p.adhesion_distance = flat.distance * p.sigma;
+  p.lj_epsilon = p.adhesion_density * p.node_spacing * p.node_spacing / (flat.constant * p.sigma);
 
+  // Contact core force at 0.8 sigma: eps_c (12/r)[(sigma/r)^12 - (sigma/r)^6] = 161.1 eps_c/sigma.
+  p.contact_epsilon = p.wall_repulsion * p.sigma * 0.8 /
+                      (12.0 * (std::pow(1.25, 12) - std::pow(1.25, 6)));
   p.steps_per_strain = 1.0 / p.shear_rate;
   p.steps = steps_for(s.run.strain, p.steps_per_strain, "run.strain");
   p.output_interval = steps_for(s.run.output_every, p.steps_per_strain, "run.output_every");
@@ -120,7 +127,10 @@ std::vector<std::pair<std::string, double>> named_values(const LatticeParameters
           {"adhesion_density", p.adhesion_density},
           {"sigma", p.sigma},
           {"cutoff", p.cutoff},
+          {"adhesion_constant", p.adhesion_constant},
+          {"adhesion_distance", p.adhesion_distance},
           {"lj_epsilon", p.lj_epsilon},
+          {"contact_epsilon", p.contact_epsilon},
           {"steps_per_strain", p.steps_per_strain},
           {"steps", d(p.steps)},
           {"output_interval", d(p.output_interval)},

@@ -9,7 +9,10 @@
 //   P = 2 pi R0 / sqrt(reduced area), N = round(P / spacing), l0 = P / N, k_b = 4 kappa / l0
 //   k_l = K_l F, k_s = K_s F with F = (kappa / R0) max(1, Ca)  (membrane_force_scale)
 //   wall repulsion at the wall: wall_repulsion_strain k_l / l0
-//   eps_adh = eps_bar kappa / R0^2, eps = eps_adh l0^2 / (1.6863 sigma)
+//   eps_adh = eps_bar kappa / R0^2, eps = eps_adh l0^2 / (C sigma), C the flat-membrane
+//   constant of the cut-and-shifted potential at this l0/sigma and r_c/sigma, computed
+//   (contact::flat_adhesion; 1.6863 in the continuum limit, 1.640 at the defaults)
+//   contact core eps_c: its force at r = 0.8 sigma equals the wall repulsion at the wall
 #include <cstdint>
 #include <string>
 #include <utility>
@@ -19,8 +22,6 @@
 
 namespace rbc::units {
 
-/// eps_adh / (eps sigma / l0^2) for two flat node lines in the continuum limit (DESIGN.md sec. 1).
-inline constexpr double flat_adhesion_constant = 1.6863;
 /// The wall pushes a node with the force that stretches an edge by this strain (5 %): far above
 /// the membrane's working tensions (perimeter drifts stay below 1 %), so nodes stay off the wall.
 inline constexpr double wall_repulsion_strain = 0.05;
@@ -62,7 +63,10 @@ struct LatticeParameters {
   double adhesion_density = 0;    ///< eps_adh (energy per length)
   double sigma = 0;               ///< Lennard-Jones sigma
   double cutoff = 0;              ///< r_c
+  double adhesion_constant = 0;   ///< C in eps_adh = C eps sigma / l0^2 (measured for this l0)
+  double adhesion_distance = 0;   ///< d*: membrane separation of two flat adhered membranes
   double lj_epsilon = 0;          ///< Lennard-Jones well depth eps
+  double contact_epsilon = 0;     ///< eps_c of the repulsive contact core
   double steps_per_strain = 0;    ///< 1 / <gamma_dot>
   std::int64_t steps = 0;         ///< run length
   std::int64_t output_interval = 0;    ///< steps between time-series samples

@@ -27,8 +27,10 @@ TEST(LatticeParameters, RecoverTheDimensionlessNumbers) {
   EXPECT_NEAR(p.viscosity * p.shear_rate * std::pow(p.radius, 3) / p.bending_modulus, 9.0, 1e-12);
   EXPECT_NEAR(p.adhesion_density * p.radius * p.radius / p.bending_modulus, 53.0, 1e-12);
   EXPECT_NEAR(p.bending_constant * p.node_spacing / 4.0, p.bending_modulus, 1e-18);
-  EXPECT_NEAR(p.lj_epsilon * 1.6863 * p.sigma / (p.node_spacing * p.node_spacing),
+  EXPECT_NEAR(p.lj_epsilon * p.adhesion_constant * p.sigma / (p.node_spacing * p.node_spacing),
               p.adhesion_density, 1e-15);
+  EXPECT_NEAR(p.adhesion_constant, 1.640, 1e-3);  // measured for l0 = sigma/2, r_c = 2.5 sigma
+  EXPECT_NEAR(p.adhesion_distance / p.sigma, 0.947, 1e-3);
   EXPECT_NEAR(p.perimeter / p.nodes_per_cell, p.node_spacing, 1e-15);
   EXPECT_NEAR((p.radius * p.radius) / std::pow(p.perimeter / (2 * std::numbers::pi), 2), 0.65,
               1e-14);

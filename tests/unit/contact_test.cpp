@@ -1,0 +1,183 @@
+// Contact between cells: the pair potential (forces against energies, continuity at the
+// cut-off, a contact core that acts only where membranes touch), the cell list against brute
+// force, action = reaction and independence of storage order, and the flat-membrane adhesion
+// constant that maps eps_bar to eps.
+#include <gtest/gtest.h>
+
+#include <algorithm>
+#include <cmath>
+#include <random>
+#include <set>
+
+#include "contact/adhesion.hpp"
+#include "units/flat_adhesion.hpp"
+#include "membrane/cell_shape.hpp"
+
+namespace rbc::contact {
+namespace {
+
+using membrane::Vec2;
+
+const PairPotential potential{0.7, 2.0, 5.0, 0.3};
+
+TEST(PairPotential, ForceIsMinusTheEnergyGradient) {
+  const double h = 1e-6;
+  for (double r = 1.2; r < 5.5; r += 0.0731) {
+    const double fd = -(potential.energy(r + h) - potential.energy(r - h)) / (2 * h);
+    EXPECT_NEAR(potential.force_over_r(r * r) * r, fd, 1e-7 * (1 + std::abs(fd))) << r;
+  }
+}
+
+TEST(PairPotential, ContinuousAtTheCutOffAndContactOnlyWhereTouching) {
+  EXPECT_NEAR(potential.energy(5.0 - 1e-9), 0.0, 1e-9);
+  EXPECT_EQ(potential.energy(5.0), 0.0);
+  EXPECT_EQ(potential.force_over_r(25.0), 0.0);
+  const PairPotential contact_only{0.0, 2.0, 5.0, 0.3};
+  EXPECT_EQ(contact_only.range(), 2.0);
+  EXPECT_EQ(contact_only.energy(2.0), 0.0);
+  EXPECT_EQ(contact_only.force_over_r(4.0), 0.0);
+  const double near = 2.0 - 1e-6;
+  EXPECT_NEAR(contact_only.force_over_r(near * near) * near, 0.0, 1e-4);  // zero slope at sigma
+  EXPECT_EQ(contact_only.energy(2.5), 0.0);                 // apart: nothing
+  EXPECT_GT(contact_only.force_over_r(1.5 * 1.5), 0.0);     // pressed together: repulsion
+  EXPECT_NEAR(potential.energy(2.0), -0.7 * (1.0 + (std::pow(0.4, 12) - 2 * std::pow(0.4, 6))),
+              1e-12);  // the well depth, less the shift
+}
+
+TEST(CellList, FindsExactlyThePairsWithinRangeAcrossThePeriodicEdge) {
+  const double length = 60.0, width = 30.0, range = 4.5;
+  std::mt19937 rng(3);
+  std::uniform_real_distribution<double> x(-30.0, 90.0), y(-0.5, 30.5);  // unwrapped, strays
+  std::vector<Vec2> nodes(600);
+  for (Vec2& r : nodes) r = {x(rng), y(rng)};
+  CellList list(length, width, range);
+  list.build(nodes);
+  std::set<std::pair<std::size_t, std::size_t>> found;
+  list.for_each_pair(nodes, [&](std::size_t i, std::size_t j, Vec2 d) {
+    EXPECT_LT(i, j);
+    EXPECT_TRUE(found.emplace(i, j).second) << "pair twice";
+    EXPECT_LT(norm(d), range);
+  });
+  std::size_t brute = 0;
+  for (std::size_t i = 0; i < nodes.size(); ++i)
+    for (std::size_t j = i + 1; j < nodes.size(); ++j) {
+      Vec2 d = nodes[i] - nodes[j];
+      d.x -= length * std::round(d.x / length);
+      if (norm(d) < range) {
+        ++brute;
+        EXPECT_TRUE(found.contains({i, j})) << i << " " << j;
+      }
+    }
+  EXPECT_EQ(found.size(), brute);
+  EXPECT_GT(brute, 100u);
+  EXPECT_THROW(CellList(10.0, 30.0, 4.0), std::invalid_argument);  // fewer than 3 bins in x
+}
+
+// Three cells (R0 = 4: about 14 x 4.6) with membranes about sigma apart, one across the
+// periodic edge x = 0 of a 40-long channel.
+std::vector<Vec2> cluster(unsigned seed) {
+  std::vector<Vec2> nodes;
+  for (const Vec2 c : {Vec2{1.0, 10.0}, Vec2{1.0, 16.6}, Vec2{17.0, 12.0}}) {
+    const auto cell = membrane::reduced_area_cell(0.65, 4.0, 30, c, 0.0);
+    nodes.insert(nodes.end(), cell.begin(), cell.end());
+  }
+  std::mt19937 rng(seed);
+  std::uniform_real_distribution<double> jitter(-0.1, 0.1);
+  for (Vec2& r : nodes) r += Vec2{jitter(rng), jitter(rng)};
+  return nodes;
+}
+
+double pair_energy(const std::vector<Vec2>& nodes, std::vector<Vec2>* forces = nullptr) {
+  CellList list(40.0, 30.0, potential.range());
+  list.build(nodes);
+  std::vector<Vec2> f(nodes.size());
+  const double e = add_pair_forces(nodes, 30, potential, list, f);
+  if (forces) *forces = f;
+  return e;
+}
+
+TEST(PairForces, MatchFiniteDifferencesAndObeyActionReaction) {
+  std::vector<Vec2> nodes = cluster(1);
+  std::vector<Vec2> f;
+  const double e = pair_energy(nodes, &f);
+  EXPECT_LT(e, 0.0) << "the cells should be within adhesion range";
+  Vec2 total;
+  double scale = 0.0;
+  for (const Vec2& v : f) {
+    total += v;
+    scale = std::max(scale, norm(v));
+  }
+  EXPECT_GT(scale, 0.0);
+  EXPECT_LT(norm(total), 1e-14 * scale * static_cast<double>(f.size()));
+  const double h = 1e-6;
+  double worst = 0.0;
+  for (std::size_t i = 0; i < nodes.size(); ++i)
+    for (double Vec2::*axis : {&Vec2::x, &Vec2::y}) {
+      const double keep = nodes[i].*axis;
+      nodes[i].*axis = keep + h;
+      const double up = pair_energy(nodes);
+      nodes[i].*axis = keep - h;
+      const double down = pair_energy(nodes);
+      nodes[i].*axis = keep;
+      worst = std::max(worst, std::abs(f[i].*axis + (up - down) / (2 * h)));
+    }
+  EXPECT_LT(worst / scale, 1e-6);
+}
+
+TEST(PairForces, IndependentOfTheOrderInWhichCellsAreStored) {
+  const std::vector<Vec2> nodes = cluster(2);
+  std::vector<Vec2> f;
+  const double e = pair_energy(nodes, &f);
+  // Cells stored in the order 2, 0, 1.
+  std::vector<Vec2> shuffled;
+  for (const std::ptrdiff_t c : {2, 0, 1})
+    shuffled.insert(shuffled.end(), nodes.begin() + 30 * c, nodes.begin() + 30 * (c + 1));
+  std::vector<Vec2> g;
+  EXPECT_NEAR(pair_energy(shuffled, &g), e, 1e-12 * std::abs(e));
+  const std::size_t from[3] = {2, 0, 1};
+  for (std::size_t c = 0; c < 3; ++c)
+    for (std::size_t k = 0; k < 30; ++k) {
+      EXPECT_NEAR(g[30 * c + k].x, f[30 * from[c] + k].x, 1e-12 * (1 + std::abs(f[30 * from[c] + k].x)));
+      EXPECT_NEAR(g[30 * c + k].y, f[30 * from[c] + k].y, 1e-12 * (1 + std::abs(f[30 * from[c] + k].y)));
+    }
+}
+
+// The eps_bar -> eps mapping: eps_adh = C eps sigma / l0^2. Continuum C = 1.6863 at d* =
+// 0.9471 sigma (DESIGN.md sec. 1); the lattice sum at the default l0 = sigma/2 and with the
+// default cut-off 2.5 sigma is what the code uses (units::derive).
+using units::flat_adhesion;
+using units::flat_adhesion_energy;
+using units::FlatAdhesion;
+
+TEST(FlatAdhesion, ContinuumLimitAndTheDefaultSpacing) {
+  const FlatAdhesion fine = flat_adhesion(0.125, 0.0);
+  EXPECT_NEAR(fine.constant, 1.6863, 1e-3 * 1.6863);
+  EXPECT_NEAR(fine.distance, 0.9471, 1e-3);
+  const FlatAdhesion uncut = flat_adhesion(0.5, 0.0);
+  EXPECT_NEAR(uncut.constant, 1.6863, 0.01 * 1.6863) << "default spacing, no cut-off";
+  EXPECT_NEAR(uncut.distance, 0.947, 0.005);
+  const FlatAdhesion used = flat_adhesion(0.5, 2.5);
+  // The shift at r_c = 2.5 sigma costs a few per cent of the well: measured, not assumed.
+  EXPECT_LT(used.constant, uncut.constant);
+  EXPECT_GT(used.constant, 0.9 * uncut.constant);
+  RecordProperty("constant_uncut_l0_half_sigma", std::to_string(uncut.constant));
+  RecordProperty("constant_cut_2.5_l0_half_sigma", std::to_string(used.constant));
+  RecordProperty("distance_cut", std::to_string(used.distance));
+  // Registry matters at coarse spacing: aligned and staggered lines bracket the average.
+  const double aligned = -flat_adhesion_energy(1.0, 0.0, 0.95, 0.0);
+  const double staggered = -flat_adhesion_energy(1.0, 0.0, 0.95, 0.5);
+  EXPECT_GT(std::abs(aligned - staggered), 0.1);
+}
+
+// The flat-line sum of units:: and the pair potential the simulation uses are the same function.
+TEST(FlatAdhesion, AgreesWithThePairPotentialOfTheSimulation) {
+  const PairPotential u{1.0, 1.0, 2.5, 0.0};
+  for (const double offset : {0.0, 0.17, 0.25}) {
+    double e = 0.0;
+    for (int k = -10; k <= 10; ++k) e += u.energy(std::hypot(0.95, k * 0.5 + offset));
+    EXPECT_NEAR(flat_adhesion_energy(0.5, 2.5, 0.95, offset), e / 0.5, 1e-12);
+  }
+}
+
+}  // namespace
+}  // namespace rbc::contact
