@@ -1,6 +1,6 @@
 // One cell through every stage: the single-cell study (shear, lambda = 1 and 10) -> scenes ->
 // init -> raw (cell series, membrane snapshots) -> avg.json (dynamics, quality) -> figure; and a
-// channel scene with count = 1 for the channel observables.
+// channel scene with count = 1 for the channel observables; a dense suspension end to end.
 #include <nlohmann/json.hpp>
 
 #include <cmath>
@@ -66,12 +66,25 @@ TEST_F(Pipeline, OneCellInTheChannel) {
   EXPECT_NEAR(covered / avg["case"]["width"].get<double>(), avg["hematocrit"].get<double>(), 0.02);
 }
 
-TEST_F(Pipeline, SeveralCellsAreRefusedUntilPlacementExists) {
-  write("scene.toml", "[cells]\ncount = 3\n");
-  const Result init = run("rbc-init", "scene.toml -o init.h5");
+TEST_F(Pipeline, ADenseSuspensionRunsAndAnImpossibleOneIsRefused) {
+  write("dense.toml", "[cells]\nhematocrit = 0.4\n[adhesion]\nenergy = 36.81\n[flow]\n"
+                      "reynolds = 2.0\n[numerics]\nradius_lattice = 5.0\n[run]\nstrain = 0.2\n"
+                      "output_every = 0.01\nsnapshot_every = 0.1\n");
+  ASSERT_EQ(run("rbc-init", "dense.toml -o init.h5").status, 0);
+  const Result sim = run("rbc-simulate", "init.h5 -o raw.h5 --quiet --threads 2");
+  ASSERT_EQ(sim.status, 0) << sim.err;
+  ASSERT_EQ(run("rbc-average", "raw.h5 -o avg.json").status, 0);
+  const auto avg = nlohmann::json::parse(read("avg.json"));
+  EXPECT_GT(avg["cells"].get<int>(), 10);
+  EXPECT_NEAR(avg["hematocrit"].get<double>(), 0.4, 0.01);
+  EXPECT_LT(avg["quality"]["area_drift"].get<double>(), 1e-2);
+
+  write("impossible.toml", "[cells]\nhematocrit = 0.7\n");
+  const Result init = run("rbc-init", "impossible.toml -o no.h5");
   EXPECT_EQ(init.status, 1);
-  EXPECT_NE(init.err.find("single cell"), std::string::npos) << init.err;
-  EXPECT_FALSE(fs::exists(dir / "init.h5"));
+  EXPECT_NE(init.err.find("cells"), std::string::npos) << init.err;
+  EXPECT_EQ(init.err.find('\n'), init.err.size() - 1) << "one line: " << init.err;
+  EXPECT_FALSE(fs::exists(dir / "no.h5"));
 }
 
 }  // namespace
