@@ -22,6 +22,7 @@ add_library(rbc
   membrane/cell_shape.cpp
   membrane/membrane_model.cpp
   observe/cell_sample.cpp
+  observe/clusters.cpp
   observe/channel_flow.cpp
   plot/figure.cpp
   plot/poiseuille_figure.cpp

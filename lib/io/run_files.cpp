@@ -110,6 +110,10 @@ RawWriter::RawWriter(const std::string& path, const CaseHeader& header, const Pr
       perimeter_drift_ = std::make_unique<GrowingDataset>(series_, "perimeter_drift", 1);
       concentration_ =
           std::make_unique<GrowingDataset>(series_, "concentration_profile", profile_width_);
+      clusters_ = std::make_unique<GrowingDataset>(series_, "clusters", 1);
+      aggregated_ = std::make_unique<GrowingDataset>(series_, "aggregated_fraction", 1);
+      cluster_size_ = std::make_unique<GrowingDataset>(series_, "mean_cluster_size", 1);
+      breakups_ = std::make_unique<GrowingDataset>(series_, "breakups", 1);
       H5::Group snapshots = file_.createGroup("snapshots");
       snapshot_strain_ = std::make_unique<GrowingDataset>(snapshots, "strain", 1);
       snapshot_nodes_ = std::make_unique<GrowingDataset>(snapshots, "nodes", 2 * nodes_);
@@ -145,6 +149,10 @@ void RawWriter::append(const SeriesRow& row) {
     area_drift_->append(c.area_drift);
     perimeter_drift_->append(c.perimeter_drift);
     concentration_->append(c.concentration_profile.data());
+    clusters_->append(static_cast<double>(c.clusters.count));
+    aggregated_->append(c.clusters.aggregated_fraction);
+    cluster_size_->append(c.clusters.mean_size);
+    breakups_->append(c.breakups);
   }
   file_.flush(H5F_SCOPE_GLOBAL);
 }
@@ -198,11 +206,17 @@ RawSeries read_raw(const std::string& path) {
       s.area_drift = read_dataset(series, "area_drift");
       s.perimeter_drift = read_dataset(series, "perimeter_drift");
       s.concentration_profile = read_dataset(series, "concentration_profile", &width);
+      s.clusters = read_dataset(series, "clusters");
+      s.aggregated_fraction = read_dataset(series, "aggregated_fraction");
+      s.mean_cluster_size = read_dataset(series, "mean_cluster_size");
+      s.breakups = read_dataset(series, "breakups");
       const H5::Group snapshots = file.openGroup("snapshots");
       s.snapshot_strain = read_dataset(snapshots, "strain");
       s.snapshot_nodes = read_dataset(snapshots, "nodes", &width);
       const auto nodes = cells * static_cast<std::size_t>(s.header.parameters.nodes_per_cell);
       ok = ok && s.area_drift.size() == n && s.perimeter_drift.size() == n &&
+           s.clusters.size() == n && s.aggregated_fraction.size() == n &&
+           s.mean_cluster_size.size() == n && s.breakups.size() == n &&
            s.concentration_profile.size() == n * static_cast<std::size_t>(s.header.parameters.ny) &&
            s.snapshot_nodes.size() == s.snapshot_strain.size() * 2 * nodes;
       if (!ok) throw std::invalid_argument("cell series have inconsistent lengths (truncated file?)");

@@ -46,6 +46,9 @@ CellSample sample_cells(const suspension::Suspension& s, const CellSample& previ
     ibm::for_each_inside(cells.cell(c), lattice, scratch, [&](int, int y) {
       r.concentration_profile[static_cast<std::size_t>(y)] += 1.0 / f.nx();
     });
+  r.clusters = find_clusters(cells.nodes(), cells.nodes_per_cell(), f.nx(), f.ny(),
+                             cluster_threshold * s.coupling().pairs.sigma);
+  r.breakups = first ? 0.0 : static_cast<double>(breakups(previous.clusters, r.clusters));
   return r;
 }
 

@@ -2,9 +2,11 @@
 // Per-cell observables of a suspension at one instant: centroid, mean node
 // velocity, inclination and membrane phase (unwrapped against the previous sample, which must
 // be recent enough that neither turned by more than pi/2 in between), the largest area and
-// perimeter drifts, and the concentration profile (fraction of each lattice row inside cells).
+// perimeter drifts, the concentration profile (fraction of each lattice row inside cells), and
+// the aggregates with the break-ups since the previous sample.
 #include <vector>
 
+#include "observe/clusters.hpp"
 #include "suspension/suspension.hpp"
 
 namespace rbc::observe {
@@ -18,6 +20,8 @@ struct CellSample {
   double area_drift = 0;         ///< largest |s - s0|/s0 over cells
   double perimeter_drift = 0;    ///< largest |P - P0|/P0 over cells
   std::vector<double> concentration_profile;  ///< fraction of each lattice row inside cells
+  Clusters clusters;            ///< aggregates (observe/clusters.hpp)
+  double breakups = 0;          ///< break-up events since the previous sample
 };
 
 /// `previous` is the last sample (or empty for the first).

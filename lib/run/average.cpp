@@ -9,6 +9,7 @@
 
 #include "analysis/block_average.hpp"
 #include "analysis/steady_state.hpp"
+#include "observe/clusters.hpp"
 #include "suspension/channel.hpp"
 
 namespace rbc::run {
@@ -166,8 +167,22 @@ json average(const io::RawSeries& raw, const AverageOptions& options) {
   }
   avg["concentration_profile"] = {{"y", y}, {"phi", phi}, {"stderr", phi_err}};
   avg["velocity_profile"] = {{"y", y}, {"u", u}, {"stderr", u_err}, {"scale", "u_x / u_m"}};
-  avg["aggregation"] = {{"clusters", 0}, {"mean_cluster_size", nullptr},
-                        {"aggregated_fraction", nullptr}, {"breakups_per_strain", nullptr}};
+  // Aggregates (observe/clusters.hpp: membranes within 1.5 sigma); break-ups per strain unit
+  // over the steady part.
+  avg["aggregation"] = {{"clusters", nullptr}, {"mean_cluster_size", nullptr},
+                        {"aggregated_fraction", nullptr}, {"breakups_per_strain", nullptr},
+                        {"threshold_sigma", observe::cluster_threshold}};
+  if (cells > 0) {
+    double events = 0.0;
+    for (std::size_t r = first + 1; r < n; ++r) events += raw.breakups[r];
+    const double span = raw.strain.back() - raw.strain[first];
+    avg["aggregation"]["clusters"] = estimate(analysis::block_average(steady(raw.clusters)));
+    avg["aggregation"]["mean_cluster_size"] =
+        estimate(analysis::block_average(steady(raw.mean_cluster_size)));
+    avg["aggregation"]["aggregated_fraction"] =
+        estimate(analysis::block_average(steady(raw.aggregated_fraction)));
+    avg["aggregation"]["breakups_per_strain"] = span > 0 ? events / span : 0.0;
+  }
   const auto largest = [](const std::vector<double>& v) {
     return v.empty() ? 0.0 : *std::max_element(v.begin(), v.end());
   };

@@ -78,6 +78,11 @@ TEST_F(Pipeline, ADenseSuspensionRunsAndAnImpossibleOneIsRefused) {
   EXPECT_GT(avg["cells"].get<int>(), 10);
   EXPECT_NEAR(avg["hematocrit"].get<double>(), 0.4, 0.01);
   EXPECT_LT(avg["quality"]["area_drift"].get<double>(), 1e-2);
+  const auto& agg = avg["aggregation"];
+  EXPECT_GE(agg["clusters"]["mean"].get<double>(), 1.0);
+  EXPECT_LE(agg["clusters"]["mean"].get<double>(), avg["cells"].get<double>());
+  EXPECT_GE(agg["aggregated_fraction"]["mean"].get<double>(), 0.0);
+  EXPECT_GE(agg["breakups_per_strain"].get<double>(), 0.0);
 
   write("impossible.toml", "[cells]\nhematocrit = 0.7\n");
   const Result init = run("rbc-init", "impossible.toml -o no.h5");

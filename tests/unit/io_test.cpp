@@ -70,7 +70,7 @@ TEST(RunFiles, CellsRoundTrip) {
   {
     RawWriter w(raw, h, {"v", "c", "d"});
     observe::CellSample c{{1.0}, {2.0}, {3.0}, {4.0}, {5.0}, {6.0}, 1e-4, 2e-3,
-                          std::vector<double>(60, 0.25)};
+                          std::vector<double>(60, 0.25), {{0}, 1, 0.0, 1.0}, 0.0};
     w.append({0.0, 0.0, 1e-3, 14400.0, 0.01, std::vector<double>(60, 1.0), c});
     w.append_snapshot(0.0, nodes);
     EXPECT_THROW(w.append({0.0, 0.0, 1e-3, 14400.0, 0.01, std::vector<double>(60, 1.0), {}}),
