@@ -4,7 +4,9 @@
 #include <benchmark/benchmark.h>
 #include <omp.h>
 
+#include "contact/adhesion.hpp"
 #include "ibm/interior.hpp"
+#include "suspension/placement.hpp"
 #include "ibm/stencil.hpp"
 #include "membrane/cell_shape.hpp"
 #include "suspension/channel.hpp"
@@ -130,6 +132,30 @@ void ibm_interior(benchmark::State& state) {
       benchmark::Counter::kIsRate | benchmark::Counter::kInvert);
 }
 
+// Neighbour search and adhesion + contact forces at fixed density (phi = 0.3, W/R0 = 7.5,
+// R0 = 8, eps_bar = 36.81) for 10 to 100 cells: the channel grows with the count, so the cost
+// per node should stay flat (cell list: linear in the number of nodes).
+void pair_forces(benchmark::State& state) {
+  units::Scene scene;
+  const auto cells = static_cast<double>(state.range(0));
+  scene.cells.count = static_cast<std::int64_t>(cells);
+  scene.adhesion.energy = 36.81;
+  scene.channel.length = cells * 3.14159265358979 * 64.0 / (0.3 * 60.0 * 60.0);  // L/W
+  const units::LatticeParameters p = units::derive(scene);
+  const std::vector<membrane::Vec2> nodes = suspension::initial_cells(scene, p);
+  const suspension::CouplingConfig c = suspension::coupling_config(scene, p);
+  contact::CellList list(p.nx, p.ny, c.pairs.range());
+  std::vector<membrane::Vec2> f(nodes.size());
+  for (auto _ : state) {
+    list.build(nodes);
+    contact::add_pair_forces(nodes, static_cast<std::size_t>(p.nodes_per_cell), c.pairs, list, f);
+    benchmark::DoNotOptimize(f.data());
+  }
+  state.counters["ns_per_node"] = benchmark::Counter(
+      static_cast<double>(nodes.size()) * static_cast<double>(state.iterations()),
+      benchmark::Counter::kIsRate | benchmark::Counter::kInvert);
+}
+
 void threads(benchmark::internal::Benchmark* b) {
   b->Arg(1)->Arg(2)->ArgName("threads")->UseRealTime()->MinTime(0.5);
 }
@@ -144,3 +170,4 @@ BENCHMARK(ibm_membrane_forces)->MinTime(0.3);
 BENCHMARK(ibm_stencil_and_spread)->MinTime(0.3);
 BENCHMARK(ibm_interpolate)->MinTime(0.3);
 BENCHMARK(ibm_interior)->MinTime(0.3);
+BENCHMARK(pair_forces)->Arg(10)->Arg(30)->Arg(100)->ArgName("cells")->MinTime(0.3);

@@ -59,7 +59,6 @@ void Suspension::mark_interior() {
   if (interior_) interior_->update(cells_.spans(), fluid_.tau());
 }
 
-std::size_t Suspension::interior_nodes() const { return interior_ ? interior_->count() : 0; }
 
 void Suspension::step() {
   if (cells_.count() == 0) {

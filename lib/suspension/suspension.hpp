@@ -71,8 +71,6 @@ class Suspension {
   std::span<const membrane::Vec2> node_velocities() const { return velocities_; }
   const CouplingConfig& coupling() const { return coupling_; }
   ShapeDrift shape_drift() const;
-  /// Number of lattice nodes marked inside cells (0 without a viscosity contrast).
-  std::size_t interior_nodes() const;
 
  private:
   void compute_forces();  // inside a parallel region

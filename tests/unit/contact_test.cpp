@@ -87,19 +87,19 @@ std::vector<Vec2> cluster(unsigned seed) {
   return nodes;
 }
 
-double pair_energy(const std::vector<Vec2>& nodes, std::vector<Vec2>* forces = nullptr) {
+double energy_of(const std::vector<Vec2>& nodes, std::vector<Vec2>* forces = nullptr) {
   CellList list(40.0, 30.0, potential.range());
   list.build(nodes);
   std::vector<Vec2> f(nodes.size());
-  const double e = add_pair_forces(nodes, 30, potential, list, f);
+  add_pair_forces(nodes, 30, potential, list, f);
   if (forces) *forces = f;
-  return e;
+  return contact::pair_energy(nodes, 30, potential, list);
 }
 
 TEST(PairForces, MatchFiniteDifferencesAndObeyActionReaction) {
   std::vector<Vec2> nodes = cluster(1);
   std::vector<Vec2> f;
-  const double e = pair_energy(nodes, &f);
+  const double e = energy_of(nodes, &f);
   EXPECT_LT(e, 0.0) << "the cells should be within adhesion range";
   Vec2 total;
   double scale = 0.0;
@@ -115,9 +115,9 @@ TEST(PairForces, MatchFiniteDifferencesAndObeyActionReaction) {
     for (double Vec2::*axis : {&Vec2::x, &Vec2::y}) {
       const double keep = nodes[i].*axis;
       nodes[i].*axis = keep + h;
-      const double up = pair_energy(nodes);
+      const double up = energy_of(nodes);
       nodes[i].*axis = keep - h;
-      const double down = pair_energy(nodes);
+      const double down = energy_of(nodes);
       nodes[i].*axis = keep;
       worst = std::max(worst, std::abs(f[i].*axis + (up - down) / (2 * h)));
     }
@@ -127,13 +127,13 @@ TEST(PairForces, MatchFiniteDifferencesAndObeyActionReaction) {
 TEST(PairForces, IndependentOfTheOrderInWhichCellsAreStored) {
   const std::vector<Vec2> nodes = cluster(2);
   std::vector<Vec2> f;
-  const double e = pair_energy(nodes, &f);
+  const double e = energy_of(nodes, &f);
   // Cells stored in the order 2, 0, 1.
   std::vector<Vec2> shuffled;
   for (const std::ptrdiff_t c : {2, 0, 1})
     shuffled.insert(shuffled.end(), nodes.begin() + 30 * c, nodes.begin() + 30 * (c + 1));
   std::vector<Vec2> g;
-  EXPECT_NEAR(pair_energy(shuffled, &g), e, 1e-12 * std::abs(e));
+  EXPECT_NEAR(energy_of(shuffled, &g), e, 1e-12 * std::abs(e));
   const std::size_t from[3] = {2, 0, 1};
   for (std::size_t c = 0; c < 3; ++c)
     for (std::size_t k = 0; k < 30; ++k) {
