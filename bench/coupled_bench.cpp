@@ -43,12 +43,15 @@ void count(benchmark::State& state, double nodes) {
                                                benchmark::Counter::kIsRate);
 }
 
-void coupled_step(benchmark::State& state, double lambda) {
+// contact = false: without the forces between cells, i.e. the immersed-boundary step alone
+// (membrane forces, spreading, interpolation, inside/outside) on top of the fluid step.
+void coupled_step(benchmark::State& state, double lambda, bool contact) {
   omp_set_num_threads(static_cast<int>(state.range(0)));
   const Setup s = dense(lambda);
+  suspension::CouplingConfig coupling = suspension::coupling_config(s.scene, s.p);
+  if (!contact) coupling.pairs = {};
   suspension::Suspension sus(suspension::channel_config(s.scene, s.p),
-                             suspension::Cells(s.p.nodes_per_cell, s.nodes),
-                             suspension::coupling_config(s.scene, s.p));
+                             suspension::Cells(s.p.nodes_per_cell, s.nodes), coupling);
   suspension::start_flow(sus.fluid(), s.scene, s.p);
   for (auto _ : state) sus.step();
   count(state, static_cast<double>(s.p.nx) * s.p.ny);
@@ -147,8 +150,8 @@ void pair_forces(benchmark::State& state) {
   contact::CellList list(p.nx, p.ny, c.pairs.range());
   std::vector<membrane::Vec2> f(nodes.size());
   for (auto _ : state) {
-    list.build(nodes);
-    contact::add_pair_forces(nodes, static_cast<std::size_t>(p.nodes_per_cell), c.pairs, list, f);
+    list.build(nodes, static_cast<std::size_t>(p.nodes_per_cell));
+    contact::add_pair_forces(c.pairs, list, f);
     benchmark::DoNotOptimize(f.data());
   }
   state.counters["ns_per_node"] = benchmark::Counter(
@@ -163,9 +166,11 @@ void threads(benchmark::internal::Benchmark* b) {
 }  // namespace
 
 BENCHMARK_CAPTURE(fluid_step_forced, lambda1, 1.0)->Apply(threads);
-BENCHMARK_CAPTURE(coupled_step, lambda1, 1.0)->Apply(threads);
+BENCHMARK_CAPTURE(coupled_step, lambda1, 1.0, true)->Apply(threads);
+BENCHMARK_CAPTURE(coupled_step, lambda1_ibm_only, 1.0, false)->Apply(threads);
 BENCHMARK_CAPTURE(fluid_step_forced, lambda10, 10.0)->Apply(threads);
-BENCHMARK_CAPTURE(coupled_step, lambda10, 10.0)->Apply(threads);
+BENCHMARK_CAPTURE(coupled_step, lambda10, 10.0, true)->Apply(threads);
+BENCHMARK_CAPTURE(coupled_step, lambda10_ibm_only, 10.0, false)->Apply(threads);
 BENCHMARK(ibm_membrane_forces)->MinTime(0.3);
 BENCHMARK(ibm_stencil_and_spread)->MinTime(0.3);
 BENCHMARK(ibm_interpolate)->MinTime(0.3);

@@ -4,22 +4,18 @@
 
 namespace rbc::contact {
 
-void add_pair_forces(std::span<const membrane::Vec2> nodes, std::size_t per_cell,
-                     const PairPotential& u, const CellList& list,
-                     std::span<membrane::Vec2> forces) {
-  list.for_each_pair(nodes, [&](std::size_t i, std::size_t j, membrane::Vec2 d) {
-    if (i / per_cell == j / per_cell) return;  // same cell: the membrane model's business
+void add_pair_forces(const PairPotential& u, const CellList& list, std::span<membrane::Vec2> forces) {
+  list.for_each_pair([&](std::size_t i, std::size_t j, membrane::Vec2 d) {
     const membrane::Vec2 f = u.force_over_r(d.x * d.x + d.y * d.y) * d;  // on i; -f on j
     forces[i] += f;
     forces[j] -= f;
   });
 }
 
-double pair_energy(std::span<const membrane::Vec2> nodes, std::size_t per_cell,
-                   const PairPotential& u, const CellList& list) {
+double pair_energy(const PairPotential& u, const CellList& list) {
   double energy = 0.0;
-  list.for_each_pair(nodes, [&](std::size_t i, std::size_t j, membrane::Vec2 d) {
-    if (i / per_cell != j / per_cell) energy += u.energy(std::sqrt(d.x * d.x + d.y * d.y));
+  list.for_each_pair([&](std::size_t, std::size_t, membrane::Vec2 d) {
+    energy += u.energy(std::sqrt(d.x * d.x + d.y * d.y));
   });
   return energy;
 }

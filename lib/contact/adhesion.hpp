@@ -8,14 +8,12 @@
 
 namespace rbc::contact {
 
-/// Adds the pair forces to `forces` (one per node; nodes stored cell after cell, `per_cell`
-/// each). `list` must have been built on `nodes`.
-void add_pair_forces(std::span<const membrane::Vec2> nodes, std::size_t per_cell,
-                     const PairPotential& u, const CellList& list,
-                     std::span<membrane::Vec2> forces);
+/// Adds the pair forces to `forces` (one per node). `list` must have been built on the nodes
+/// with their cells as groups (build(nodes, nodes_per_cell)), so only pairs of different cells
+/// interact.
+void add_pair_forces(const PairPotential& u, const CellList& list, std::span<membrane::Vec2> forces);
 
 /// The pair energy of the same pairs (for tests and diagnostics; the time step needs none).
-double pair_energy(std::span<const membrane::Vec2> nodes, std::size_t per_cell,
-                   const PairPotential& u, const CellList& list);
+double pair_energy(const PairPotential& u, const CellList& list);
 
 }  // namespace rbc::contact

@@ -5,7 +5,8 @@
 namespace rbc::contact {
 
 template <class Pair>
-void CellList::for_each_pair(std::span<const membrane::Vec2> nodes, Pair&& pair) const {
+void CellList::for_each_pair(Pair&& pair) const {
+  const double half = 0.5 * length_;
   for (int by = 0; by < bins_y_; ++by)
     for (int bx = 0; bx < bins_x_; ++bx) {
       const auto home = static_cast<std::size_t>(by * bins_x_ + bx);
@@ -19,17 +20,20 @@ void CellList::for_each_pair(std::span<const membrane::Vec2> nodes, Pair&& pair)
         const int nx = ((bx + dx_[k]) % bins_x_ + bins_x_) % bins_x_;
         const auto other = static_cast<std::size_t>(ny * bins_x_ + nx);
         for (std::size_t a = start_[home]; a < start_[home + 1]; ++a) {
-          const std::size_t i = order_[a];
+          const double xa = x_[a], ya = y_[a];
+          const std::size_t ga = group_[a];
           for (std::size_t b = (other == home ? a + 1 : start_[other]); b < start_[other + 1]; ++b) {
-            const std::size_t j = order_[b];
-            membrane::Vec2 d = nodes[i] - nodes[j];
-            d.x -= length_ * std::round(d.x / length_);
-            if (d.x * d.x + d.y * d.y < range2_) {
-              if (i < j)
-                pair(i, j, d);
-              else
-                pair(j, i, -d);
-            }
+            if (grouped_ && group_[b] == ga) continue;  // same cell: before any arithmetic
+            double dx = xa - x_[b];
+            if (dx > half) dx -= length_;  // wrapped x: |dx| < L, one correction suffices
+            else if (dx < -half) dx += length_;
+            const double dy = ya - y_[b];
+            if (dx * dx + dy * dy >= range2_) continue;
+            const std::size_t i = order_[a], j = order_[b];
+            if (i < j)
+              pair(i, j, membrane::Vec2{dx, dy});
+            else
+              pair(j, i, membrane::Vec2{-dx, -dy});
           }
         }
       }

@@ -19,8 +19,8 @@ Clusters find_clusters(std::span<const membrane::Vec2> nodes, std::size_t per_ce
   };
   if (cells > 1) {
     contact::CellList list(length, width, threshold);
-    list.build(nodes);
-    list.for_each_pair(nodes, [&](std::size_t i, std::size_t j, membrane::Vec2) {
+    list.build(nodes, per_cell);
+    list.for_each_pair([&](std::size_t i, std::size_t j, membrane::Vec2) {
       const std::size_t a = root(i / per_cell), b = root(j / per_cell);
       if (a != b) parent[std::max(a, b)] = std::min(a, b);
     });

@@ -2,9 +2,10 @@
 
 #include <fmt/format.h>
 
+#include <omp.h>
+
 #include <algorithm>
 #include <cmath>
-#include <omp.h>
 
 #include "contact/adhesion.hpp"
 #include "membrane/cell_geometry.hpp"
@@ -50,15 +51,14 @@ void Suspension::compute_forces() {
   // Pairs between cells: one thread, in the cell list's fixed order (reproducible).
 #pragma omp single
   if (neighbours_) {
-    neighbours_->build(cells_.nodes());
-    contact::add_pair_forces(cells_.nodes(), n, coupling_.pairs, *neighbours_, forces_);
+    neighbours_->build(cells_.nodes(), n);
+    contact::add_pair_forces(coupling_.pairs, *neighbours_, forces_);
   }
 }
 
 void Suspension::mark_interior() {
   if (interior_) interior_->update(cells_.spans(), fluid_.tau());
 }
-
 
 void Suspension::step() {
   if (cells_.count() == 0) {

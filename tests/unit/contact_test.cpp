@@ -53,7 +53,7 @@ TEST(CellList, FindsExactlyThePairsWithinRangeAcrossThePeriodicEdge) {
   CellList list(length, width, range);
   list.build(nodes);
   std::set<std::pair<std::size_t, std::size_t>> found;
-  list.for_each_pair(nodes, [&](std::size_t i, std::size_t j, Vec2 d) {
+  list.for_each_pair([&](std::size_t i, std::size_t j, Vec2 d) {
     EXPECT_LT(i, j);
     EXPECT_TRUE(found.emplace(i, j).second) << "pair twice";
     EXPECT_LT(norm(d), range);
@@ -70,6 +70,18 @@ TEST(CellList, FindsExactlyThePairsWithinRangeAcrossThePeriodicEdge) {
     }
   EXPECT_EQ(found.size(), brute);
   EXPECT_GT(brute, 100u);
+  // With groups of 7 nodes (cells), pairs within a group are skipped and no others.
+  list.build(nodes, 7);
+  std::size_t grouped = 0;
+  list.for_each_pair([&](std::size_t i, std::size_t j, Vec2) {
+    EXPECT_NE(i / 7, j / 7);
+    EXPECT_TRUE(found.contains({i, j}));
+    ++grouped;
+  });
+  std::size_t across = 0;
+  for (const auto& [i, j] : found) across += i / 7 != j / 7;
+  EXPECT_EQ(grouped, across);
+  EXPECT_LT(grouped, found.size());
   EXPECT_THROW(CellList(10.0, 30.0, 4.0), std::invalid_argument);  // fewer than 3 bins in x
 }
 
@@ -89,11 +101,11 @@ std::vector<Vec2> cluster(unsigned seed) {
 
 double energy_of(const std::vector<Vec2>& nodes, std::vector<Vec2>* forces = nullptr) {
   CellList list(40.0, 30.0, potential.range());
-  list.build(nodes);
+  list.build(nodes, 30);
   std::vector<Vec2> f(nodes.size());
-  add_pair_forces(nodes, 30, potential, list, f);
+  add_pair_forces(potential, list, f);
   if (forces) *forces = f;
-  return contact::pair_energy(nodes, 30, potential, list);
+  return contact::pair_energy(potential, list);
 }
 
 TEST(PairForces, MatchFiniteDifferencesAndObeyActionReaction) {
