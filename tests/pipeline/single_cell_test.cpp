@@ -59,6 +59,9 @@ TEST_F(Pipeline, OneCellInTheChannel) {
   EXPECT_LT(v, 1.5);
   EXPECT_NEAR(avg["flux_ratio"]["mean"].get<double>(), avg["hematocrit"].get<double>() * v, 1e-12);
   EXPECT_GT(avg["relative_viscosity"]["mean"].get<double>(), 1.0);  // a cell adds resistance
+  EXPECT_NEAR(avg["normalized_viscosity"]["mean"].get<double>(),
+              (avg["relative_viscosity"]["mean"].get<double>() - 1.0) / avg["hematocrit"].get<double>(),
+              1e-12);
   EXPECT_NEAR(avg["dynamics"]["lateral_position"]["mean"].get<double>(), 0.5, 1e-6);
   double covered = 0.0;
   for (const auto& phi : avg["concentration_profile"]["phi"]) covered += phi.get<double>();

@@ -31,10 +31,22 @@ TEST(LatticeParameters, RecoverTheDimensionlessNumbers) {
               p.adhesion_density, 1e-15);
   EXPECT_NEAR(p.adhesion_constant, 1.640, 1e-3);  // measured for l0 = sigma/2, r_c = 2.5 sigma
   EXPECT_NEAR(p.adhesion_distance / p.sigma, 0.947, 1e-3);
+  // Stiffnesses in units of (kappa/R0) max(1, Ca): at Ca = 9 the viscous scale.
+  EXPECT_NEAR(p.stretching_constant, 100.0 * 9.0 * p.bending_modulus / p.radius, 1e-15);
+  EXPECT_NEAR(p.area_constant, 1e5 * 9.0 * p.bending_modulus / p.radius, 1e-12);
+  EXPECT_NEAR(p.wall_repulsion, 0.05 * p.stretching_constant / p.node_spacing, 1e-15);
+  // The contact core's force at 0.8 sigma equals the wall repulsion at the wall.
+  const double r = 0.8 * p.sigma, q = p.sigma / r;
+  EXPECT_NEAR(p.contact_epsilon * 12.0 / r * (std::pow(q, 12) - std::pow(q, 6)), p.wall_repulsion,
+              1e-12 * p.wall_repulsion);
   EXPECT_NEAR(p.perimeter / p.nodes_per_cell, p.node_spacing, 1e-15);
   EXPECT_NEAR((p.radius * p.radius) / std::pow(p.perimeter / (2 * std::numbers::pi), 2), 0.65,
               1e-14);
   EXPECT_NEAR(p.steps_per_strain * p.shear_rate, 1.0, 1e-14);
+  Scene low = s;  // below Ca = 1 the bending scale kappa/R0 sets the stiffness
+  low.flow.capillary = 0.5;
+  const LatticeParameters pl = derive(low);
+  EXPECT_NEAR(pl.stretching_constant, 100.0 * pl.bending_modulus / pl.radius, 1e-15);
 }
 
 TEST(LatticeParameters, CellCountFromHematocrit) {
