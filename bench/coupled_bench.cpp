@@ -58,6 +58,27 @@ void coupled_step(benchmark::State& state, double lambda, bool contact) {
   state.counters["membrane_nodes"] = static_cast<double>(s.nodes.size());
 }
 
+// The issue-4 case: phi = 0.46 (33 cells, random placement by rbc-init), R0 = 8, 240 x 60,
+// Ca = 25, eps_bar = 36.81 (adhesion range 2.5 sigma), lambda = 1, after 2000 steps so that the
+// pair list is in its steady rebuild rhythm.
+void coupled_step_dense_adhesion(benchmark::State& state) {
+  omp_set_num_threads(static_cast<int>(state.range(0)));
+  units::Scene scene;
+  scene.cells.hematocrit = 0.46;
+  scene.flow.capillary = 25.0;
+  scene.flow.reynolds = 1.0;
+  scene.adhesion.energy = 36.81;
+  const units::LatticeParameters p = units::derive(scene);
+  suspension::Suspension sus(suspension::channel_config(scene, p),
+                             suspension::Cells(p.nodes_per_cell, suspension::initial_cells(scene, p)),
+                             suspension::coupling_config(scene, p));
+  suspension::start_flow(sus.fluid(), scene, p);
+  for (int k = 0; k < 2000; ++k) sus.step();
+  for (auto _ : state) sus.step();
+  count(state, static_cast<double>(p.nx) * p.ny);
+  state.counters["membrane_nodes"] = static_cast<double>(sus.cells().nodes().size());
+}
+
 void fluid_step_forced(benchmark::State& state, double lambda) {
   omp_set_num_threads(static_cast<int>(state.range(0)));
   const Setup s = dense(lambda);
@@ -137,8 +158,9 @@ void ibm_interior(benchmark::State& state) {
 
 // Neighbour search and adhesion + contact forces at fixed density (phi = 0.3, W/R0 = 7.5,
 // R0 = 8, eps_bar = 36.81) for 10 to 100 cells: the channel grows with the count, so the cost
-// per node should stay flat (cell list: linear in the number of nodes).
-void pair_forces(benchmark::State& state) {
+// per node should stay flat (cell list: linear in the number of nodes). `cell_list`: binning
+// and search every step; `verlet`: the pair list between its rebuilds (what most steps cost).
+void pair_forces(benchmark::State& state, bool rebuild) {
   units::Scene scene;
   const auto cells = static_cast<double>(state.range(0));
   scene.cells.count = static_cast<std::int64_t>(cells);
@@ -148,10 +170,21 @@ void pair_forces(benchmark::State& state) {
   const std::vector<membrane::Vec2> nodes = suspension::initial_cells(scene, p);
   const suspension::CouplingConfig c = suspension::coupling_config(scene, p);
   contact::CellList list(p.nx, p.ny, c.pairs.range());
+  contact::PairList pairs(p.nx, p.ny, c.pairs.range(), suspension::pair_list_skin);
+  pairs.update(nodes, static_cast<std::size_t>(p.nodes_per_cell));
   std::vector<membrane::Vec2> f(nodes.size());
   for (auto _ : state) {
-    list.build(nodes, static_cast<std::size_t>(p.nodes_per_cell));
-    contact::add_pair_forces(c.pairs, list, f);
+    if (rebuild) {  // a fresh neighbour search every step
+      list.build(nodes, static_cast<std::size_t>(p.nodes_per_cell));
+      list.for_each_pair([&](std::size_t i, std::size_t j, membrane::Vec2 d) {
+        const membrane::Vec2 g = c.pairs.force_over_r(d.x * d.x + d.y * d.y) * d;
+        f[i] += g;
+        f[j] -= g;
+      });
+    } else {  // the Verlet list between rebuilds (the step's usual case)
+      pairs.update(nodes, static_cast<std::size_t>(p.nodes_per_cell));
+      contact::add_pair_forces(c.pairs, pairs, nodes, f);
+    }
     benchmark::DoNotOptimize(f.data());
   }
   state.counters["ns_per_node"] = benchmark::Counter(
@@ -168,6 +201,7 @@ void threads(benchmark::internal::Benchmark* b) {
 BENCHMARK_CAPTURE(fluid_step_forced, lambda1, 1.0)->Apply(threads);
 BENCHMARK_CAPTURE(coupled_step, lambda1, 1.0, true)->Apply(threads);
 BENCHMARK_CAPTURE(coupled_step, lambda1_ibm_only, 1.0, false)->Apply(threads);
+BENCHMARK(coupled_step_dense_adhesion)->Apply(threads);
 BENCHMARK_CAPTURE(fluid_step_forced, lambda10, 10.0)->Apply(threads);
 BENCHMARK_CAPTURE(coupled_step, lambda10, 10.0, true)->Apply(threads);
 BENCHMARK_CAPTURE(coupled_step, lambda10_ibm_only, 10.0, false)->Apply(threads);
@@ -175,4 +209,5 @@ BENCHMARK(ibm_membrane_forces)->MinTime(0.3);
 BENCHMARK(ibm_stencil_and_spread)->MinTime(0.3);
 BENCHMARK(ibm_interpolate)->MinTime(0.3);
 BENCHMARK(ibm_interior)->MinTime(0.3);
-BENCHMARK(pair_forces)->Arg(10)->Arg(30)->Arg(100)->ArgName("cells")->MinTime(0.3);
+BENCHMARK_CAPTURE(pair_forces, cell_list, true)->Arg(10)->Arg(30)->Arg(100)->ArgName("cells")->MinTime(0.3);
+BENCHMARK_CAPTURE(pair_forces, verlet, false)->Arg(10)->Arg(30)->Arg(100)->ArgName("cells")->MinTime(0.3);

@@ -6,6 +6,7 @@ add_library(rbc
   analysis/steady_state.cpp
   contact/adhesion.cpp
   contact/cell_list.cpp
+  contact/pair_list.cpp
   contact/wall_repulsion.hpp
   fluid/boundaries.cpp
   fluid/collide_stream.cpp

@@ -29,7 +29,7 @@ Suspension::Suspension(const fluid::FluidConfig& fluid, Cells cells, const Coupl
   fluid_.force_x();                  // the coupled step always runs with a force field
   if (cells_.count() > 1 && coupling.pairs.range() > 0)
     neighbours_.emplace(static_cast<double>(fluid.nx), static_cast<double>(fluid.ny),
-                        coupling.pairs.range());
+                        coupling.pairs.range(), pair_list_skin);
   if (coupling.tau_in != fluid.tau) {
     interior_.emplace(lattice_, coupling.tau_in, fluid.tau);
     mark_interior();
@@ -48,11 +48,11 @@ void Suspension::compute_forces() {
     if (walls_)
       for (std::size_t k = 0; k < n; ++k) f[k] += walls_->force(cells_.cell(cell)[k]);
   }
-  // Pairs between cells: one thread, in the cell list's fixed order (reproducible).
+  // Pairs between cells: one thread, in the pair list's fixed order (reproducible).
 #pragma omp single
   if (neighbours_) {
-    neighbours_->build(cells_.nodes(), n);
-    contact::add_pair_forces(coupling_.pairs, *neighbours_, forces_);
+    neighbours_->update(cells_.nodes(), n);
+    contact::add_pair_forces(coupling_.pairs, *neighbours_, cells_.nodes(), forces_);
   }
 }
 

@@ -18,7 +18,7 @@
 #include <stdexcept>
 #include <vector>
 
-#include "contact/cell_list.hpp"
+#include "contact/pair_list.hpp"
 #include "contact/pair_potential.hpp"
 #include "contact/wall_repulsion.hpp"
 #include "fluid/fluid.hpp"
@@ -37,6 +37,10 @@ inline constexpr double max_node_step = 0.5;
 /// broken down and the results mean nothing. Smaller drifts are reported in avg.json.
 inline constexpr double max_area_drift = 0.01;
 inline constexpr double max_perimeter_drift = 0.1;
+/// Skin of the Verlet list of node pairs between cells (lattice units): rebuilt once a node has
+/// moved a quarter lattice unit, every ~50-100 steps at Re = 1; 10 % more pairs than the
+/// adhesion range r_c = 5 alone.
+inline constexpr double pair_list_skin = 0.5;
 
 class StepFailure : public std::runtime_error {
   using std::runtime_error::runtime_error;
@@ -83,7 +87,7 @@ class Suspension {
   ibm::LatticeShape lattice_;
   std::optional<contact::WallRepulsion> walls_;
   std::optional<ibm::InteriorMap> interior_;
-  std::optional<contact::CellList> neighbours_;  ///< with two cells or more
+  std::optional<contact::PairList> neighbours_;  ///< with two cells or more
   std::vector<membrane::Vec2> forces_;
   std::vector<membrane::Vec2> velocities_;
   std::vector<ibm::Stencil> stencils_;

@@ -7,6 +7,7 @@
 #include <algorithm>
 #include <cmath>
 #include <random>
+#include <map>
 #include <set>
 
 #include "contact/adhesion.hpp"
@@ -85,6 +86,51 @@ TEST(CellList, FindsExactlyThePairsWithinRangeAcrossThePeriodicEdge) {
   EXPECT_THROW(CellList(10.0, 30.0, 4.0), std::invalid_argument);  // fewer than 3 bins in x
 }
 
+// The Verlet list: after moves of up to skin/2 it still gives exactly the pairs within range
+// (it does not rebuild), with the right periodic image; a larger move rebuilds it.
+TEST(PairList, ExactBetweenRebuildsAndRebuildsAfterMovesOfHalfTheSkin) {
+  const double length = 60.0, width = 30.0, range = 4.5, skin = 1.0;
+  std::mt19937 rng(5);
+  std::uniform_real_distribution<double> x(-30.0, 90.0), y(0.0, 30.0), angle(0.0, 6.283185307179586);
+  std::vector<Vec2> nodes(600);
+  for (Vec2& r : nodes) r = {x(rng), y(rng)};
+  PairList list(length, width, range, skin);
+  EXPECT_TRUE(list.update(nodes, 6));
+  const auto pairs_of = [&](const std::vector<Vec2>& at) {
+    std::map<std::pair<std::size_t, std::size_t>, Vec2> m;
+    list.for_each_pair(at, [&](std::size_t i, std::size_t j, Vec2 d) { m[{i, j}] = d; });
+    return m;
+  };
+  const auto fresh = [&](const std::vector<Vec2>& at) {
+    CellList cells(length, width, range);
+    cells.build(at, 6);
+    std::map<std::pair<std::size_t, std::size_t>, Vec2> m;
+    cells.for_each_pair([&](std::size_t i, std::size_t j, Vec2 d) { m[{i, j}] = d; });
+    return m;
+  };
+  for (int round = 0; round < 5; ++round) {
+    std::vector<Vec2> moved = nodes;  // every node moves just under skin/2 from the build
+    for (Vec2& r : moved) {
+      const double a = angle(rng);
+      r += 0.499 * skin * Vec2{std::cos(a), std::sin(a)};
+    }
+    EXPECT_FALSE(list.update(moved, 6));
+    const auto got = pairs_of(moved), want = fresh(moved);
+    ASSERT_EQ(got.size(), want.size());
+    for (const auto& [ij, d] : want) {
+      ASSERT_TRUE(got.contains(ij));
+      EXPECT_NEAR(got.at(ij).x, d.x, 1e-12);
+      EXPECT_NEAR(got.at(ij).y, d.y, 1e-12);
+    }
+  }
+  EXPECT_GT(list.size(), fresh(nodes).size());  // the skin holds pairs not yet in range
+  std::vector<Vec2> far = nodes;
+  far[17].x += 0.51 * skin;
+  EXPECT_TRUE(list.update(far, 6));
+  EXPECT_EQ(list.builds(), 2u);
+  EXPECT_TRUE(list.update(std::vector<Vec2>(far.begin(), far.end() - 6), 6));  // fewer nodes
+}
+
 // Three cells (R0 = 4: about 14 x 4.6) with membranes about sigma apart, one across the
 // periodic edge x = 0 of a 40-long channel.
 std::vector<Vec2> cluster(unsigned seed) {
@@ -100,12 +146,12 @@ std::vector<Vec2> cluster(unsigned seed) {
 }
 
 double energy_of(const std::vector<Vec2>& nodes, std::vector<Vec2>* forces = nullptr) {
-  CellList list(40.0, 30.0, potential.range());
-  list.build(nodes, 30);
+  PairList list(40.0, 30.0, potential.range(), 0.5);
+  list.update(nodes, 30);
   std::vector<Vec2> f(nodes.size());
-  add_pair_forces(potential, list, f);
+  add_pair_forces(potential, list, nodes, f);
   if (forces) *forces = f;
-  return contact::pair_energy(potential, list);
+  return contact::pair_energy(potential, list, nodes);
 }
 
 TEST(PairForces, MatchFiniteDifferencesAndObeyActionReaction) {

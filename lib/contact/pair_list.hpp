@@ -1,0 +1,55 @@
+#pragma once
+// Verlet list of node pairs of different cells: the pairs closer than range + skin, found with
+// the cell list, kept until some node has moved more than skin/2 since the build. Until then no
+// pair can have come from beyond range + skin to within range (each node moved at most skin/2),
+// so the list is exact, not an approximation; at the flow speeds of a Stokesian suspension
+// (~0.01 lattice units per step) it is rebuilt every few tens of steps instead of every step.
+// Each pair keeps the periodic image it was found in (a multiple of L added to x_i - x_j):
+// positions are unwrapped and move continuously, so the image stays right while |d| << L/2.
+#include <cstddef>
+#include <cstdint>
+#include <span>
+#include <vector>
+
+#include "contact/cell_list.hpp"
+#include "membrane/vec2.hpp"
+
+namespace rbc::contact {
+
+class PairList {
+ public:
+  /// Channel [0, length) x [0, width), periodic in x; range > 0, skin >= 0.
+  PairList(double length, double width, double range, double skin);
+
+  /// Rebuilds the list if this is the first call, the number of nodes changed, or a node moved
+  /// more than skin/2 since the last build; `group` as in CellList::build (nodes per cell).
+  /// Returns whether it rebuilt.
+  bool update(std::span<const membrane::Vec2> nodes, std::size_t group);
+
+  /// Calls pair(i, j, d) for every listed pair closer than the range, d = r_i - r_j (minimum
+  /// image), in the fixed order of the last build (reproducible sums). `nodes` are the
+  /// positions of the last update.
+  template <class Pair>
+  void for_each_pair(std::span<const membrane::Vec2> nodes, Pair&& pair) const {
+    for (const Entry& e : pairs_) {
+      const membrane::Vec2 d{nodes[e.i].x - nodes[e.j].x + e.shift, nodes[e.i].y - nodes[e.j].y};
+      if (d.x * d.x + d.y * d.y < range2_) pair(std::size_t{e.i}, std::size_t{e.j}, d);
+    }
+  }
+
+  std::size_t size() const { return pairs_.size(); }   ///< pairs within range + skin
+  std::size_t builds() const { return builds_; }       ///< rebuilds so far
+
+ private:
+  struct Entry {
+    std::uint32_t i, j;
+    double shift;  ///< d.x = x_i - x_j + shift
+  };
+  CellList cells_;
+  double length_, range2_, half_skin2_;
+  std::vector<Entry> pairs_;
+  std::vector<membrane::Vec2> reference_;  ///< positions at the last build
+  std::size_t builds_ = 0;
+};
+
+}  // namespace rbc::contact
