@@ -18,8 +18,8 @@ BUILD   ?= build
 BIN     := $(BUILD)/bin
 RUNS    := runs/$(PROFILE)
 PROFILE_FILE := study/profiles/$(PROFILE).toml
-STUDIES := poiseuille single-cell
-FIGURES := poiseuille single-cell
+STUDIES := poiseuille single-cell snapshots-dense
+FIGURES := poiseuille single-cell snapshots-dense
 
 # Debian 12 packages the project needs (installed with apt-get when missing).
 PACKAGES := cmake g++ make libeigen3-dev libhdf5-dev libgsl-dev gnuplot-nox libcli11-dev \
@@ -93,6 +93,10 @@ figure-single-cell: figures/single-cell.pdf
 figures/single-cell.pdf: $(single-cell_CASES:%=%/raw.h5) $(single-cell_CASES:%=%/avg.json) \
                          figures/single-cell.gp | build
 	$(BIN)/rbc-plot single-cell $(filter %.h5,$^) -o $@ --overwrite
+
+figure-snapshots-dense: figures/snapshots-dense.pdf
+figures/snapshots-dense.pdf: $(snapshots-dense_CASES:%=%/raw.h5) figures/snapshots-dense.gp | build
+	$(BIN)/rbc-plot snapshots-dense $(filter %.h5,$^) -o $@ --overwrite
 
 clean-runs:
 	rm -rf $(RUNS)

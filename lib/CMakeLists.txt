@@ -28,6 +28,7 @@ add_library(rbc
   plot/figure.cpp
   plot/poiseuille_figure.cpp
   plot/single_cell_figure.cpp
+  plot/snapshots_dense_figure.cpp
   run/average.cpp
   run/progress.cpp
   run/simulate.cpp

@@ -28,6 +28,7 @@ rbc_test(validation_fluid validation
   validation/two_viscosity_test.cpp validation/conservation_test.cpp)
 rbc_test(validation_single_cell validation validation/single_cell_test.cpp)
 rbc_test(validation_doublet validation validation/doublet_test.cpp)
+rbc_test(validation_dense validation validation/dense_test.cpp)
 
 rbc_test(pipeline_stages pipeline pipeline/cell_free_test.cpp pipeline/bad_input_test.cpp
   pipeline/single_cell_test.cpp)
