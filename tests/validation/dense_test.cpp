@@ -30,6 +30,8 @@ struct Case {
   double lambda;
 };
 
+void PrintTo(const Case& c, std::ostream* os) { *os << "eps_bar " << c.eps_bar << ", lambda " << c.lambda; }
+
 class DenseSuspension : public ::testing::TestWithParam<Case> {};
 
 TEST_P(DenseSuspension, RunsOneHundredStrainUnitsWithoutBreachOrCrossing) {
