@@ -25,6 +25,7 @@ add_library(rbc
   observe/cell_sample.cpp
   observe/clusters.cpp
   observe/channel_flow.cpp
+  observe/profile_average.cpp
   plot/figure.cpp
   plot/poiseuille_figure.cpp
   plot/single_cell_figure.cpp

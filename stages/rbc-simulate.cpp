@@ -19,6 +19,11 @@ int main(int argc, char** argv) {
   app.add_option("--output-every", options.output_every,
                  "time-series interval in strain units (default: run.output_every)")
       ->check(CLI::PositiveNumber);
+  app.add_option("--target-error", options.target_error,
+                 "stop once flux_ratio's relative standard error is at most this (default: "
+                 "run.target_error; 0: run the full strain)");
+  app.add_option("--min-strain", options.min_strain,
+                 "no stop on the target error before this strain (default: run.min_strain)");
   app.add_option("--threads", options.threads, "OpenMP threads")->check(CLI::Range(1, 1024));
   app.add_option("--progress-every", options.progress_every, "seconds between progress lines");
   app.add_flag("--quiet", quiet, "no progress lines");

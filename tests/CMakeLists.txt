@@ -14,7 +14,7 @@ endfunction()
 
 rbc_test(unit_lattice unit unit/lattice_test.cpp)
 rbc_test(unit_units unit unit/units_test.cpp unit/scene_test.cpp)
-rbc_test(unit_analysis unit unit/analysis_test.cpp)
+rbc_test(unit_analysis unit unit/analysis_test.cpp unit/average_test.cpp)
 rbc_test(unit_io unit unit/io_test.cpp)
 rbc_test(unit_study unit unit/study_test.cpp)
 rbc_test(unit_membrane unit unit/membrane_test.cpp)
@@ -31,7 +31,7 @@ rbc_test(validation_doublet validation validation/doublet_test.cpp)
 rbc_test(validation_dense validation validation/dense_test.cpp)
 
 rbc_test(pipeline_stages pipeline pipeline/cell_free_test.cpp pipeline/bad_input_test.cpp
-  pipeline/single_cell_test.cpp)
+  pipeline/single_cell_test.cpp pipeline/stopping_test.cpp)
 target_compile_definitions(pipeline_stages PRIVATE RBC_BIN_DIR="${CMAKE_BINARY_DIR}/bin"
                                                    RBC_SOURCE_DIR="${CMAKE_SOURCE_DIR}")
 add_dependencies(pipeline_stages rbc-study rbc-init rbc-simulate rbc-average rbc-plot)

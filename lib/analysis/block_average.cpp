@@ -24,21 +24,27 @@ std::vector<BlockingLevel> blocking_levels(std::span<const double> series, long 
   return levels;
 }
 
-Estimate block_average(std::span<const double> series) {
+Blocked block_average_with_blocks(std::span<const double> series) {
   if (series.size() < 2) throw std::invalid_argument("a mean with an error needs two samples");
   const double mean =
       std::accumulate(series.begin(), series.end(), 0.0) / static_cast<double>(series.size());
   const auto levels = blocking_levels(series);
   if (levels.empty()) {  // too short to block: the naive error is all there is
-    return {mean, blocking_levels(series, 2).front().error};
+    const BlockingLevel naive = blocking_levels(series, 2).front();
+    return {{mean, naive.error}, naive.blocks};
   }
   for (std::size_t k = 0; k < levels.size(); ++k) {
     bool plateau = true;
     for (std::size_t j = k + 1; j < levels.size(); ++j)
-      if (levels[j].error > levels[k].error + levels[k].error_err) plateau = false;
-    if (plateau) return {mean, levels[k].error};
+      if (levels[j].error - levels[k].error > std::hypot(levels[k].error_err, levels[j].error_err))
+        plateau = false;
+    if (plateau) return {{mean, levels[k].error}, levels[k].blocks};
   }
-  return {mean, levels.back().error};
+  return {{mean, levels.back().error}, levels.back().blocks};
+}
+
+Estimate block_average(std::span<const double> series) {
+  return block_average_with_blocks(series).estimate;
 }
 
 }  // namespace rbc::analysis

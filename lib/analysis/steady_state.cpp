@@ -1,5 +1,6 @@
 #include "analysis/steady_state.hpp"
 
+#include <algorithm>
 #include <limits>
 #include <vector>
 
@@ -37,6 +38,12 @@ std::size_t mser_truncation(std::span<const double> series, std::size_t batch) {
       best_d = d;
     }
   return best_d * batch;
+}
+
+std::size_t steady_start(std::span<const double> first, std::span<const double> second) {
+  std::size_t start = mser_truncation(first);
+  if (!second.empty()) start = std::max(start, mser_truncation(second));
+  return start;
 }
 
 }  // namespace rbc::analysis

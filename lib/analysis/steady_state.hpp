@@ -12,4 +12,8 @@ namespace rbc::analysis {
 /// Index of the first steady sample (a multiple of `batch`).
 std::size_t mser_truncation(std::span<const double> series, std::size_t batch = 5);
 
+/// The steady state of a run starts where the slower of two series has settled: the later of
+/// their MSER truncations (`second` may be empty).
+std::size_t steady_start(std::span<const double> first, std::span<const double> second);
+
 }  // namespace rbc::analysis

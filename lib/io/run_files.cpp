@@ -1,5 +1,7 @@
 #include "io/run_files.hpp"
 
+#include <fmt/format.h>
+
 #include <stdexcept>
 
 namespace rbc::io {
@@ -18,6 +20,11 @@ void write_header(H5::H5File& file, const std::string& format, const CaseHeader&
 }
 
 CaseHeader read_header(const H5::H5File& file, const std::string& path) {
+  const double version = read_double_attribute(file, "format_version");
+  if (version != run_file_version)
+    throw std::invalid_argument(fmt::format(
+        "format version {} (this build reads {}): rerun the case with this build", version,
+        run_file_version));
   CaseHeader h;
   h.scene_text = read_string_attribute(file, "scene");
   h.scene = units::parse_scene(h.scene_text, path + ":/scene");
@@ -114,6 +121,7 @@ RawWriter::RawWriter(const std::string& path, const CaseHeader& header, const Pr
       aggregated_ = std::make_unique<GrowingDataset>(series_, "aggregated_fraction", 1);
       cluster_size_ = std::make_unique<GrowingDataset>(series_, "mean_cluster_size", 1);
       breakups_ = std::make_unique<GrowingDataset>(series_, "breakups", 1);
+      crossings_ = std::make_unique<GrowingDataset>(series_, "crossings", 1);
       H5::Group snapshots = file_.createGroup("snapshots");
       snapshot_strain_ = std::make_unique<GrowingDataset>(snapshots, "strain", 1);
       snapshot_nodes_ = std::make_unique<GrowingDataset>(snapshots, "nodes", 2 * nodes_);
@@ -153,6 +161,7 @@ void RawWriter::append(const SeriesRow& row) {
     aggregated_->append(c.clusters.aggregated_fraction);
     cluster_size_->append(c.clusters.mean_size);
     breakups_->append(c.breakups);
+    crossings_->append(c.crossings);
   }
   file_.flush(H5F_SCOPE_GLOBAL);
 }
@@ -210,13 +219,14 @@ RawSeries read_raw(const std::string& path) {
       s.aggregated_fraction = read_dataset(series, "aggregated_fraction");
       s.mean_cluster_size = read_dataset(series, "mean_cluster_size");
       s.breakups = read_dataset(series, "breakups");
+      s.crossings = read_dataset(series, "crossings");
       const H5::Group snapshots = file.openGroup("snapshots");
       s.snapshot_strain = read_dataset(snapshots, "strain");
       s.snapshot_nodes = read_dataset(snapshots, "nodes", &width);
       const auto nodes = cells * static_cast<std::size_t>(s.header.parameters.nodes_per_cell);
       ok = ok && s.area_drift.size() == n && s.perimeter_drift.size() == n &&
            s.clusters.size() == n && s.aggregated_fraction.size() == n &&
-           s.mean_cluster_size.size() == n && s.breakups.size() == n &&
+           s.mean_cluster_size.size() == n && s.breakups.size() == n && s.crossings.size() == n &&
            s.concentration_profile.size() == n * static_cast<std::size_t>(s.header.parameters.ny) &&
            s.snapshot_nodes.size() == s.snapshot_strain.size() * 2 * nodes;
       if (!ok) throw std::invalid_argument("cell series have inconsistent lengths (truncated file?)");

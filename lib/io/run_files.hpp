@@ -7,7 +7,9 @@
 //            group "series" (one row per output interval; with cells also one column per cell
 //            in cell_x, cell_y, cell_vx, cell_vy, cell_angle, cell_phase and the rows of
 //            concentration_profile; clusters, aggregated_fraction, mean_cluster_size and
-//            breakups since the previous row), and membrane snapshots in group "snapshots" (strain, and
+//            breakups since the previous row; crossings: net centroid crossings of x = 0 since
+//            the start; velocity and concentration profiles are means over the interval
+//            (observe/profile_average.hpp)), and membrane snapshots in group "snapshots" (strain, and
 //            nodes: one row of all (x, y) per snapshot).
 #include <memory>
 #include <string>
@@ -22,7 +24,8 @@
 
 namespace rbc::io {
 
-inline constexpr double run_file_version = 1;
+/// 2: series/crossings and interval-averaged profiles. Files of another version are refused.
+inline constexpr double run_file_version = 2;
 
 /// What every run file starts with.
 struct CaseHeader {
@@ -63,7 +66,7 @@ class RawWriter {
   std::unique_ptr<GrowingDataset> step_, strain_, mean_velocity_, mass_, max_mach_, profile_;
   std::unique_ptr<GrowingDataset> cell_x_, cell_y_, cell_vx_, cell_vy_, cell_angle_, cell_phase_,
       area_drift_, perimeter_drift_, concentration_, clusters_, aggregated_, cluster_size_,
-      breakups_, snapshot_strain_, snapshot_nodes_;
+      breakups_, crossings_, snapshot_strain_, snapshot_nodes_;
   std::size_t profile_width_;
   std::size_t cells_;
   std::size_t nodes_;
@@ -77,6 +80,7 @@ struct RawSeries {
   std::vector<double> cell_x, cell_y, cell_vx, cell_vy, cell_angle, cell_phase;
   std::vector<double> area_drift, perimeter_drift, concentration_profile;
   std::vector<double> clusters, aggregated_fraction, mean_cluster_size, breakups;
+  std::vector<double> crossings;  ///< net centroid crossings of x = 0 since the start
   std::vector<double> snapshot_strain;
   std::vector<double> snapshot_nodes;  ///< snapshots x (2 x all nodes): x0 y0 x1 y1 ...
   std::size_t rows() const { return step.size(); }

@@ -3,8 +3,8 @@
 #include <cmath>
 #include <numbers>
 
-#include "ibm/interior.hpp"
 #include "membrane/cell_geometry.hpp"
+#include "observe/profile_average.hpp"
 
 namespace rbc::observe {
 
@@ -39,13 +39,12 @@ CellSample sample_cells(const suspension::Suspension& s, const CellSample& previ
   r.perimeter_drift = drift.perimeter;
 
   const fluid::Fluid& f = s.fluid();
-  const ibm::LatticeShape lattice{f.nx(), f.ny()};
-  r.concentration_profile.assign(static_cast<std::size_t>(f.ny()), 0.0);
-  std::vector<std::vector<double>> scratch;
-  for (std::size_t c = 0; c < n; ++c)
-    ibm::for_each_inside(cells.cell(c), lattice, scratch, [&](int, int y) {
-      r.concentration_profile[static_cast<std::size_t>(y)] += 1.0 / f.nx();
-    });
+  // Net crossings of the section x = 0: unwrapped centroids count the periodic images passed.
+  const double length = f.nx();
+  r.crossings = first ? 0.0 : previous.crossings;
+  for (std::size_t c = 0; c < n && !first; ++c)
+    r.crossings += std::floor(r.x[c] / length) - std::floor(previous.x[c] / length);
+  r.concentration_profile = concentration_profile(s);
   r.clusters = find_clusters(cells.nodes(), cells.nodes_per_cell(), f.nx(), f.ny(),
                              cluster_threshold * s.coupling().pairs.sigma);
   r.breakups = first ? 0.0 : static_cast<double>(breakups(previous.clusters, r.clusters));

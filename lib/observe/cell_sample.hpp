@@ -2,7 +2,8 @@
 // Per-cell observables of a suspension at one instant: centroid, mean node
 // velocity, inclination and membrane phase (unwrapped against the previous sample, which must
 // be recent enough that neither turned by more than pi/2 in between), the largest area and
-// perimeter drifts, the concentration profile (fraction of each lattice row inside cells), and
+// perimeter drifts, the concentration profile (fraction of each lattice row inside cells), the net crossings
+// of the section x = 0, and
 // the aggregates with the break-ups since the previous sample.
 #include <vector>
 
@@ -22,6 +23,9 @@ struct CellSample {
   std::vector<double> concentration_profile;  ///< fraction of each lattice row inside cells
   Clusters clusters;            ///< aggregates (observe/clusters.hpp)
   double breakups = 0;          ///< break-up events since the previous sample
+  /// Net number of centroids that crossed the section x = 0 downstream (minus upstream) since
+  /// the first sample (DESIGN.md sec. 3: the cell flux by counting).
+  double crossings = 0;
 };
 
 /// `previous` is the last sample (or empty for the first).

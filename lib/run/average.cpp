@@ -4,6 +4,7 @@
 
 #include <algorithm>
 #include <cmath>
+#include <limits>
 #include <numbers>
 #include <stdexcept>
 
@@ -72,9 +73,8 @@ json average(const io::RawSeries& raw, const AverageOptions& options) {
         std::lower_bound(raw.strain.begin(), raw.strain.end(), *options.steady_from) -
         raw.strain.begin());
   } else {
-    first = analysis::mser_truncation(raw.mean_velocity);
-    if (cells > 0)
-      first = std::max(first, analysis::mser_truncation(shear ? inclination : cell_vx));
+    first = analysis::steady_start(raw.mean_velocity,
+                                   cells == 0 ? std::span<const double>{} : shear ? inclination : cell_vx);
   }
   if (n - first < 8)
     throw std::invalid_argument(fmt::format("steady part has {} samples: too few", n - first));
@@ -128,6 +128,7 @@ json average(const io::RawSeries& raw, const AverageOptions& options) {
   avg["strain"] = raw.strain.back();
   avg["flux_ratio"] = estimate({0.0, 0.0});
   avg["cell_velocity"] = nullptr;
+  avg["flux_ratio_crossings"] = nullptr;
   avg["relative_viscosity"] = estimate(relative_viscosity);
   avg["normalized_viscosity"] = nullptr;
   avg["suspension_flux"] = estimate({flow.mean * p.ny, flow.stderr_ * p.ny});
@@ -139,17 +140,32 @@ json average(const io::RawSeries& raw, const AverageOptions& options) {
     avg["suspension_flux"] = nullptr;
     avg["cell_free_flux"] = nullptr;
   }
+  long flux_blocks = 0;
   if (cells > 0) {
     if (!shear) {
       // Qc/Q0 = phi <v_c> / ubar0 (centroid form) with ubar0 = P0/W, and
       // [eta] = (eta_eff/eta0 - 1)/phi.
-      const analysis::Estimate v = analysis::block_average(steady(cell_vx));
+      const analysis::Blocked blocked = analysis::block_average_with_blocks(steady(cell_vx));
+      const analysis::Estimate v = blocked.estimate;
+      // Fewer than min_stopping_blocks blocks at the blocking plateau: the steady part is
+      // not yet many correlation times long and the errors are lower bounds.
+      flux_blocks = blocked.blocks;
       avg["cell_velocity"] = estimate({v.mean / cell_free, v.stderr_ / cell_free});
       avg["flux_ratio"] =
           estimate({p.hematocrit * v.mean / cell_free, p.hematocrit * v.stderr_ / cell_free});
       avg["normalized_viscosity"] =
           estimate({(relative_viscosity.mean - 1.0) / p.hematocrit,
                     relative_viscosity.stderr_ / p.hematocrit});
+      // The same flux by counting: N' net centroid crossings of x = 0 per step carry N' A
+      // cell area per step, Qc/Q0 = N' A / (ubar0 W) with A = phi L W / n; identical in the
+      // mean to the centroid form (each cell crosses at rate v_c/L), noisier by the counting.
+      std::vector<double> increments;
+      for (std::size_t r = first + 1; r < n; ++r) increments.push_back(raw.crossings[r] - raw.crossings[r - 1]);
+      const double per_row_strain = (raw.strain.back() - raw.strain[first]) / static_cast<double>(n - 1 - first);
+      const double scale = p.hematocrit * p.nx /
+                           (static_cast<double>(cells) * cell_free * per_row_strain * p.steps_per_strain);
+      const analysis::Estimate counted = analysis::block_average(increments);
+      avg["flux_ratio_crossings"] = estimate({counted.mean * scale, counted.stderr_ * scale});
     }
     // Single-cell dynamics, averaged over cells: the inclination of a tank-treading cell, and
     // the rates (per strain unit) at which the long axis and the membrane (node 0) turn; a
@@ -189,8 +205,20 @@ json average(const io::RawSeries& raw, const AverageOptions& options) {
   avg["quality"] = {{"area_drift", largest(raw.area_drift)},
                     {"perimeter_drift", largest(raw.perimeter_drift)},
                     {"max_mach", *std::max_element(raw.max_mach.begin(), raw.max_mach.end())},
-                    {"mass_drift", mass_drift}};
+                    {"mass_drift", mass_drift},
+                    {"flux_error_blocks", flux_blocks},
+                    {"flux_error_trusted", flux_blocks >= min_stopping_blocks}};
   return avg;
+}
+
+double flux_ratio_relative_error(std::span<const double> mean_velocity,
+                                 std::span<const double> cell_velocity) {
+  const std::size_t first = analysis::steady_start(mean_velocity, cell_velocity);
+  // At least three blocking levels below one of min_stopping_blocks, to see a plateau at all.
+  if (cell_velocity.size() < first + 8 * min_stopping_blocks) return std::numeric_limits<double>::infinity();
+  const analysis::Blocked v = analysis::block_average_with_blocks(cell_velocity.subspan(first));
+  if (v.blocks < min_stopping_blocks) return std::numeric_limits<double>::infinity();
+  return v.estimate.stderr_ / std::abs(v.estimate.mean);
 }
 
 void check_average(const json& avg, const std::string& origin) {

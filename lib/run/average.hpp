@@ -3,6 +3,7 @@
 // block-average each observable over it, normalise by the cell-free channel.
 #include <nlohmann/json.hpp>
 #include <optional>
+#include <span>
 
 #include "io/run_files.hpp"
 
@@ -13,6 +14,18 @@ struct AverageOptions {
 };
 
 nlohmann::json average(const io::RawSeries& raw, const AverageOptions& options);
+
+/// Blocks of the blocking plateau needed before a run may stop on its error: fewer mean the
+/// steady part is not yet many correlation times long and the error is underestimated.
+inline constexpr long min_stopping_blocks = 16;
+
+/// The relative standard error of flux_ratio = phi <v_c> / ubar0 that rbc-average would report
+/// for these series (mean fluid velocity and mean cell velocity per output row): the same
+/// steady-state rule and block averaging. Infinite while the error cannot be trusted: fewer
+/// than 8 min_stopping_blocks steady rows, or fewer than min_stopping_blocks blocks at the
+/// blocking plateau.
+double flux_ratio_relative_error(std::span<const double> mean_velocity,
+                                 std::span<const double> cell_velocity);
 
 /// Fields every avg.json has (rbc-plot and rbc-fit refuse files without them).
 void check_average(const nlohmann::json& avg, const std::string& origin);

@@ -8,19 +8,27 @@
 #include "fluid/health.hpp"
 #include "observe/cell_sample.hpp"
 #include "observe/channel_flow.hpp"
+#include "observe/profile_average.hpp"
+#include "run/average.hpp"
 #include "run/progress.hpp"
 #include "suspension/channel.hpp"
 #include "suspension/suspension.hpp"
 
 namespace rbc::run {
 
-void simulate(const io::CaseHeader& header, const std::vector<membrane::Vec2>& initial_nodes,
-              const SimulateOptions& options, io::RawWriter& raw, std::ostream& log) {
+double simulate(const io::CaseHeader& header, const std::vector<membrane::Vec2>& initial_nodes,
+                const SimulateOptions& options, io::RawWriter& raw, std::ostream& log) {
   const units::LatticeParameters& p = header.parameters;
   const double strain = options.strain.value_or(header.scene.run.strain);
   const double output_every = options.output_every.value_or(header.scene.run.output_every);
   if (!(strain > 0) || !(output_every > 0) || output_every > strain)
     throw std::invalid_argument("run length and output interval must be positive, interval <= length");
+  const double target = options.target_error.value_or(header.scene.run.target_error);
+  const double min_strain = options.min_strain.value_or(header.scene.run.min_strain);
+  if (!(target >= 0 && target < 1) || !(min_strain >= 0))
+    throw std::invalid_argument("target error must lie in [0, 1) and the minimum strain be >= 0");
+  if (target > 0 && (p.cells == 0 || header.scene.flow.kind != "channel"))
+    throw std::invalid_argument("a target error needs cells in the channel flow (it stops on the error of flux_ratio)");
   const auto steps = static_cast<std::int64_t>(std::round(strain * p.steps_per_strain));
   const auto interval = std::max<std::int64_t>(
       1, static_cast<std::int64_t>(std::round(output_every * p.steps_per_strain)));
@@ -36,7 +44,11 @@ void simulate(const io::CaseHeader& header, const std::vector<membrane::Vec2>& i
   Progress progress(log, steps, p.steps_per_strain, static_cast<double>(p.nx) * p.ny,
                     options.progress_every > 0 ? options.progress_every : 1e300);
 
+  // Profiles and the flux are means over each output interval, sampled ten times in it.
+  const std::int64_t profile_every = std::max<std::int64_t>(1, interval / profile_samples);
+  observe::ProfileAverage profiles;
   observe::CellSample previous;
+  std::vector<double> fluxes, cell_velocities;  // per row, for the stopping rule
   const auto where = [&](std::int64_t step) {
     return fmt::format("step {} (strain {:.4g})", step, static_cast<double>(step) / p.steps_per_strain);
   };
@@ -48,10 +60,14 @@ void simulate(const io::CaseHeader& header, const std::vector<membrane::Vec2>& i
       throw RunFailure(fmt::format("{}: Mach number {:.3g} exceeds {}: the flow ran away (lower "
                                    "flow.reynolds)",
                                    where(step), s.max_mach, runaway_mach));
+    observe::Profiles mean = profiles.take();
+    double flux = 0.0;
+    for (const double u : mean.velocity) flux += u / static_cast<double>(mean.velocity.size());
     io::SeriesRow row{static_cast<double>(step), static_cast<double>(step) / p.steps_per_strain,
-                      s.mean_velocity, s.mass, s.max_mach, std::move(s.velocity), {}};
+                      flux, s.mass, s.max_mach, std::move(mean.velocity), {}};
     if (with_cells) {
       row.cells = observe::sample_cells(suspension, previous);
+      row.cells.concentration_profile = std::move(mean.concentration);
       const suspension::ShapeDrift d = suspension.shape_drift();
       if (d.area > suspension::max_area_drift)
         throw RunFailure(fmt::format("{}: cell {} lost {:.3g} % of its area (limit {} %): raise "
@@ -64,6 +80,10 @@ void simulate(const io::CaseHeader& header, const std::vector<membrane::Vec2>& i
                                      where(step), d.worst_perimeter_cell, 100 * d.perimeter,
                                      100 * suspension::max_perimeter_drift));
       previous = row.cells;
+      fluxes.push_back(row.mean_velocity);
+      double v = 0.0;
+      for (const double vx : row.cells.vx) v += vx / static_cast<double>(row.cells.vx.size());
+      cell_velocities.push_back(v);
     }
     raw.append(row);
   };
@@ -72,6 +92,7 @@ void simulate(const io::CaseHeader& header, const std::vector<membrane::Vec2>& i
                                         suspension.cells().nodes());
   };
 
+  profiles.add(suspension);
   record(0);
   snapshot(0);
   for (std::int64_t step = 1; step <= steps; ++step) {
@@ -80,10 +101,22 @@ void simulate(const io::CaseHeader& header, const std::vector<membrane::Vec2>& i
     } catch (const suspension::StepFailure& e) {
       throw RunFailure(fmt::format("{}: {}", where(step), e.what()));
     }
+    if (step % profile_every == 0 || step % interval == 0) profiles.add(suspension);
     if (step % interval == 0) record(step);
     if (step % p.snapshot_interval == 0) snapshot(step);
     progress.update(step);
+    const double reached = static_cast<double>(step) / p.steps_per_strain;
+    if (target > 0 && step % interval == 0 && reached >= min_strain) {
+      const double error = flux_ratio_relative_error(fluxes, cell_velocities);
+      if (error <= target) {
+        if (step % p.snapshot_interval != 0) snapshot(step);  // the final state, always
+        log << fmt::format("stopped at strain {:.4g}: relative error of flux_ratio {:.3g} <= {:.3g}\n",
+                           reached, error, target);
+        return reached;
+      }
+    }
   }
+  return static_cast<double>(steps) / p.steps_per_strain;
 }
 
 }  // namespace rbc::run

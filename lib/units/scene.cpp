@@ -78,7 +78,9 @@ std::map<std::string, Table> schema(Scene& s) {
       {"run",
        {{"strain", number(s.run.strain)},
         {"output_every", number(s.run.output_every)},
-        {"snapshot_every", number(s.run.snapshot_every)}}},
+        {"snapshot_every", number(s.run.snapshot_every)},
+        {"target_error", number(s.run.target_error)},
+        {"min_strain", number(s.run.min_strain)}}},
   };
 }
 
@@ -130,6 +132,13 @@ void validate(const Scene& s) {
   require(s.run.output_every > 0 && s.run.output_every <= s.run.strain,
           "run.output_every must be positive and at most run.strain");
   require(s.run.snapshot_every > 0, "run.snapshot_every must be positive");
+  require(s.run.target_error >= 0 && s.run.target_error < 1,
+          "run.target_error (relative standard error of flux_ratio) must lie in [0, 1)");
+  require(s.run.min_strain >= 0 && s.run.min_strain <= s.run.strain,
+          "run.min_strain must lie in [0, run.strain]");
+  require(s.run.target_error == 0 ||
+              (s.flow.kind == "channel" && (s.cells.hematocrit > 0 || s.cells.count.value_or(0) > 0)),
+          "run.target_error needs cells in the channel flow (it stops on the error of flux_ratio)");
 }
 
 Scene parse_scene(const std::string& toml_text, const std::string& origin) {
@@ -218,6 +227,8 @@ std::string to_toml(const Scene& s) {
   line("strain", s.run.strain);
   line("output_every", s.run.output_every);
   line("snapshot_every", s.run.snapshot_every);
+  line("target_error", s.run.target_error);
+  line("min_strain", s.run.min_strain);
   return out;
 }
 

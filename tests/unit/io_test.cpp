@@ -70,7 +70,7 @@ TEST(RunFiles, CellsRoundTrip) {
   {
     RawWriter w(raw, h, {"v", "c", "d"});
     observe::CellSample c{{1.0}, {2.0}, {3.0}, {4.0}, {5.0}, {6.0}, 1e-4, 2e-3,
-                          std::vector<double>(60, 0.25), {{0}, 1, 0.0, 1.0}, 0.0};
+                          std::vector<double>(60, 0.25), {{0}, 1, 0.0, 1.0}, 0.0, 3.0};
     w.append({0.0, 0.0, 1e-3, 14400.0, 0.01, std::vector<double>(60, 1.0), c});
     w.append_snapshot(0.0, nodes);
     EXPECT_THROW(w.append({0.0, 0.0, 1e-3, 14400.0, 0.01, std::vector<double>(60, 1.0), {}}),
@@ -82,9 +82,21 @@ TEST(RunFiles, CellsRoundTrip) {
   EXPECT_EQ(s.cell_angle, std::vector<double>{5.0});
   EXPECT_EQ(s.perimeter_drift, std::vector<double>{2e-3});
   EXPECT_DOUBLE_EQ(s.concentration_profile[59], 0.25);
+  EXPECT_EQ(s.crossings, std::vector<double>{3.0});
   ASSERT_EQ(s.snapshot_nodes.size(), 2 * n);
   EXPECT_DOUBLE_EQ(s.snapshot_nodes[2 * 3], 3.0);
   EXPECT_DOUBLE_EQ(s.snapshot_nodes[2 * 3 + 1], 2.5);
+  {  // a file of another format version (an older build's) is refused, with the reason
+    H5::H5File f(raw, H5F_ACC_RDWR);
+    f.removeAttr("format_version");
+    write_attribute(f, "format_version", run_file_version - 1);
+  }
+  try {
+    read_raw(raw);
+    FAIL() << "an old file was read";
+  } catch (const std::invalid_argument& e) {
+    EXPECT_NE(std::string(e.what()).find("format version"), std::string::npos) << e.what();
+  }
 }
 
 TEST(RunFiles, RefusesMissingForeignAndCorruptFiles) {

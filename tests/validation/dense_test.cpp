@@ -14,11 +14,13 @@
 #include <fmt/format.h>
 
 #include <algorithm>
+#include <cmath>
 #include <filesystem>
 #include <sstream>
 
 #include "io/run_files.hpp"
 #include "membranes_cross.hpp"
+#include "run/average.hpp"
 #include "run/simulate.hpp"
 #include "suspension/placement.hpp"
 
@@ -83,6 +85,18 @@ TEST_P(DenseSuspension, RunsOneHundredStrainUnitsWithoutBreachOrCrossing) {
   RecordProperty("largest_area_drift", fmt::format("{:.3g}", area));
   RecordProperty("largest_perimeter_drift", fmt::format("{:.3g}", perimeter));
   RecordProperty("mean_cluster_size_at_end", fmt::format("{:.3g}", series.mean_cluster_size.back()));
+  // The cell flux by counting crossings of x = 0 agrees with the centroid form within errors.
+  const nlohmann::json avg = run::average(series, {});
+  const double centroid = avg["flux_ratio"]["mean"].get<double>();
+  const double counted = avg["flux_ratio_crossings"]["mean"].get<double>();
+  const double error = std::hypot(avg["flux_ratio"]["stderr"].get<double>(),
+                                  avg["flux_ratio_crossings"]["stderr"].get<double>());
+  EXPECT_GT(series.crossings.back(), 100.0);
+  EXPECT_NEAR(counted, centroid, 2 * error);
+  fmt::print("eps_bar {} lambda {}: area drift {:.3g}, perimeter drift {:.3g}, Qc/Q0 {:.4f} +- {:.4f} "
+             "(centroids), {:.4f} +- {:.4f} (crossings: {})\n",
+             c.eps_bar, c.lambda, area, perimeter, centroid, avg["flux_ratio"]["stderr"].get<double>(),
+             counted, avg["flux_ratio_crossings"]["stderr"].get<double>(), series.crossings.back());
 }
 
 INSTANTIATE_TEST_SUITE_P(
