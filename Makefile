@@ -8,6 +8,8 @@
 #                       on small cases)
 #   make build          build only
 #   make bench          run the benchmarks (build/bin/rbc-bench)
+#   make fits           the fits that need no runs (the seed's Table 1); a study's fits are
+#                       fits/PROFILE/STUDY-{hematocrit,adhesion,viscosity}.json
 # Knobs: PROFILE=smoke|quick|paper, JOBS (parallel runs), LAUNCH (prefix for each simulation,
 # e.g. LAUNCH="srun -n1 -c1").
 
@@ -26,7 +28,7 @@ PACKAGES := cmake g++ make libeigen3-dev libhdf5-dev libgsl-dev gnuplot-nox libc
             libtomlplusplus-dev nlohmann-json3-dev libfmt-dev libgtest-dev libgmock-dev \
             libbenchmark-dev
 
-.PHONY: all build deps test test-sanitize figures bench clean clean-runs $(FIGURES:%=figure-%)
+.PHONY: all build deps test test-sanitize figures fits bench clean clean-runs $(FIGURES:%=figure-%)
 .DELETE_ON_ERROR:
 # Keep every run file: init.h5 and raw.h5 are intermediate to Make but are results to us.
 .SECONDARY:
@@ -66,7 +68,7 @@ figures: $(FIGURES:%=figure-%)
 
 # The studies' case lists; rebuilt (with their scene files) when a study or the profile
 # changes. Only read when a goal needs runs, so `make test` does not expand studies.
-ifneq ($(filter figures figure-% validate,$(MAKECMDGOALS)),)
+ifneq ($(filter figures figure-% validate fits/%,$(MAKECMDGOALS)),)
 include $(STUDIES:%=$(RUNS)/%.mk)
 endif
 
@@ -97,6 +99,22 @@ figures/single-cell.pdf: $(single-cell_CASES:%=%/raw.h5) $(single-cell_CASES:%=%
 figure-snapshots-dense: figures/snapshots-dense.pdf
 figures/snapshots-dense.pdf: $(snapshots-dense_CASES:%=%/raw.h5) figures/snapshots-dense.gp | build
 	$(BIN)/rbc-plot snapshots-dense $(filter %.h5,$^) -o $@ --overwrite
+
+# Fits (rbc-fit): of a study's averages, rebuilt when any of them changes.
+FITS_DIR := fits/$(PROFILE)
+fits: fits/table1.json
+fits/table1.json: study/table1.toml | build
+	@mkdir -p fits
+	$(BIN)/rbc-fit table1 $< -o $@ --overwrite
+.SECONDEXPANSION:
+$(FITS_DIR)/%-hematocrit.json: $$(addsuffix /avg.json,$$($$*_CASES)) | build
+	@mkdir -p $(FITS_DIR)
+	$(BIN)/rbc-fit hematocrit $^ -o $@ --overwrite
+$(FITS_DIR)/%-viscosity.json: $$(addsuffix /avg.json,$$($$*_CASES)) | build
+	@mkdir -p $(FITS_DIR)
+	$(BIN)/rbc-fit viscosity $^ -o $@ --overwrite
+$(FITS_DIR)/%-adhesion.json: $(FITS_DIR)/%-hematocrit.json | build
+	$(BIN)/rbc-fit adhesion $< -o $@ --overwrite
 
 clean-runs:
 	rm -rf $(RUNS)

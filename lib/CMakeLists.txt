@@ -1,6 +1,6 @@
 # The rbc2d library: one concept per folder (DESIGN.md sec. 4), one target.
-# Layers, each using only those after it: plot, run, io, observe, suspension, ibm, contact,
-# fluid, membrane, analysis, study, units, lattice.
+# Layers, each using only those after it: plot, fit, run, io, observe, suspension, ibm,
+# contact, fluid, membrane, analysis, study, units, lattice.
 add_library(rbc
   analysis/block_average.cpp
   analysis/steady_state.cpp
@@ -8,6 +8,10 @@ add_library(rbc
   contact/cell_list.cpp
   contact/pair_list.cpp
   contact/wall_repulsion.hpp
+  fit/extremum.cpp
+  fit/optima.cpp
+  fit/polynomial_fit.cpp
+  fit/table_one.cpp
   fluid/boundaries.cpp
   fluid/collide_stream.cpp
   fluid/fluid.cpp

@@ -23,6 +23,7 @@ rbc_test(unit_suspension unit unit/suspension_test.cpp)
 rbc_test(unit_contact unit unit/contact_test.cpp)
 rbc_test(unit_placement unit unit/placement_test.cpp)
 rbc_test(unit_clusters unit unit/clusters_test.cpp)
+rbc_test(unit_fit unit unit/fit_test.cpp)
 rbc_test(validation_fluid validation
   validation/poiseuille_test.cpp validation/couette_test.cpp validation/shear_wave_test.cpp
   validation/two_viscosity_test.cpp validation/conservation_test.cpp)
@@ -34,7 +35,7 @@ rbc_test(pipeline_stages pipeline pipeline/cell_free_test.cpp pipeline/bad_input
   pipeline/single_cell_test.cpp pipeline/stopping_test.cpp)
 target_compile_definitions(pipeline_stages PRIVATE RBC_BIN_DIR="${CMAKE_BINARY_DIR}/bin"
                                                    RBC_SOURCE_DIR="${CMAKE_SOURCE_DIR}")
-add_dependencies(pipeline_stages rbc-study rbc-init rbc-simulate rbc-average rbc-plot)
+add_dependencies(pipeline_stages rbc-study rbc-init rbc-simulate rbc-average rbc-fit rbc-plot)
 # Eigen's AVX-512 complex kernels trip GCC 12's (maybe-)uninitialized warnings inside the
 # intrinsics headers (seen with -O2 -fsanitize=address).
 set_source_files_properties(validation/shear_wave_test.cpp PROPERTIES COMPILE_OPTIONS

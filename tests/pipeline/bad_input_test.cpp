@@ -1,6 +1,8 @@
 // Bad input: a one-line reason, a non-zero exit, before any work, and nothing overwritten.
 #include <cmath>
 
+#include <nlohmann/json.hpp>
+
 #include "pipeline_fixture.hpp"
 
 namespace rbc::pipeline {
@@ -42,6 +44,22 @@ TEST_F(Pipeline, ExistingOutputsAreNotOverwritten) {
   expect_one_line_refusal(run("rbc-plot", "poiseuille bad.json -o f.pdf --script '" +
                                               source("figures/poiseuille.gp") + "'"),
                           "lacks");
+}
+
+TEST_F(Pipeline, RbcFitFitsTheTableAndRefusesWrongInputs) {
+  ASSERT_EQ(run("rbc-fit", "table1 '" + source("study/table1.toml") + "' -o table1.json").status, 0);
+  const auto fit = nlohmann::json::parse(read("table1.json"));
+  EXPECT_EQ(fit["rows"].size(), 4u);
+  EXPECT_TRUE(fit.contains("provenance"));
+  expect_one_line_refusal(run("rbc-fit", "table1 '" + source("study/table1.toml") + "' -o table1.json"),
+                          "exists");
+  write("bad.json", "{\"case\": {}}");
+  expect_one_line_refusal(run("rbc-fit", "hematocrit bad.json -o h.json"), "lacks");
+  write("avg.json", "{}");
+  expect_one_line_refusal(run("rbc-fit", "adhesion avg.json -o a.json"), "optimal_hematocrit");
+  expect_one_line_refusal(run("rbc-fit", "optimum avg.json -o a.json"), "kind");
+  EXPECT_FALSE(fs::exists(dir / "h.json"));
+  EXPECT_FALSE(fs::exists(dir / "a.json"));
 }
 
 }  // namespace

@@ -1,0 +1,27 @@
+#pragma once
+// The seed's fitted optima (DESIGN.md sec. 3, "fits"), from avg.json files or from other fits.
+// Each result is a JSON document {"fit": kind, "model": ..., "groups": [...]}, one group per
+// set of runs that differ only in the fitted variable, every fitted value {"mean", "stderr"}.
+//
+//   optimal_hematocrit  per (Ca, eps_bar, lambda, numerics): Qc/Q0 = phi (a0 + a1 phi [+ a2
+//                       phi^2]) weighted by the flux errors. The form is exact at phi -> 0 (no
+//                       cells, no cell flux) and makes <v_c>/ubar0 a low-order polynomial in
+//                       phi; the quadratic term only with 5 points or more (2 degrees of
+//                       freedom left). phi* and max Qc/Q0 by the delta method.
+//   optimal_adhesion    per (Ca, lambda, numerics), from an optimal_hematocrit fit: the maximal
+//                       Qc/Q0 of groups with an interior optimum against x = ln eps_bar
+//                       (eps_bar > 0), quadratic in x; eps_bar* = exp(x*).
+//   minimal_viscosity   per (Ca, lambda, phi, numerics), from avg.json files: [eta] against
+//                       ln eps_bar, quadratic; the eps_bar of minimal [eta].
+// A curve whose extreme lies at an end of its range is reported with "shape" "rising" or
+// "falling" and a null optimum.
+#include <nlohmann/json.hpp>
+#include <vector>
+
+namespace rbc::fit {
+
+nlohmann::json optimal_hematocrit(const std::vector<nlohmann::json>& averages);
+nlohmann::json optimal_adhesion(const nlohmann::json& hematocrit_fit);
+nlohmann::json minimal_viscosity(const std::vector<nlohmann::json>& averages);
+
+}  // namespace rbc::fit

@@ -1,0 +1,48 @@
+#include "fit/table_one.hpp"
+
+#include <cmath>
+#include <stdexcept>
+
+namespace rbc::fit {
+
+nlohmann::json table_one_fit(std::span<const TableOneRow> rows, double radius_um, double tolerance) {
+  if (rows.size() < 2) throw std::invalid_argument("table 1 fit needs two rows or more");
+  double se = 0, ee = 0;
+  for (const TableOneRow& r : rows) {
+    se += std::abs(r.energy_uj_m2) * r.eps_bar;
+    ee += r.energy_uj_m2 * r.energy_uj_m2;
+  }
+  const double k = se / ee;  // eps_bar per uJ/m^2
+  double ss = 0;
+  for (const TableOneRow& r : rows) ss += std::pow(r.eps_bar - k * std::abs(r.energy_uj_m2), 2);
+  const double k_err = std::sqrt(ss / static_cast<double>(rows.size() - 1) / ee);
+  // kappa = eps_adh R0^2 / eps_bar = R0^2 / k, in J (uJ/m^2 x um^2 = 1e-18 J).
+  const double kappa = radius_um * radius_um / k * 1e-18;
+  const double kT = 1.380649e-23 * 310.0;
+  nlohmann::json out{{"fit", "table_one"},
+                     {"model", "eps_bar = k |E_adh| (through the origin, unweighted)"},
+                     {"k_per_uJ_m2", {{"mean", k}, {"stderr", k_err}}},
+                     {"radius_um", radius_um},
+                     {"implied_kappa_J", kappa},
+                     {"implied_kappa_kT_310K", kappa / kT},
+                     {"tolerance", tolerance},
+                     {"rows", nlohmann::json::array()}};
+  int flagged = 0;
+  for (const TableOneRow& r : rows) {
+    const double predicted = k * std::abs(r.energy_uj_m2);
+    const double relative = (r.eps_bar - predicted) / predicted;
+    const bool off = std::abs(relative) > tolerance;
+    flagged += off;
+    out["rows"].push_back({{"fibrinogen_mg_ml", r.fibrinogen_mg_ml},
+                           {"energy_uJ_m2", r.energy_uj_m2},
+                           {"eps_bar", r.eps_bar},
+                           {"fitted", predicted},
+                           {"relative_residual", relative},
+                           {"eps_bar_per_uJ_m2", r.eps_bar / std::abs(r.energy_uj_m2)},
+                           {"off_the_line", off}});
+  }
+  out["rows_off_the_line"] = flagged;
+  return out;
+}
+
+}  // namespace rbc::fit

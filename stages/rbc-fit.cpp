@@ -1,0 +1,98 @@
+// rbc-fit KIND INPUTS... -o fits/NAME.json : the seed's fitted optima with standard errors
+// (lib/fit/optima.hpp, lib/fit/table_one.hpp).
+//   hematocrit  avg.json files           -> optimal hematocrit phi* and max Qc/Q0 per group
+//   adhesion    one hematocrit fit       -> optimal adhesion eps_bar* per (Ca, lambda)
+//   viscosity   avg.json files           -> eps_bar of minimal [eta] per (Ca, lambda, phi)
+//   table1      the seed's Table 1 (TOML) -> eps_bar against the measured adhesion energy
+#include <toml++/toml.h>
+
+#include <fstream>
+#include <sstream>
+
+#include "fit/optima.hpp"
+#include "fit/table_one.hpp"
+#include "io/output_file.hpp"
+#include "io/provenance.hpp"
+#include "run/average.hpp"
+#include "run/stage.hpp"
+
+namespace {
+
+nlohmann::json read_json(const std::string& path) {
+  std::ifstream in(path);
+  if (!in) throw std::invalid_argument(path + ": cannot open");
+  try {
+    return nlohmann::json::parse(in);
+  } catch (const nlohmann::json::exception& e) {
+    throw std::invalid_argument(path + ": not JSON (" + e.what() + ")");
+  }
+}
+
+std::vector<nlohmann::json> read_averages(const std::vector<std::string>& paths) {
+  std::vector<nlohmann::json> all;
+  for (const auto& path : paths) {
+    all.push_back(read_json(path));
+    rbc::run::check_average(all.back(), path);
+  }
+  return all;
+}
+
+nlohmann::json table_one(const std::string& path, double tolerance) {
+  toml::table t;
+  try {
+    t = toml::parse_file(path);
+  } catch (const toml::parse_error& e) {
+    throw std::invalid_argument(path + ": " + std::string(e.description()));
+  }
+  std::vector<rbc::fit::TableOneRow> rows;
+  const toml::array* list = t["row"].as_array();
+  if (!list) throw std::invalid_argument(path + ": no [[row]] entries");
+  for (const auto& row : *list) {
+    const toml::table* r = row.as_table();
+    const auto number = [&](const char* key) {
+      const auto v = r ? (*r)[key].value<double>() : std::nullopt;
+      if (!v) throw std::invalid_argument(path + ": a row lacks the number " + key);
+      return *v;
+    };
+    rows.push_back({number("fibrinogen_mg_ml"), number("energy_uJ_m2"), number("eps_bar")});
+  }
+  const auto radius = t["radius_um"].value<double>();
+  if (!radius) throw std::invalid_argument(path + ": no radius_um");
+  return rbc::fit::table_one_fit(rows, *radius, tolerance);
+}
+
+}  // namespace
+
+int main(int argc, char** argv) {
+  CLI::App app{"Fits the seed's optima (optimal hematocrit, adhesion, minimal viscosity) and its Table 1."};
+  std::string kind, out;
+  std::vector<std::string> inputs;
+  double tolerance = 0.1;
+  bool overwrite = false;
+  app.add_option("kind", kind, "hematocrit | adhesion | viscosity | table1")
+      ->required()
+      ->check(CLI::IsMember({"hematocrit", "adhesion", "viscosity", "table1"}));
+  app.add_option("inputs", inputs, "avg.json files (hematocrit, viscosity), one hematocrit fit "
+                                   "(adhesion) or the table's TOML file (table1)")
+      ->required()
+      ->check(CLI::ExistingFile);
+  app.add_option("-o,--output", out, "fit JSON to write")->required();
+  app.add_option("--tolerance", tolerance, "table1: relative residual that flags a row")
+      ->check(CLI::PositiveNumber);
+  app.add_flag("--overwrite", overwrite, "replace an existing output");
+  return rbc::run::stage_main("rbc-fit", argc, argv, app, [&] {
+    if ((kind == "adhesion" || kind == "table1") && inputs.size() != 1)
+      throw std::invalid_argument("rbc-fit " + kind + " takes exactly one input");
+    nlohmann::json fit;
+    if (kind == "hematocrit") fit = rbc::fit::optimal_hematocrit(read_averages(inputs));
+    if (kind == "viscosity") fit = rbc::fit::minimal_viscosity(read_averages(inputs));
+    if (kind == "adhesion") fit = rbc::fit::optimal_adhesion(read_json(inputs.front()));
+    if (kind == "table1") fit = table_one(inputs.front(), tolerance);
+    const rbc::io::Provenance p = rbc::io::provenance(argc, argv);
+    fit["inputs"] = inputs;
+    fit["provenance"] = {{"version", p.version}, {"command", p.command}, {"date", p.date}};
+    rbc::io::OutputFile output(out, overwrite);
+    std::ofstream(output.partial()) << fit.dump(1) << "\n";
+    output.commit();
+  });
+}

@@ -1,0 +1,138 @@
+// The fits of rbc-fit on synthetic data from known curves: coefficients recovered exactly
+// without noise; with noise the optimum lies within its stated error about as often as a
+// standard error should (coverage over many draws, not one lucky draw); monotonic curves are
+// reported as such; the seed's Table 1 against a single linear mapping.
+#include <gtest/gtest.h>
+
+#include <cmath>
+#include <random>
+
+#include "fit/optima.hpp"
+#include "fit/polynomial_fit.hpp"
+#include "fit/table_one.hpp"
+
+namespace rbc::fit {
+namespace {
+
+using nlohmann::json;
+
+TEST(PolynomialFit, RecoversExactCoefficients) {
+  const std::vector<double> x{0.1, 0.2, 0.3, 0.45, 0.5}, s(5, 1e-3);
+  std::vector<double> y;
+  for (const double v : x) y.push_back(v * (0.8 - 1.2 * v + 0.3 * v * v));
+  const PolynomialFit f = fit_polynomial(x, y, s, {1, 2, 3});
+  EXPECT_NEAR(f.coefficients[0], 0.8, 1e-10);
+  EXPECT_NEAR(f.coefficients[1], -1.2, 1e-10);
+  EXPECT_NEAR(f.coefficients[2], 0.3, 1e-10);
+  EXPECT_NEAR(f.chi2, 0.0, 1e-12);
+  EXPECT_THROW(fit_polynomial(std::vector<double>{1, 2}, std::vector<double>{1, 2},
+                              std::vector<double>{1, 1}, {0, 1}),
+               std::invalid_argument);  // as many parameters as points
+}
+
+json average(double capillary, double eps, double phi, double q, double err, double eta = 0, double eta_err = 0) {
+  return {{"case", {{"capillary", capillary}, {"adhesion_energy", eps}, {"viscosity_contrast", 1.0}}},
+          {"hematocrit", phi},
+          {"flux_ratio", {{"mean", q}, {"stderr", err}}},
+          {"normalized_viscosity", {{"mean", eta}, {"stderr", eta_err}}}};
+}
+
+// Qc/Q0 = phi (0.8 - 1.2 phi): phi* = 1/3, max 2/15, sampled at six hematocrits with noise.
+TEST(OptimalHematocrit, OptimumWithinItsErrorAsOftenAsAStandardErrorShould) {
+  const double phis[] = {0.05, 0.1, 0.2, 0.3, 0.4, 0.5}, sigma = 0.004;
+  std::mt19937_64 rng(4);
+  std::normal_distribution<double> noise(0.0, sigma);
+  const int draws = 300;
+  int phi_1s = 0, phi_2s = 0, max_1s = 0, max_2s = 0;
+  for (int d = 0; d < draws; ++d) {
+    std::vector<json> runs;
+    for (const double phi : phis) runs.push_back(average(25, 0, phi, phi * (0.8 - 1.2 * phi) + noise(rng), sigma));
+    const json g = optimal_hematocrit(runs)["groups"][0];
+    ASSERT_EQ(g["shape"], "interior");
+    const double dphi = std::abs(g["phi_star"]["mean"].get<double>() - 1.0 / 3.0) / g["phi_star"]["stderr"].get<double>();
+    const double dmax = std::abs(g["flux_ratio_extreme"]["mean"].get<double>() - 2.0 / 15.0) /
+                        g["flux_ratio_extreme"]["stderr"].get<double>();
+    phi_1s += dphi < 1;
+    phi_2s += dphi < 2;
+    max_1s += dmax < 1;
+    max_2s += dmax < 2;
+  }
+  RecordProperty("phi_star_within_1_2_stderr", std::to_string(phi_1s) + " " + std::to_string(phi_2s));
+  RecordProperty("max_within_1_2_stderr", std::to_string(max_1s) + " " + std::to_string(max_2s));
+  // Nominal 68 % and 95 %; the Birge scaling (never below the stated errors) errs wide.
+  EXPECT_GT(phi_1s, 0.60 * draws);
+  EXPECT_LT(phi_1s, 0.85 * draws);
+  EXPECT_GT(phi_2s, 0.90 * draws);
+  EXPECT_GT(max_1s, 0.60 * draws);
+  EXPECT_LT(max_1s, 0.85 * draws);
+  EXPECT_GT(max_2s, 0.90 * draws);
+}
+
+TEST(OptimalHematocrit, MonotonicCurvesAreReportedWithoutAnOptimum) {
+  std::vector<json> rising, cellfree;
+  for (const double phi : {0.05, 0.1, 0.2, 0.3})
+    rising.push_back(average(9, 0, phi, 0.5 * phi * (1 - 0.3 * phi), 0.002));
+  rising.push_back(average(9, 0, 0.0, 0.0, 0.0));  // the cell-free case is not a point
+  const json g = optimal_hematocrit(rising)["groups"][0];
+  EXPECT_EQ(g["shape"], "rising");
+  EXPECT_TRUE(g["phi_star"].is_null());
+  EXPECT_EQ(g["points"], 4);
+  // Groups are kept apart by their case.
+  std::vector<json> two = rising;
+  two.push_back(average(25, 0, 0.1, 0.07, 0.002));
+  EXPECT_EQ(optimal_hematocrit(two)["groups"].size(), 2u);
+}
+
+// max Qc/Q0 = 0.3 + 0.05 x - 0.01 x^2, x = ln eps_bar: eps_bar* = e^2.5; and [eta] with a
+// minimum at the same place.
+TEST(OptimalAdhesion, RecoversTheOptimumInLogEpsWithHonestErrors) {
+  const double eps[] = {2, 5, 15, 40, 100}, sigma = 0.002;
+  std::mt19937_64 rng(9);
+  std::normal_distribution<double> noise(0.0, sigma);
+  const int draws = 300;
+  int within = 0, within_eta = 0;
+  for (int d = 0; d < draws; ++d) {
+    json fit{{"fit", "optimal_hematocrit"}, {"groups", json::array()}};
+    std::vector<json> runs;
+    for (const double e : eps) {
+      const double x = std::log(e);
+      fit["groups"].push_back({{"case", {{"capillary", 25.0}, {"adhesion_energy", e}}},
+                               {"flux_ratio_extreme",
+                                {{"mean", 0.3 + 0.05 * x - 0.01 * x * x + noise(rng)}, {"stderr", sigma}}}});
+      runs.push_back(average(25, e, 0.46, 0.2, 0.01, 2.0 - 0.1 * x + 0.02 * x * x + noise(rng), sigma));
+    }
+    fit["groups"].push_back({{"case", {{"capillary", 25.0}, {"adhesion_energy", 0.0}}},
+                             {"flux_ratio_extreme", {{"mean", 0.3}, {"stderr", sigma}}}});
+    const json g = optimal_adhesion(fit)["groups"][0];
+    ASSERT_EQ(g["shape"], "interior");
+    EXPECT_EQ(g["points"], 5);  // eps_bar = 0 has no logarithm: left out
+    const json& star = g["adhesion_energy_star"];
+    within += std::abs(star["mean"].get<double>() - std::exp(2.5)) < star["stderr"].get<double>();
+    const json v = minimal_viscosity(runs)["groups"][0];
+    ASSERT_EQ(v["shape"], "interior");
+    const json& low = v["adhesion_energy_star"];
+    within_eta += std::abs(low["mean"].get<double>() - std::exp(2.5)) < low["stderr"].get<double>();
+  }
+  RecordProperty("eps_star_within_1_stderr", std::to_string(within) + " " + std::to_string(within_eta));
+  EXPECT_GT(within, 0.58 * draws);
+  EXPECT_LT(within, 0.85 * draws);
+  EXPECT_GT(within_eta, 0.58 * draws);
+  EXPECT_LT(within_eta, 0.85 * draws);
+}
+
+TEST(TableOne, AProportionalTableFitsAndTheSeedsDoesNot) {
+  const std::vector<TableOneRow> exact{{1, -2.0, 40.0}, {2, -3.0, 60.0}, {3, -5.0, 100.0}};
+  const json e = table_one_fit(exact, 3.0, 0.1);
+  EXPECT_NEAR(e["k_per_uJ_m2"]["mean"].get<double>(), 20.0, 1e-12);
+  EXPECT_EQ(e["rows_off_the_line"], 0);
+  // kappa = R0^2 / k = 9 um^2 / (20 per uJ/m^2) = 4.5e-19 J.
+  EXPECT_NEAR(e["implied_kappa_J"].get<double>(), 4.5e-19, 1e-30);
+  const std::vector<TableOneRow> seed{{0.89, -1.88, 42.3}, {2.39, -3.748, 61.1},
+                                      {4.167, -4.92, 84.33}, {8.09, -6.56, 147.7}};
+  const json s = table_one_fit(seed, 3.0, 0.1);
+  EXPECT_NEAR(s["k_per_uJ_m2"]["mean"].get<double>(), 19.95, 0.01);
+  EXPECT_EQ(s["rows_off_the_line"], 4);  // eps_bar / |E| runs 22.5, 16.3, 17.1, 22.5
+}
+
+}  // namespace
+}  // namespace rbc::fit
