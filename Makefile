@@ -19,9 +19,11 @@ LAUNCH  ?=
 BUILD   ?= build
 BIN     := $(BUILD)/bin
 RUNS    := runs/$(PROFILE)
+FITS_DIR := fits/$(PROFILE)
 PROFILE_FILE := study/profiles/$(PROFILE).toml
-STUDIES := poiseuille single-cell snapshots-dense
-FIGURES := poiseuille single-cell snapshots-dense
+STUDIES := poiseuille single-cell snapshots-dense flux-hematocrit flux-hematocrit-lambda10
+FIGURES := poiseuille single-cell snapshots-dense flux-hematocrit flux-hematocrit-lambda10 \
+           velocity-hematocrit viscosity-hematocrit
 
 # Debian 12 packages the project needs (installed with apt-get when missing).
 PACKAGES := cmake g++ make libeigen3-dev libhdf5-dev libgsl-dev gnuplot-nox libcli11-dev \
@@ -100,8 +102,25 @@ figure-snapshots-dense: figures/snapshots-dense.pdf
 figures/snapshots-dense.pdf: $(snapshots-dense_CASES:%=%/raw.h5) figures/snapshots-dense.gp | build
 	$(BIN)/rbc-plot snapshots-dense $(filter %.h5,$^) -o $@ --overwrite
 
+# Observables against phi with error bars (lib/plot/curves_figure.cpp); the flux figures carry
+# their optimal-hematocrit fits. Figures 11 and 12 plot the runs of the flux-hematocrit study.
+CURVES_GP := figures/curves.gp
+figure-flux-hematocrit: figures/flux-hematocrit.pdf
+figures/flux-hematocrit.pdf: $(flux-hematocrit_CASES:%=%/avg.json) $(FITS_DIR)/flux-hematocrit-hematocrit.json \
+                             figures/flux-hematocrit.gp $(CURVES_GP) | build
+	$(BIN)/rbc-plot flux-hematocrit $(filter %.json,$^) -o $@ --overwrite
+figure-flux-hematocrit-lambda10: figures/flux-hematocrit-lambda10.pdf
+figures/flux-hematocrit-lambda10.pdf: $(flux-hematocrit-lambda10_CASES:%=%/avg.json) \
+    $(FITS_DIR)/flux-hematocrit-lambda10-hematocrit.json figures/flux-hematocrit-lambda10.gp $(CURVES_GP) | build
+	$(BIN)/rbc-plot flux-hematocrit-lambda10 $(filter %.json,$^) -o $@ --overwrite
+figure-velocity-hematocrit: figures/velocity-hematocrit.pdf
+figures/velocity-hematocrit.pdf: $(flux-hematocrit_CASES:%=%/avg.json) figures/velocity-hematocrit.gp $(CURVES_GP) | build
+	$(BIN)/rbc-plot velocity-hematocrit $(filter %.json,$^) -o $@ --overwrite
+figure-viscosity-hematocrit: figures/viscosity-hematocrit.pdf
+figures/viscosity-hematocrit.pdf: $(flux-hematocrit_CASES:%=%/avg.json) figures/viscosity-hematocrit.gp $(CURVES_GP) | build
+	$(BIN)/rbc-plot viscosity-hematocrit $(filter %.json,$^) -o $@ --overwrite
+
 # Fits (rbc-fit): of a study's averages, rebuilt when any of them changes.
-FITS_DIR := fits/$(PROFILE)
 fits: fits/table1.json
 fits/table1.json: study/table1.toml | build
 	@mkdir -p fits

@@ -30,6 +30,7 @@ add_library(rbc
   observe/clusters.cpp
   observe/channel_flow.cpp
   observe/profile_average.cpp
+  plot/curves_figure.cpp
   plot/figure.cpp
   plot/poiseuille_figure.cpp
   plot/single_cell_figure.cpp

@@ -73,6 +73,8 @@ int main(int argc, char** argv) {
       {
         std::ofstream p(preamble);
         for (const auto& [k, v] : variables) p << k << " = " << v << "\n";
+        // Scripts may load shared pieces from their own folder.
+        p << "script_dir = " << shell_quoted(fs::absolute(script).parent_path().string()) << "\n";
         p << "set terminal " << terminal << "\nset output " << shell_quoted(target) << "\n";
       }
       const std::string command = "gnuplot " + shell_quoted(preamble) + " " + shell_quoted(script);

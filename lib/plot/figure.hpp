@@ -2,6 +2,7 @@
 // A figure: the tables behind it, written from avg.json/fit files (or, for figures of shapes
 // and time series, raw.h5 files), and the gnuplot variables its script figures/<name>.gp reads.
 #include <nlohmann/json.hpp>
+#include <functional>
 #include <map>
 #include <string>
 #include <vector>
@@ -15,7 +16,8 @@ struct Inputs {
 };
 
 /// Writes the figure's tables into `table_dir`; returns gnuplot variables (name -> value text).
-using FigureMaker = std::map<std::string, std::string> (*)(const Inputs&, const std::string& table_dir);
+using FigureMaker =
+    std::function<std::map<std::string, std::string>(const Inputs&, const std::string& table_dir)>;
 
 /// The maker of a figure by name, or nullptr.
 FigureMaker figure_maker(const std::string& name);

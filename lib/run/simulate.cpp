@@ -71,7 +71,9 @@ double simulate(const io::CaseHeader& header, const std::vector<membrane::Vec2>&
       const suspension::ShapeDrift d = suspension.shape_drift();
       if (d.area > suspension::max_area_drift)
         throw RunFailure(fmt::format("{}: cell {} lost {:.3g} % of its area (limit {} %): raise "
-                                     "numerics.area or the resolution",
+                                     "numerics.area or the resolution, or, if it happened within "
+                                     "a few hundred steps, lower flow.reynolds (membrane too "
+                                     "stiff for the explicit coupling)",
                                      where(step), d.worst_area_cell, 100 * d.area,
                                      100 * suspension::max_area_drift));
       if (d.perimeter > suspension::max_perimeter_drift)

@@ -98,7 +98,8 @@ Study expand(const std::string& study_path, const std::string& profile_path) {
     const std::string k(key.str());
     if (k != "study" && k != "base" && k != "pinned" && k != "sweep")
       fail(study_path + ": unknown section [" + k + "] (expected study, base, pinned, sweep)");
-    if (!node.is_table()) fail(study_path + ": " + k + " must be a table");
+    const bool groups = k == "sweep" && node.is_array_of_tables();
+    if (!node.is_table() && !groups) fail(study_path + ": " + k + " must be a table");
   }
   if (const auto* meta = study["study"].as_table()) {
     for (auto&& [key, node] : *meta) {
@@ -121,42 +122,48 @@ Study expand(const std::string& study_path, const std::string& profile_path) {
   overlay(base, profile, profile_path);
   if (const auto* p = study["pinned"].as_table()) overlay(base, *p, study_path + " [pinned]");
 
-  // The sweep: keys "section.key" with arrays of values, expanded as a cartesian product.
-  std::vector<std::pair<std::string, std::vector<toml::node*>>> axes;
-  toml::table sweep;
-  if (const auto* s = study["sweep"].as_table()) sweep = *s;
-  for (auto&& [key, node] : sweep) {
-    const std::string k(key.str());
-    toml::array* values = node.as_array();
-    if (!values || values->empty())
-      fail(study_path + ": sweep." + k + " must be a non-empty array");
-    std::vector<toml::node*> list;
-    for (auto& v : *values) list.push_back(&v);
-    axes.emplace_back(k, list);
-  }
-  std::vector<std::size_t> at(axes.size(), 0);
+  // The sweep: keys "section.key" with arrays of values, expanded as a cartesian product; with
+  // [[sweep]] groups, the union of each group's product (e.g. the seed's eps_bar list per Ca).
+  std::vector<toml::table> groups;
+  if (const auto* s = study["sweep"].as_table()) groups.push_back(*s);
+  if (const auto* list = study["sweep"].as_array())
+    for (auto& g : *list) groups.push_back(*g.as_table());
+  if (groups.empty()) groups.emplace_back();
   std::set<std::string> names;
-  while (true) {
-    toml::table point = base;
-    for (std::size_t a = 0; a < axes.size(); ++a) {
-      const std::string& key = axes[a].first;
-      const auto dot = key.find('.');
-      if (dot == std::string::npos) fail(study_path + ": sweep key " + key + " must be section.key");
-      toml::table* section = point[key.substr(0, dot)].as_table();
-      if (!section) fail(study_path + ": sweep key " + key + " names no scene section");
-      section->insert_or_assign(key.substr(dot + 1), *axes[a].second[at[a]]);
+  for (const toml::table& sweep : groups) {
+    std::vector<std::pair<std::string, std::vector<const toml::node*>>> axes;
+    for (auto&& [key, node] : sweep) {
+      const std::string k(key.str());
+      const toml::array* values = node.as_array();
+      if (!values || values->empty())
+        fail(study_path + ": sweep." + k + " must be a non-empty array");
+      std::vector<const toml::node*> list;
+      for (auto& v : *values) list.push_back(&v);
+      axes.emplace_back(k, list);
     }
-    const std::string origin = study_path + " (case " + std::to_string(out.cases.size() + 1) + ")";
-    Case c;
-    c.scene = units::parse_scene(text_of(point), origin);
-    if (c.scene.cells.count && c.scene.cells.hematocrit > 0)
-      fail(origin + ": give cells.hematocrit or cells.count, not both");
-    c.scene_text = units::to_toml(c.scene);
-    c.name = case_name(c.scene, reference);
-    if (names.insert(c.name).second) out.cases.push_back(std::move(c));
-    std::size_t a = 0;
-    while (a < axes.size() && ++at[a] == axes[a].second.size()) at[a++] = 0;
-    if (a == axes.size()) break;
+    std::vector<std::size_t> at(axes.size(), 0);
+    while (true) {
+      toml::table point = base;
+      for (std::size_t a = 0; a < axes.size(); ++a) {
+        const std::string& key = axes[a].first;
+        const auto dot = key.find('.');
+        if (dot == std::string::npos) fail(study_path + ": sweep key " + key + " must be section.key");
+        toml::table* section = point[key.substr(0, dot)].as_table();
+        if (!section) fail(study_path + ": sweep key " + key + " names no scene section");
+        section->insert_or_assign(key.substr(dot + 1), *axes[a].second[at[a]]);
+      }
+      const std::string origin = study_path + " (case " + std::to_string(out.cases.size() + 1) + ")";
+      Case c;
+      c.scene = units::parse_scene(text_of(point), origin);
+      if (c.scene.cells.count && c.scene.cells.hematocrit > 0)
+        fail(origin + ": give cells.hematocrit or cells.count, not both");
+      c.scene_text = units::to_toml(c.scene);
+      c.name = case_name(c.scene, reference);
+      if (names.insert(c.name).second) out.cases.push_back(std::move(c));
+      std::size_t a = 0;
+      while (a < axes.size() && ++at[a] == axes[a].second.size()) at[a++] = 0;
+      if (a == axes.size()) break;
+    }
   }
   return out;
 }

@@ -10,6 +10,7 @@
 //     [base.<section>]  key = value ...         (scene keys)
 //     [pinned.<section>]  key = value ...       (scene keys, over the profile)
 //     [sweep]  "<section>.<key>" = [v1, v2, ...] (cartesian product over all listed keys)
+//   or several [[sweep]] groups: the union of their products (cases named alike kept once)
 #include <string>
 #include <vector>
 

@@ -130,7 +130,8 @@ void Suspension::report_failure(std::size_t k) const {
   if (!(moved <= max_node_step))
     throw StepFailure(fmt::format(
         "cell {} node {} moved {:.3g} lattice units in one step (limit {}) near ({:.4g}, "
-        "{:.4g}): forces too strong for the fluid to follow (raise the resolution)",
+        "{:.4g}): forces too strong for the fluid to follow (raise the resolution, or lower "
+        "flow.reynolds: stiff membranes and strong adhesion need smaller lattice time steps)",
         cell, node, moved, max_node_step, r.x, r.y));
   const double width = fluid_.ny();
   throw StepFailure(fmt::format(

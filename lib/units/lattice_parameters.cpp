@@ -76,7 +76,8 @@ LatticeParameters derive(const Scene& s) {
   p.nodes_per_cell = std::max(8, static_cast<int>(std::round(p.perimeter / s.numerics.node_spacing)));
   p.node_spacing = p.perimeter / p.nodes_per_cell;
   p.bending_constant = 4.0 * p.bending_modulus / p.node_spacing;
-  const double scale = membrane_force_scale(p.bending_modulus, p.radius, s.flow.capillary);
+  const double scale =
+      membrane_force_scale(p.bending_modulus, p.radius, s.flow.capillary, s.adhesion.energy);
   p.stretching_constant = s.numerics.stretching * scale;
   p.area_constant = s.numerics.area * scale;
   p.cell_area = cell_area;

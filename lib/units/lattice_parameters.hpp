@@ -7,7 +7,8 @@
 //   <gamma_dot> = 2 u_m / W      kappa = eta0 <gamma_dot> R0^3 / Ca
 //   tau_in = 1/2 + lambda (tau_out - 1/2)
 //   P = 2 pi R0 / sqrt(reduced area), N = round(P / spacing), l0 = P / N, k_b = 4 kappa / l0
-//   k_l = K_l F, k_s = K_s F with F = (kappa / R0) max(1, Ca)  (membrane_force_scale)
+//   k_l = K_l F, k_s = K_s F with F = (kappa / R0) max(1, Ca, eps_bar / 40)
+//   (membrane_force_scale)
 //   wall repulsion at the wall: wall_repulsion_strain k_l / l0
 //   eps_adh = eps_bar kappa / R0^2, eps = eps_adh l0^2 / (C sigma), C the flat-membrane
 //   constant of the cut-and-shifted potential at this l0/sigma and r_c/sigma, computed
@@ -26,11 +27,23 @@ namespace rbc::units {
 /// the membrane's working tensions (perimeter drifts stay below 1 %), so nodes stay off the wall.
 inline constexpr double wall_repulsion_strain = 0.05;
 
-/// The membrane's force scale (energy): the larger of the bending scale kappa/R0 and the viscous
-/// scale eta0 <gamma_dot> R0^2 = Ca kappa / R0. Stretching and area stiffnesses are given in its
-/// units, so one pair of dimensionless values holds perimeter and area at every Ca.
-inline double membrane_force_scale(double kappa, double radius, double capillary) {
-  return kappa / radius * (capillary > 1.0 ? capillary : 1.0);
+/// Adhesion enters the membrane force scale as eps_bar / this. Measured (phi = 0.46, 100 strain
+/// units), the perimeter drift of adhering cells grows with eps_bar / max(1, Ca): 1.25 % at 8.8,
+/// 3.5 % at 42, and past the 10 % guard within 0.04 strain at 245 (Ca = 0.9, eps_bar = 220.91).
+/// 40 caps that ratio where the drift is ~3.5 %; 10 would hold 1.3 % but makes the springs four
+/// times stiffer, and the explicit coupling then needs a smaller lattice time step (a lower
+/// flow.reynolds: unstable above k_l / nu0 ~ 1.5-1.75 in dense adhesive suspensions,
+/// docs/validation.md).
+inline constexpr double adhesion_stiffness_ratio = 40.0;
+
+/// The membrane's force scale (energy): the largest of the bending scale kappa/R0, the viscous
+/// scale eta0 <gamma_dot> R0^2 = Ca kappa / R0 and the adhesion scale eps_adh R0 / 40 =
+/// (eps_bar / 40) kappa / R0. Stretching and area stiffnesses are given in its units, so one pair
+/// of dimensionless values holds perimeter and area at every Ca and eps_bar.
+inline double membrane_force_scale(double kappa, double radius, double capillary, double eps_bar) {
+  double f = capillary > 1.0 ? capillary : 1.0;
+  if (eps_bar / adhesion_stiffness_ratio > f) f = eps_bar / adhesion_stiffness_ratio;
+  return kappa / radius * f;
 }
 
 /// Largest accepted Mach number u_m / cs (compressibility errors grow as Ma^2).

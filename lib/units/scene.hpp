@@ -38,9 +38,9 @@ struct Scene {
     std::string kernel = "peskin4"; ///< immersed-boundary delta: peskin4, peskin3, peskin2
     double tau_out = 1.0;           ///< relaxation time of the suspending fluid
     double node_spacing = 1.0;      ///< target membrane node spacing, lattice units
-    /// Stretching and area stiffnesses k_l, k_s in units of max(kappa, eta0 <gamma_dot> R0^3)/R0
-    /// = (kappa/R0) max(1, Ca): the larger of the bending and viscous force scales, so the
-    /// perimeter and area hold equally well from Ca = 0.9 to 90 (units/lattice_parameters.hpp).
+    /// Stretching and area stiffnesses k_l, k_s in units of (kappa/R0) max(1, Ca, eps_bar/40):
+    /// the largest of the bending, viscous and adhesion force scales, so the perimeter and area
+    /// hold from Ca = 0.9 to 90 and with strong adhesion (units/lattice_parameters.hpp).
     double stretching = 100.0;
     double area = 1e5;
   } numerics;

@@ -52,6 +52,30 @@ strain = 999.0
   EXPECT_TRUE(names.contains("ca25_lam1_eps73.63_phi0.2"));
 }
 
+// Sweep groups: each [[sweep]] its own product, the union of all (the seed's eps_bar per Ca).
+TEST(Study, SweepGroupsGiveTheUnionOfTheirProducts) {
+  Files f;
+  const auto study = f.write("s.toml", R"([study]
+name = "fig"
+[[sweep]]
+"flow.capillary" = [0.9]
+"adhesion.energy" = [0.0, 5.2]
+"cells.hematocrit" = [0.1, 0.2]
+[[sweep]]
+"flow.capillary" = [9.0]
+"adhesion.energy" = [0.0, 27.5, 53.0]
+"cells.hematocrit" = [0.1]
+)");
+  const auto profile = f.write("p.toml", "[run]\nstrain = 2.0\n");
+  const Study s = expand(study, profile);
+  ASSERT_EQ(s.cases.size(), 7u);
+  std::set<std::string> names;
+  for (const Case& c : s.cases) names.insert(c.name);
+  EXPECT_TRUE(names.contains("ca0.9_lam1_eps5.2_phi0.2"));
+  EXPECT_TRUE(names.contains("ca9_lam1_eps53_phi0.1"));
+  EXPECT_FALSE(names.contains("ca9_lam1_eps5.2_phi0.1"));
+}
+
 TEST(Study, PinnedKeysOverrideTheProfile) {
   Files f;
   const auto study = f.write("s.toml", R"([study]

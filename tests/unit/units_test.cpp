@@ -43,10 +43,15 @@ TEST(LatticeParameters, RecoverTheDimensionlessNumbers) {
   EXPECT_NEAR((p.radius * p.radius) / std::pow(p.perimeter / (2 * std::numbers::pi), 2), 0.65,
               1e-14);
   EXPECT_NEAR(p.steps_per_strain * p.shear_rate, 1.0, 1e-14);
-  Scene low = s;  // below Ca = 1 the bending scale kappa/R0 sets the stiffness
+  Scene low = s;  // below Ca = 1 and eps_bar = 40 the bending scale kappa/R0 sets the stiffness
   low.flow.capillary = 0.5;
+  low.adhesion.energy = 5.0;
   const LatticeParameters pl = derive(low);
   EXPECT_NEAR(pl.stretching_constant, 100.0 * pl.bending_modulus / pl.radius, 1e-15);
+  Scene sticky = low;  // strong adhesion: eps_bar / 40 sets it
+  sticky.adhesion.energy = 220.91;
+  const LatticeParameters ps = derive(sticky);
+  EXPECT_NEAR(ps.stretching_constant, 100.0 * 220.91 / 40.0 * ps.bending_modulus / ps.radius, 1e-14);
 }
 
 TEST(LatticeParameters, CellCountFromHematocrit) {

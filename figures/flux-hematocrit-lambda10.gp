@@ -1,0 +1,8 @@
+# Cell flux against hematocrit at {/Symbol l} = 10: one panel per Ca, one curve per adhesion energy, error bars from block averaging.
+# Body and variables: curves.gp.
+figure_title = 'Cell flux against hematocrit at {/Symbol l} = 10'
+xlabel = 'hematocrit {/Symbol f}'
+ylabel = 'Q_c / Q_0'
+panel_name = 'Ca'
+curve_name = '{/Symbol e}'
+load script_dir . '/curves.gp'
