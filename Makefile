@@ -7,6 +7,7 @@
 #                       runs take most of an hour; the pipeline tests run the same coupled code
 #                       on small cases)
 #   make build          build only
+#   make validate       the seed's claims checked against the runs (figures/validation.md)
 #   make bench          run the benchmarks (build/bin/rbc-bench)
 #   make fits           the fits that need no runs (the seed's Table 1); a study's fits are
 #                       fits/PROFILE/STUDY-{hematocrit,adhesion,viscosity}.json
@@ -30,7 +31,7 @@ PACKAGES := cmake g++ make libeigen3-dev libhdf5-dev libgsl-dev gnuplot-nox libc
             libtomlplusplus-dev nlohmann-json3-dev libfmt-dev libgtest-dev libgmock-dev \
             libbenchmark-dev
 
-.PHONY: all build deps test test-sanitize figures fits bench clean clean-runs $(FIGURES:%=figure-%)
+.PHONY: all build deps test test-sanitize figures fits validate bench clean clean-runs $(FIGURES:%=figure-%)
 .DELETE_ON_ERROR:
 # Keep every run file: init.h5 and raw.h5 are intermediate to Make but are results to us.
 .SECONDARY:
@@ -134,6 +135,18 @@ $(FITS_DIR)/%-viscosity.json: $$(addsuffix /avg.json,$$($$*_CASES)) | build
 	$(BIN)/rbc-fit viscosity $^ -o $@ --overwrite
 $(FITS_DIR)/%-adhesion.json: $(FITS_DIR)/%-hematocrit.json | build
 	$(BIN)/rbc-fit adhesion $< -o $@ --overwrite
+
+# The seed's claims (DESIGN.md sec. 6), from the fits and averages of the studies.
+validate: figures/validation.md
+figures/validation.md: $(FITS_DIR)/flux-hematocrit-hematocrit.json $(FITS_DIR)/flux-hematocrit-adhesion.json \
+                       $(FITS_DIR)/flux-hematocrit-viscosity.json $(FITS_DIR)/flux-hematocrit-lambda10-hematocrit.json \
+                       $(flux-hematocrit_CASES:%=%/avg.json) $(flux-hematocrit-lambda10_CASES:%=%/avg.json) \
+                       $(snapshots-dense_CASES:%=%/avg.json) | build
+	$(BIN)/rbc-validate --profile $(PROFILE) -o $@ --overwrite \
+	  --flux-fit $(FITS_DIR)/flux-hematocrit-hematocrit.json --adhesion-fit $(FITS_DIR)/flux-hematocrit-adhesion.json \
+	  --viscosity-fit $(FITS_DIR)/flux-hematocrit-viscosity.json --lambda10-fit $(FITS_DIR)/flux-hematocrit-lambda10-hematocrit.json \
+	  --flux-runs $(flux-hematocrit_CASES:%=%/avg.json) --lambda10-runs $(flux-hematocrit-lambda10_CASES:%=%/avg.json) \
+	  --dense-runs $(snapshots-dense_CASES:%=%/avg.json)
 
 clean-runs:
 	rm -rf $(RUNS)

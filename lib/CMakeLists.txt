@@ -1,9 +1,10 @@
 # The rbc2d library: one concept per folder (DESIGN.md sec. 4), one target.
-# Layers, each using only those after it: plot, fit, run, io, observe, suspension, ibm,
+# Layers, each using only those after it: plot, claims, fit, run, io, observe, suspension, ibm,
 # contact, fluid, membrane, analysis, study, units, lattice.
 add_library(rbc
   analysis/block_average.cpp
   analysis/steady_state.cpp
+  claims/claims.cpp
   contact/adhesion.cpp
   contact/cell_list.cpp
   contact/pair_list.cpp

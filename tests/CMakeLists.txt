@@ -23,7 +23,7 @@ rbc_test(unit_suspension unit unit/suspension_test.cpp)
 rbc_test(unit_contact unit unit/contact_test.cpp)
 rbc_test(unit_placement unit unit/placement_test.cpp)
 rbc_test(unit_clusters unit unit/clusters_test.cpp)
-rbc_test(unit_fit unit unit/fit_test.cpp)
+rbc_test(unit_fit unit unit/fit_test.cpp unit/claims_test.cpp)
 rbc_test(validation_fluid validation
   validation/poiseuille_test.cpp validation/couette_test.cpp validation/shear_wave_test.cpp
   validation/two_viscosity_test.cpp validation/conservation_test.cpp)

@@ -102,7 +102,7 @@ json optimal_adhesion(const json& hematocrit_fit) {
   for (const json& g : hematocrit_fit["groups"]) {
     const double eps = g["case"]["adhesion_energy"].get<double>();
     if (eps <= 0 || g["flux_ratio_extreme"].is_null()) continue;
-    const json key = key_without(g["case"], {"adhesion_energy"});
+    const json key = key_without(g["case"], {"adhesion_energy", "reynolds"});
     auto& [k, points] = groups[key.dump()];
     k = key;
     points.push_back({std::log(eps), g["flux_ratio_extreme"]["mean"].get<double>(),
@@ -124,7 +124,7 @@ json minimal_viscosity(const std::vector<json>& averages) {
     const std::string where = fmt::format("input {}", i + 1);
     const double eps = field(a, "case", where)["adhesion_energy"].get<double>();
     if (eps <= 0) continue;
-    json key = key_without(a["case"], {"adhesion_energy"});
+    json key = key_without(a["case"], {"adhesion_energy", "reynolds"});
     key["hematocrit"] = std::round(field(a, "hematocrit", where).get<double>() * 1e3) / 1e3;
     const json& eta = field(a, "normalized_viscosity", where);
     auto& [k, points] = groups[key.dump()];

@@ -13,6 +13,8 @@
 //                       (eps_bar > 0), quadratic in x; eps_bar* = exp(x*).
 //   minimal_viscosity   per (Ca, lambda, phi, numerics), from avg.json files: [eta] against
 //                       ln eps_bar, quadratic; the eps_bar of minimal [eta].
+// The eps_bar fits group over the channel Reynolds number too: Re is a numerical parameter
+// (DESIGN.md sec. 2), lowered where strong adhesion stiffens the membrane (study/flux-hematocrit).
 // A curve whose extreme lies at an end of its range is reported with "shape" "rising" or
 // "falling" and a null optimum.
 #include <nlohmann/json.hpp>

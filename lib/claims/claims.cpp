@@ -1,0 +1,315 @@
+#include "claims/claims.hpp"
+
+#include <fmt/format.h>
+
+#include <algorithm>
+#include <cmath>
+#include <map>
+
+namespace rbc::claims {
+namespace {
+
+using nlohmann::json;
+
+constexpr const char* reproduced = "reproduced";
+constexpr const char* not_reproduced = "not reproduced";
+constexpr const char* not_resolved = "not resolved";
+
+struct Value {
+  double mean = NAN, err = NAN;
+  bool ok() const { return std::isfinite(mean) && std::isfinite(err); }
+};
+
+Value value(const json& j) {
+  if (!j.is_object() || !j.contains("mean")) return {};
+  return {j["mean"].get<double>(), j["stderr"].get<double>()};
+}
+
+// > 0: a significantly above b; < 0: significantly below; 0: not resolved.
+int compare(Value a, Value b) {
+  const double d = a.mean - b.mean, s = 2 * std::hypot(a.err, b.err);
+  return d > s ? 1 : d < -s ? -1 : 0;
+}
+
+std::string show(Value v) { return v.ok() ? fmt::format("{:.3g} ± {:.2g}", v.mean, v.err) : "n/a"; }
+
+const json* groups(const json& fit) {
+  return fit.is_object() && fit.contains("groups") ? &fit["groups"] : nullptr;
+}
+
+// Groups of a fit by (Ca, eps_bar).
+std::map<double, std::map<double, const json*>> by_ca_eps(const json& fit) {
+  std::map<double, std::map<double, const json*>> m;
+  if (const json* g = groups(fit))
+    for (const json& x : *g)
+      m[x["case"]["capillary"].get<double>()][x["case"]["adhesion_energy"].get<double>()] = &x;
+  return m;
+}
+
+// Steady strain units a run averaged over: break-up rates from shorter runs see too few events.
+double span(const json& avg) { return avg["strain"].get<double>() - avg["steady_from"].get<double>(); }
+constexpr double min_span = 20.0;
+
+Verdict missing(int claim, const std::string& statement, const std::string& what) {
+  return {claim, statement, "no data: " + what, "", not_resolved};
+}
+
+Verdict claim1(const Evidence& e) {
+  const std::string s = "Qc/Q0(phi) has an interior maximum (an optimal hematocrit) for every Ca and eps_bar";
+  const json* g = groups(e.flux_fit);
+  if (!g || g->empty()) return missing(1, s, "no optimal-hematocrit fit");
+  int interior = 0, monotonic = 0, total = 0;
+  for (const json& x : *g) {
+    ++total;
+    interior += x["shape"] == "interior";
+    monotonic += x["shape"] == "rising" || x["shape"] == "falling";
+  }
+  return {1, s, fmt::format("{} of {} (Ca, eps_bar) groups with an interior phi*, {} monotonic", interior, total, monotonic),
+          "reproduced if every group's fitted curve peaks inside the phi range; not reproduced if a quarter of them or more are monotonic",
+          interior == total ? reproduced : 4 * monotonic >= total ? not_reproduced : not_resolved};
+}
+
+Verdict claim2(const Evidence& e) {
+  const std::string s = "At Ca = 0.9 the optimal hematocrit moves to higher phi as eps_bar grows";
+  const auto m = by_ca_eps(e.flux_fit);
+  const auto it = m.find(0.9);
+  if (it == m.end() || it->second.size() < 2) return missing(2, s, "Ca = 0.9 groups");
+  const Value lo = value((*it->second.begin()->second)["phi_star"]);
+  const Value hi = value((*it->second.rbegin()->second)["phi_star"]);
+  const int c = lo.ok() && hi.ok() ? compare(hi, lo) : 0;
+  return {2, s, fmt::format("phi* = {} at eps_bar = {}, {} at eps_bar = {}", show(lo), it->second.begin()->first,
+                            show(hi), it->second.rbegin()->first),
+          "phi* at the largest eps_bar against eps_bar = 0: significantly higher / lower",
+          c > 0 ? reproduced : c < 0 ? not_reproduced : not_resolved};
+}
+
+Verdict claim3(const Evidence& e) {
+  const std::string s = "max Qc/Q0 rises, peaks at an optimal eps_bar*, then falls; eps_bar* grows with Ca";
+  const json* g = groups(e.adhesion_fit);
+  if (!g || g->empty()) return missing(3, s, "no optimal-adhesion fit");
+  std::vector<std::pair<double, Value>> stars;
+  int interior = 0;
+  std::string measured;
+  for (const json& x : *g) {
+    const double ca = x["case"]["capillary"].get<double>();
+    const Value v = value(x["adhesion_energy_star"]);
+    interior += x["shape"] == "interior";
+    if (v.ok()) stars.emplace_back(ca, v);
+    measured += fmt::format("{}Ca {}: {} ({})", measured.empty() ? "" : "; ", ca, show(v), x["shape"].get<std::string>());
+  }
+  std::sort(stars.begin(), stars.end(), [](auto& a, auto& b) { return a.first < b.first; });
+  bool grows = stars.size() >= 2, falls = false;
+  for (std::size_t k = 1; k < stars.size(); ++k) {
+    const int c = compare(stars[k].second, stars[k - 1].second);
+    grows = grows && c >= 0;
+    falls = falls || c < 0;
+  }
+  const bool rising = grows && stars.size() >= 2 && compare(stars.back().second, stars.front().second) > 0;
+  const bool all = interior == static_cast<int>(g->size());
+  return {3, s, "eps_bar*: " + measured,
+          "reproduced if every Ca has an interior eps_bar* and eps_bar* rises significantly from the lowest to the highest Ca without a significant fall",
+          all && rising ? reproduced : (interior == 0 || falls) && g->size() >= 2 ? not_reproduced : not_resolved};
+}
+
+Verdict claim4(const Evidence& e) {
+  const std::string s = "Without adhesion the smallest max Qc/Q0 is ~0.3; adhesion lifts it to ~0.4 (Ca = 25, eps_bar ~ 200), +30 %";
+  const auto m = by_ca_eps(e.flux_fit);
+  Value smallest;
+  for (const auto& [ca, by_eps] : m)
+    if (by_eps.count(0.0)) {
+      const Value v = value((*by_eps.at(0.0))["flux_ratio_extreme"]);
+      if (v.ok() && !(v.mean >= smallest.mean)) smallest = v;
+    }
+  const auto ca25 = m.find(25.0);
+  if (!smallest.ok() || ca25 == m.end() || !ca25->second.count(0.0)) return missing(4, s, "Ca = 25 groups with phi*");
+  const Value none = value((*ca25->second.at(0.0))["flux_ratio_extreme"]);
+  const json* best = nullptr;
+  for (const auto& [eps, g] : ca25->second)
+    if (eps > 0 && (!best || std::abs(eps - 200) < std::abs((*best)["case"]["adhesion_energy"].get<double>() - 200))) best = g;
+  const Value with = best ? value((*best)["flux_ratio_extreme"]) : Value{};
+  if (!none.ok() || !with.ok()) return missing(4, s, "interior optima at Ca = 25");
+  const double gain = with.mean / none.mean - 1;
+  const double gain_err = (1 + gain) * std::hypot(with.err / with.mean, none.err / none.mean);
+  const int c = compare(with, none);
+  return {4, s, fmt::format("smallest max Qc/Q0 without adhesion {}; at Ca = 25: {} (eps_bar = 0), {} (eps_bar = {}): gain {:+.0f} ± {:.0f} %",
+                            show(smallest), show(none), show(with), (*best)["case"]["adhesion_energy"].get<double>(),
+                            100 * gain, 100 * gain_err),
+          "reproduced if the gain at Ca = 25 is significantly positive and within max(10 %, 2 errors) of +30 %; not reproduced if it is significantly not positive",
+          c > 0 && std::abs(gain - 0.3) < std::max(0.1, 2 * gain_err) ? reproduced : c <= 0 && gain + 2 * gain_err < 0.1 ? not_reproduced : not_resolved};
+}
+
+Verdict claim5(const Evidence& e) {
+  const std::string s = "Over a wide phi range adhesion first lowers [eta], then raises it; the gap reaches ~50 %";
+  // Per (Ca, phi): [eta] at eps_bar = 0, the smallest [eta] at eps_bar > 0, [eta] at the largest eps_bar.
+  std::map<std::pair<double, double>, std::map<double, Value>> eta;
+  for (const json& a : e.flux_runs)
+    eta[{a["case"]["capillary"].get<double>(), std::round(a["hematocrit"].get<double>() * 100) / 100}]
+       [a["case"]["adhesion_energy"].get<double>()] = value(a["normalized_viscosity"]);
+  if (eta.empty()) return missing(5, s, "flux-hematocrit averages");
+  int pattern = 0, opposite = 0;
+  double gap = 0;
+  for (const auto& [key, by_eps] : eta) {
+    if (!by_eps.count(0.0) || by_eps.size() < 3) continue;
+    const Value zero = by_eps.at(0.0), last = by_eps.rbegin()->second;
+    Value low = last;
+    for (const auto& [eps, v] : by_eps)
+      if (eps > 0 && v.mean < low.mean) low = v;
+    if (compare(low, zero) < 0 && compare(last, low) > 0) ++pattern;
+    if (compare(low, zero) >= 0 && compare(by_eps.begin()->second, zero) == 0 && compare(last, zero) < 0) ++opposite;
+    gap = std::max(gap, (last.mean - low.mean) / std::abs(low.mean));
+  }
+  return {5, s, fmt::format("{} of {} (Ca, phi) points lowered then raised (significantly); largest rise from the minimum {:.0f} %", pattern, eta.size(), 100 * gap),
+          "reproduced if at least half of the (Ca, phi) points show a significant dip below eps_bar = 0 and a significant rise after it",
+          2 * pattern >= static_cast<int>(eta.size()) ? reproduced : pattern == 0 && opposite > 0 ? not_reproduced : not_resolved};
+}
+
+Verdict claim6(const Evidence& e) {
+  const std::string s = "At phi = 0.46, [eta](eps_bar) has a minimum whose position depends on Ca";
+  const json* g = groups(e.viscosity_fit);
+  std::vector<std::pair<double, Value>> minima;
+  std::string measured;
+  int interior = 0, count = 0, resolved_monotonic = 0;
+  if (g)
+    for (const json& x : *g) {
+      if (std::abs(x["case"]["hematocrit"].get<double>() - 0.46) > 0.01) continue;
+      ++count;
+      interior += x["shape"] == "interior";
+      if ((x["shape"] == "rising" || x["shape"] == "falling") && x["data"].size() >= 2) {
+        const json& d = x["data"];
+        const Value first{d.front()["normalized_viscosity"].get<double>(), d.front()["stderr"].get<double>()};
+        const Value last{d.back()["normalized_viscosity"].get<double>(), d.back()["stderr"].get<double>()};
+        resolved_monotonic += compare(first, last) != 0;
+      }
+      const Value v = value(x["adhesion_energy_star"]);
+      if (v.ok()) minima.emplace_back(x["case"]["capillary"].get<double>(), v);
+      measured += fmt::format("{}Ca {}: {} ({})", measured.empty() ? "" : "; ", x["case"]["capillary"].get<double>(), show(v), x["shape"].get<std::string>());
+    }
+  if (count == 0) return missing(6, s, "a minimal-viscosity fit at phi = 0.46");
+  bool differs = false;
+  for (std::size_t a = 0; a < minima.size(); ++a)
+    for (std::size_t b = a + 1; b < minima.size(); ++b) differs = differs || compare(minima[a].second, minima[b].second) != 0;
+  return {6, s, "eps_bar of minimal [eta]: " + measured,
+          "reproduced if every Ca has an interior minimum and two of them differ significantly; not reproduced if every Ca's [eta] is monotonic in eps_bar with its end values significantly apart",
+          interior == count && differs ? reproduced : resolved_monotonic == count ? not_reproduced : not_resolved};
+}
+
+Verdict claim7(const Evidence&) {
+  return missing(7, "Shear thinning: eta_eff falls with Ca; at lambda = 1 the curves for different eps_bar merge at high Ca, at lambda = 10 they do not",
+                 "the Ca sweep at phi = 0.4 (figure 14) is not in the pipeline yet");
+}
+
+Verdict claim8(const Evidence& e) {
+  const std::string s = "At lambda = 10 aggregates do not break up, even at physiological eps_bar, and the cell flux drops sharply";
+  const auto l10 = by_ca_eps(e.lambda10_fit), l1 = by_ca_eps(e.flux_fit);
+  double breakups = 0, shortest = 1e300;
+  int adhesive = 0;
+  for (const json& a : e.lambda10_runs)
+    if (a["case"]["adhesion_energy"].get<double>() > 0 && a["aggregation"]["breakups_per_strain"].is_number()) {
+      breakups = std::max(breakups, a["aggregation"]["breakups_per_strain"].get<double>());
+      shortest = std::min(shortest, span(a));
+      ++adhesive;
+    }
+  if (!l10.count(25.0) || !l1.count(25.0) || adhesive == 0) return missing(8, s, "lambda = 10 runs and fits at Ca = 25");
+  int lower = 0, higher = 0, pairs = 0;
+  for (const auto& [eps, g] : l10.at(25.0)) {
+    if (!l1.at(25.0).count(eps)) continue;
+    const Value a = value((*g)["flux_ratio_extreme"]), b = value((*l1.at(25.0).at(eps))["flux_ratio_extreme"]);
+    if (!a.ok() || !b.ok()) continue;
+    ++pairs;
+    lower += compare(a, b) < 0;
+    higher += compare(a, b) > 0;
+  }
+  const bool long_enough = shortest >= min_span;
+  return {8, s, fmt::format("largest break-up rate at lambda = 10 with adhesion {:.3g} per strain unit (shortest steady part {:.3g} strain units); max Qc/Q0 at lambda = 10 significantly below lambda = 1 for {} of {} eps_bar (above for {})",
+                            breakups, shortest, lower, pairs, higher),
+          fmt::format("reproduced if, over steady parts of at least {} strain units, no adhesive lambda = 10 run breaks up more than 0.05 times per strain unit and max Qc/Q0 is significantly lower at lambda = 10 for most eps_bar", min_span),
+          !long_enough ? not_resolved
+          : breakups <= 0.05 && 2 * lower > pairs ? reproduced
+          : higher > 0 || breakups > 0.5 ? not_reproduced : not_resolved};
+}
+
+int peaks(const json& profile) {
+  const auto& phi = profile["phi"];
+  const std::size_t n = phi.size();
+  double mean = 0;
+  for (const auto& v : phi) mean += v.get<double>() / static_cast<double>(n);
+  // Local maxima above the mean, after a 5-row running mean (lattice-row noise).
+  std::vector<double> s(n, 0.0);
+  for (std::size_t j = 0; j < n; ++j) {
+    int k = 0;
+    for (std::size_t i = j >= 2 ? j - 2 : 0; i < std::min(n, j + 3); ++i, ++k) s[j] += phi[i].get<double>();
+    s[j] /= k;
+  }
+  int count = 0;
+  for (std::size_t j = 1; j + 1 < n; ++j) count += s[j] > s[j - 1] && s[j] >= s[j + 1] && s[j] > mean;
+  return count;
+}
+
+double central_fraction(const json& profile) {
+  const auto& y = profile["y"];
+  const auto& phi = profile["phi"];
+  double centre = 0, all = 0;
+  for (std::size_t j = 0; j < y.size(); ++j) {
+    all += phi[j].get<double>();
+    if (std::abs(y[j].get<double>() - 0.5) < 0.25) centre += phi[j].get<double>();
+  }
+  return all > 0 ? centre / all : NAN;
+}
+
+Verdict claim9(const Evidence& e) {
+  const std::string s = "At Ca = 25, phi = 0.46, eps_bar = 0 the concentration profile has three peaks; at large eps_bar the peaks go and cells gather at the centre";
+  const json *none = nullptr, *strong = nullptr;
+  for (const json& a : e.dense_runs) {
+    const double eps = a["case"]["adhesion_energy"].get<double>();
+    if (eps == 0) none = &a;
+    if (!strong || eps > (*strong)["case"]["adhesion_energy"].get<double>()) strong = &a;
+  }
+  if (!none || !strong || none == strong) return missing(9, s, "snapshots-dense averages");
+  const int p0 = peaks((*none)["concentration_profile"]), p1 = peaks((*strong)["concentration_profile"]);
+  const double c0 = central_fraction((*none)["concentration_profile"]), c1 = central_fraction((*strong)["concentration_profile"]);
+  return {9, s, fmt::format("peaks: {} at eps_bar = 0, {} at eps_bar = {}; fraction of cells in the central half {:.2f} -> {:.2f}",
+                            p0, p1, (*strong)["case"]["adhesion_energy"].get<double>(), c0, c1),
+          "reproduced if eps_bar = 0 shows 3 peaks (local maxima above the mean of the 5-row smoothed profile), the largest eps_bar fewer, and the central half holds more cells",
+          p0 == 3 && p1 < p0 && c1 > c0 ? reproduced : p0 != 3 ? not_resolved : not_reproduced};
+}
+
+Verdict claim10(const Evidence& e) {
+  const std::string s = "At lambda = 1 aggregation is reversible for physiological eps_bar and irreversible for large eps_bar";
+  double physiological = NAN, large = NAN, largest_eps = 0, observed = 0;
+  for (const json& a : e.dense_runs) {
+    const double eps = a["case"]["adhesion_energy"].get<double>();
+    const json& b = a["aggregation"]["breakups_per_strain"];
+    if (!b.is_number()) continue;
+    if (std::abs(eps - 36.81) < 1e-6) {
+      physiological = b.get<double>();
+      observed = span(a);
+    }
+    if (eps > largest_eps) {
+      largest_eps = eps;
+      large = b.get<double>();
+    }
+  }
+  if (!std::isfinite(physiological) || !std::isfinite(large)) return missing(10, s, "snapshots-dense averages at eps_bar = 36.81 and a large eps_bar");
+  return {10, s, fmt::format("break-ups per strain unit at phi = 0.46, Ca = 25 over {:.3g} steady strain units: {:.3g} at eps_bar = 36.81, {:.3g} at eps_bar = {}", observed, physiological, large, largest_eps),
+          fmt::format("over at least {} steady strain units: reproduced if the physiological case breaks up at least 0.05 times per strain unit and the largest eps_bar at most a tenth as often; not reproduced if the physiological case breaks up less", min_span),
+          observed < min_span ? not_resolved
+          : physiological >= 0.05 && large <= 0.1 * physiological ? reproduced
+          : physiological < 0.05 ? not_reproduced : not_resolved};
+}
+
+}  // namespace
+
+std::vector<Verdict> check_claims(const Evidence& e) {
+  return {claim1(e), claim2(e), claim3(e), claim4(e), claim5(e),
+          claim6(e), claim7(e), claim8(e), claim9(e), claim10(e)};
+}
+
+std::string markdown(const std::vector<Verdict>& verdicts, const std::string& profile) {
+  std::string md = fmt::format("# The seed's claims at profile `{}`\n\n"
+                               "| # | the seed says | we measure | criterion | verdict |\n|---|---|---|---|---|\n", profile);
+  for (const Verdict& v : verdicts)
+    md += fmt::format("| {} | {} | {} | {} | **{}** |\n", v.claim, v.statement, v.measured, v.criterion, v.verdict);
+  return md;
+}
+
+}  // namespace rbc::claims

@@ -1,0 +1,60 @@
+// The claims checker on synthetic evidence with known verdicts: each verdict follows its
+// stated criterion, and too little data gives "not resolved", never a verdict either way.
+#include <gtest/gtest.h>
+
+#include "claims/claims.hpp"
+
+namespace rbc::claims {
+namespace {
+
+using nlohmann::json;
+
+json estimate(double m, double e) { return {{"mean", m}, {"stderr", e}}; }
+
+json group(double ca, double eps, const char* shape, double phi_star, double max) {
+  json g{{"case", {{"capillary", ca}, {"adhesion_energy", eps}}}, {"shape", shape}};
+  g["phi_star"] = std::string(shape) == "interior" ? estimate(phi_star, 0.01) : json(nullptr);
+  g["flux_ratio_extreme"] = std::string(shape) == "interior" ? estimate(max, 0.005) : json(nullptr);
+  return g;
+}
+
+json dense(double eps, double breakups, double strain) {
+  return {{"case", {{"adhesion_energy", eps}, {"capillary", 25.0}}},
+          {"strain", strain},
+          {"steady_from", 10.0},
+          {"aggregation", {{"breakups_per_strain", breakups}}},
+          {"concentration_profile", {{"y", {0.25, 0.5, 0.75}}, {"phi", {0.3, 0.3, 0.3}}}}};
+}
+
+const Verdict& find(const std::vector<Verdict>& v, int claim) { return v.at(static_cast<std::size_t>(claim - 1)); }
+
+TEST(Claims, VerdictsFollowTheirCriteria) {
+  Evidence e;
+  e.flux_fit = {{"groups", {group(0.9, 0, "interior", 0.30, 0.30), group(0.9, 220.91, "interior", 0.40, 0.33),
+                            group(25, 0, "interior", 0.32, 0.30), group(25, 220.91, "interior", 0.35, 0.39)}}};
+  const auto v = check_claims(e);
+  EXPECT_EQ(find(v, 1).verdict, "reproduced");   // all interior
+  EXPECT_EQ(find(v, 2).verdict, "reproduced");   // phi* 0.30 -> 0.40, errors 0.01
+  EXPECT_EQ(find(v, 4).verdict, "reproduced");   // 0.30 -> 0.39: +30 %
+  EXPECT_EQ(find(v, 7).verdict, "not resolved");  // no data for it
+  e.flux_fit["groups"][3] = group(25, 220.91, "interior", 0.35, 0.29);
+  e.flux_fit["groups"][1] = group(0.9, 220.91, "rising", 0, 0);
+  const auto w = check_claims(e);
+  EXPECT_EQ(find(w, 1).verdict, "not reproduced");  // a quarter monotonic
+  EXPECT_EQ(find(w, 2).verdict, "not resolved");    // no phi* at the largest eps_bar
+  EXPECT_EQ(find(w, 4).verdict, "not reproduced");  // adhesion lowers the maximum
+}
+
+TEST(Claims, BreakUpRatesNeedLongRuns) {
+  Evidence e;
+  e.dense_runs = {dense(0, 1.5, 50), dense(36.81, 0.3, 50), dense(1060.37, 0.0, 50)};
+  EXPECT_EQ(find(check_claims(e), 10).verdict, "reproduced");
+  e.dense_runs = {dense(0, 1.5, 12), dense(36.81, 0.0, 12), dense(1060.37, 0.0, 12)};
+  EXPECT_EQ(find(check_claims(e), 10).verdict, "not resolved");  // 2 steady strain units only
+  e.dense_runs = {dense(0, 1.5, 50), dense(36.81, 0.0, 50), dense(1060.37, 0.0, 50)};
+  EXPECT_EQ(find(check_claims(e), 10).verdict, "not reproduced");
+  EXPECT_NE(markdown(check_claims(e), "quick").find("| 10 |"), std::string::npos);
+}
+
+}  // namespace
+}  // namespace rbc::claims
