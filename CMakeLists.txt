@@ -54,7 +54,10 @@ add_custom_target(rbc_version
 
 add_subdirectory(lib)
 add_subdirectory(stages)
-add_subdirectory(bench)
+# The sanitizer build runs the unit and pipeline tests only (make test-sanitize): no benchmark.
+if(NOT RBC_SANITIZE)
+  add_subdirectory(bench)
+endif()
 
 enable_testing()
 add_subdirectory(tests)

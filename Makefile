@@ -7,7 +7,8 @@
 #                       runs take most of an hour; the pipeline tests run the same coupled code
 #                       on small cases)
 #   make build          build only
-#   make validate       the seed's claims checked against the runs (figures/validation.md)
+#   make validate       the seed's claims checked against the runs (figures/validation.md) and
+#                       the report figures/index.html (every figure, caption, claims table)
 #   make bench          run the benchmarks (build/bin/rbc-bench)
 #   make fits           the fits that need no runs (the seed's Table 1); a study's fits are
 #                       fits/PROFILE/STUDY-{hematocrit,adhesion,viscosity}.json
@@ -137,7 +138,9 @@ $(FITS_DIR)/%-adhesion.json: $(FITS_DIR)/%-hematocrit.json | build
 	$(BIN)/rbc-fit adhesion $< -o $@ --overwrite
 
 # The seed's claims (DESIGN.md sec. 6), from the fits and averages of the studies.
-validate: figures/validation.md
+validate: figures/index.html
+figures/index.html: figures/validation.md $(FIGURES:%=figures/%.pdf) | build
+	$(BIN)/rbc-report --profile $(PROFILE) --validation $< $(FIGURES) -o $@ --overwrite
 figures/validation.md: $(FITS_DIR)/flux-hematocrit-hematocrit.json $(FITS_DIR)/flux-hematocrit-adhesion.json \
                        $(FITS_DIR)/flux-hematocrit-viscosity.json $(FITS_DIR)/flux-hematocrit-lambda10-hematocrit.json \
                        $(flux-hematocrit_CASES:%=%/avg.json) $(flux-hematocrit-lambda10_CASES:%=%/avg.json) \

@@ -5,12 +5,19 @@ include(GoogleTest)
 
 # One OpenMP thread per test unless a test asks for more: ctest -j runs tests side by side, and
 # oversubscribed cores make OpenMP barriers (several per coupled step) crawl.
+# ${name}_COST (seconds, optional) lets ctest -j start long tests first on a fresh build.
 function(rbc_test name label)
   add_executable(${name} ${ARGN})
   target_link_libraries(${name} PRIVATE rbc rbc_warnings GTest::gtest_main)
-  gtest_discover_tests(${name} PROPERTIES LABELS ${label} ENVIRONMENT OMP_NUM_THREADS=1
+  set(cost 1)
+  if(DEFINED ${name}_COST)
+    set(cost ${${name}_COST})
+  endif()
+  gtest_discover_tests(${name} PROPERTIES LABELS ${label} ENVIRONMENT OMP_NUM_THREADS=1 COST ${cost}
                        DISCOVERY_TIMEOUT 60)
 endfunction()
+set(validation_dense_COST 100)
+set(validation_single_cell_COST 30)
 
 rbc_test(unit_lattice unit unit/lattice_test.cpp)
 rbc_test(unit_units unit unit/units_test.cpp unit/scene_test.cpp)
@@ -24,18 +31,23 @@ rbc_test(unit_contact unit unit/contact_test.cpp)
 rbc_test(unit_placement unit unit/placement_test.cpp)
 rbc_test(unit_clusters unit unit/clusters_test.cpp)
 rbc_test(unit_fit unit unit/fit_test.cpp unit/claims_test.cpp)
-rbc_test(validation_fluid validation
-  validation/poiseuille_test.cpp validation/couette_test.cpp validation/shear_wave_test.cpp
-  validation/two_viscosity_test.cpp validation/conservation_test.cpp)
-rbc_test(validation_single_cell validation validation/single_cell_test.cpp)
-rbc_test(validation_doublet validation validation/doublet_test.cpp)
-rbc_test(validation_dense validation validation/dense_test.cpp)
+# Validation runs in the release build only (minutes of physics; under the sanitizers most of
+# an hour), so the sanitizer build does not compile it.
+if(NOT RBC_SANITIZE)
+  rbc_test(validation_fluid validation
+    validation/poiseuille_test.cpp validation/couette_test.cpp validation/shear_wave_test.cpp
+    validation/two_viscosity_test.cpp validation/conservation_test.cpp)
+  rbc_test(validation_single_cell validation validation/single_cell_test.cpp)
+  rbc_test(validation_doublet validation validation/doublet_test.cpp)
+  rbc_test(validation_dense validation validation/dense_test.cpp)
+endif()
 
 rbc_test(pipeline_stages pipeline pipeline/cell_free_test.cpp pipeline/bad_input_test.cpp
   pipeline/single_cell_test.cpp pipeline/stopping_test.cpp)
 target_compile_definitions(pipeline_stages PRIVATE RBC_BIN_DIR="${CMAKE_BINARY_DIR}/bin"
                                                    RBC_SOURCE_DIR="${CMAKE_SOURCE_DIR}")
-add_dependencies(pipeline_stages rbc-study rbc-init rbc-simulate rbc-average rbc-fit rbc-plot)
+add_dependencies(pipeline_stages rbc-study rbc-init rbc-simulate rbc-average rbc-fit rbc-plot
+                 rbc-validate rbc-report)
 # Eigen's AVX-512 complex kernels trip GCC 12's (maybe-)uninitialized warnings inside the
 # intrinsics headers (seen with -O2 -fsanitize=address).
 set_source_files_properties(validation/shear_wave_test.cpp PROPERTIES COMPILE_OPTIONS

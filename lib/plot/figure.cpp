@@ -36,6 +36,20 @@ FigureMaker figure_maker(const std::string& name) {
   return it == registry().end() ? nullptr : it->second;
 }
 
+std::string figure_caption(const std::string& name) {
+  static const std::map<std::string, std::string> captions{
+      {"poiseuille", "The cell-free channel: simulated velocity profile against the analytic parabola."},
+      {"single-cell", "One cell in shear (Ca = 1): tank-treading at lambda = 1, tumbling at lambda = 10; shapes and inclination against strain."},
+      {"snapshots-dense", "Seed Fig. 10: membranes at phi = 0.46, Ca = 25, lambda = 1 for four adhesion energies at three times."},
+      {"flux-hematocrit", "Seed Fig. 4: cell flux Qc/Q0 against hematocrit for Ca = 0.9, 9, 25, 90 and the seed's adhesion energies, with the fitted curves and the optimal hematocrit (open circles, horizontal bars: its error)."},
+      {"flux-hematocrit-lambda10", "Seed Fig. 3: cell flux against hematocrit at lambda = 10, Ca = 25, with the fitted optima."},
+      {"velocity-hematocrit", "Seed Fig. 11: mean cell velocity against hematocrit, four Ca panels."},
+      {"viscosity-hematocrit", "Seed Fig. 12: normalized viscosity [eta] against hematocrit, four Ca panels."},
+  };
+  const auto it = captions.find(name);
+  return it == captions.end() ? name : it->second;
+}
+
 std::vector<std::string> figure_names() {
   std::vector<std::string> names;
   for (const auto& [name, maker] : registry()) names.push_back(name);

@@ -62,5 +62,17 @@ TEST_F(Pipeline, RbcFitFitsTheTableAndRefusesWrongInputs) {
   EXPECT_FALSE(fs::exists(dir / "a.json"));
 }
 
+TEST_F(Pipeline, RbcReportShowsEveryFigureAndTheClaimsTable) {
+  write("validation.md", "# claims\n\n| # | says | verdict |\n|---|---|---|\n| 1 | a <b> | **reproduced** |\n");
+  ASSERT_EQ(run("rbc-report", "--profile smoke --validation validation.md poiseuille flux-hematocrit -o index.html").status, 0);
+  const std::string html = read("index.html");
+  EXPECT_NE(html.find("<img src=\"poiseuille.png\""), std::string::npos);
+  EXPECT_NE(html.find("<img src=\"flux-hematocrit.png\""), std::string::npos);
+  EXPECT_NE(html.find("<td>reproduced</td>"), std::string::npos);
+  EXPECT_NE(html.find("a &lt;b&gt;"), std::string::npos);  // table text is escaped
+  expect_one_line_refusal(run("rbc-report", "nosuchfigure -o other.html"), "unknown figure");
+  EXPECT_FALSE(fs::exists(dir / "other.html"));
+}
+
 }  // namespace
 }  // namespace rbc::pipeline
