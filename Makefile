@@ -16,7 +16,10 @@
 # e.g. LAUNCH="srun -n1 -c1").
 
 PROFILE ?= quick
-JOBS    ?= 2
+JOBS    ?= $(shell nproc 2>/dev/null || echo 2)
+# Cases run JOBS at a time (GNU Make >= 4.3 honours -j set here; two runs at once beat one run
+# on two threads on this machine, docs/performance.md).
+MAKEFLAGS += -j$(JOBS)
 LAUNCH  ?=
 BUILD   ?= build
 BIN     := $(BUILD)/bin
@@ -25,7 +28,7 @@ FITS_DIR := fits/$(PROFILE)
 PROFILE_FILE := study/profiles/$(PROFILE).toml
 STUDIES := poiseuille single-cell snapshots-dense flux-hematocrit flux-hematocrit-lambda10
 FIGURES := poiseuille single-cell snapshots-dense flux-hematocrit flux-hematocrit-lambda10 \
-           velocity-hematocrit viscosity-hematocrit
+           velocity-hematocrit viscosity-hematocrit viscosity-adhesion concentration-dense
 
 # Debian 12 packages the project needs (installed with apt-get when missing).
 PACKAGES := cmake g++ make libeigen3-dev libhdf5-dev libgsl-dev gnuplot-nox libcli11-dev \
@@ -121,6 +124,15 @@ figures/velocity-hematocrit.pdf: $(flux-hematocrit_CASES:%=%/avg.json) figures/v
 figure-viscosity-hematocrit: figures/viscosity-hematocrit.pdf
 figures/viscosity-hematocrit.pdf: $(flux-hematocrit_CASES:%=%/avg.json) figures/viscosity-hematocrit.gp $(CURVES_GP) | build
 	$(BIN)/rbc-plot viscosity-hematocrit $(filter %.json,$^) -o $@ --overwrite
+
+# Fig. 13 plots the phi = 0.46 runs of flux-hematocrit; Fig. 9 the averages of snapshots-dense.
+figure-viscosity-adhesion: figures/viscosity-adhesion.pdf
+figures/viscosity-adhesion.pdf: $(filter %_phi0.46_reynolds1/avg.json %_phi0.46_reynolds0.4/avg.json,\
+                                  $(flux-hematocrit_CASES:%=%/avg.json)) figures/viscosity-adhesion.gp $(CURVES_GP) | build
+	$(BIN)/rbc-plot viscosity-adhesion $(filter %.json,$^) -o $@ --overwrite
+figure-concentration-dense: figures/concentration-dense.pdf
+figures/concentration-dense.pdf: $(snapshots-dense_CASES:%=%/avg.json) figures/concentration-dense.gp | build
+	$(BIN)/rbc-plot concentration-dense $(filter %.json,$^) -o $@ --overwrite
 
 # Fits (rbc-fit): of a study's averages, rebuilt when any of them changes.
 fits: fits/table1.json

@@ -31,6 +31,7 @@ add_library(rbc
   observe/clusters.cpp
   observe/channel_flow.cpp
   observe/profile_average.cpp
+  plot/concentration_figure.cpp
   plot/curves_figure.cpp
   plot/figure.cpp
   plot/poiseuille_figure.cpp

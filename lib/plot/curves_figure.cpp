@@ -22,6 +22,11 @@ double case_value(const json& avg, const std::string& key) {
   return avg["case"][key].get<double>();
 }
 
+// Case values as printed in the seed (shortest form); the achieved hematocrit to 3 digits.
+std::string label(const std::string& key, double v) {
+  return key == "hematocrit" ? fmt::format("{:.3g}", v) : fmt::format("{}", v);
+}
+
 std::string words(const std::vector<std::string>& w) {
   std::string s;
   for (const auto& x : w) s += (s.empty() ? "" : " ") + x;
@@ -62,12 +67,12 @@ std::map<std::string, std::string> curves_figure(const CurvesSpec& spec, const I
   std::vector<std::string> panel_labels, counts, offsets, curve_labels;
   int block = 0;
   for (auto& [p, by_curve] : panels) {
-    panel_labels.push_back(fmt::format("{}", p));
+    panel_labels.push_back(label(spec.panel, p));
     offsets.push_back(std::to_string(block));
     counts.push_back(std::to_string(by_curve.size()));
     for (auto& [c, points] : by_curve) {
       std::sort(points.begin(), points.end());
-      curve_labels.push_back(fmt::format("{}", c));
+      curve_labels.push_back(label(spec.curve, c));
       for (const auto& [x, y, e] : points) data << fmt::format("{:.8g} {:.8g} {:.4g}\n", x, y, e);
       data << "\n\n";
       // The fitted curve of this group, if the fit has it with an interior optimum or not.

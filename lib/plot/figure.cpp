@@ -7,6 +7,7 @@ namespace rbc::plot {
 std::map<std::string, std::string> poiseuille_figure(const Inputs&, const std::string&);
 std::map<std::string, std::string> single_cell_figure(const Inputs&, const std::string&);
 std::map<std::string, std::string> snapshots_dense_figure(const Inputs&, const std::string&);
+std::map<std::string, std::string> concentration_figure(const Inputs&, const std::string&);
 
 namespace {
 FigureMaker curves(CurvesSpec spec) {
@@ -26,6 +27,10 @@ const std::map<std::string, FigureMaker>& registry() {
        curves({"velocity-hematocrit", "hematocrit", "cell_velocity", "capillary", "adhesion_energy"})},
       {"viscosity-hematocrit",
        curves({"viscosity-hematocrit", "hematocrit", "normalized_viscosity", "capillary", "adhesion_energy"})},
+      // Fig. 13: against eps_bar at one phi, curves by Ca.
+      {"viscosity-adhesion",
+       curves({"viscosity-adhesion", "adhesion_energy", "normalized_viscosity", "hematocrit", "capillary"})},
+      {"concentration-dense", &concentration_figure},
   };
   return makers;
 }
@@ -45,6 +50,8 @@ std::string figure_caption(const std::string& name) {
       {"flux-hematocrit-lambda10", "Seed Fig. 3: cell flux against hematocrit at lambda = 10, Ca = 25, with the fitted optima."},
       {"velocity-hematocrit", "Seed Fig. 11: mean cell velocity against hematocrit, four Ca panels."},
       {"viscosity-hematocrit", "Seed Fig. 12: normalized viscosity [eta] against hematocrit, four Ca panels."},
+      {"viscosity-adhesion", "Seed Fig. 13: normalized viscosity [eta] against adhesion energy at phi = 0.46, one curve per Ca."},
+      {"concentration-dense", "Seed Fig. 9: time-averaged concentration across the channel at phi = 0.46, Ca = 25, four adhesion energies (bands: one standard error)."},
   };
   const auto it = captions.find(name);
   return it == captions.end() ? name : it->second;
