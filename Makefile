@@ -17,8 +17,8 @@
 
 PROFILE ?= quick
 JOBS    ?= $(shell nproc 2>/dev/null || echo 2)
-# Cases run JOBS at a time (GNU Make >= 4.3 honours -j set here; two runs at once beat one run
-# on two threads on this machine, docs/performance.md).
+# Cases run JOBS at a time (GNU Make >= 4.3 honours -j set here): a coupled step gains nothing
+# from a second thread on this machine (docs/performance.md), so cases run side by side.
 MAKEFLAGS += -j$(JOBS)
 LAUNCH  ?=
 BUILD   ?= build
