@@ -21,6 +21,7 @@ add_library(rbc
   fluid/populations.cpp
   ibm/kernel.cpp
   io/hdf5_file.cpp
+  io/json_file.cpp
   io/output_file.cpp
   io/provenance.cpp
   io/run_files.cpp

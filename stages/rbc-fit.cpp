@@ -11,6 +11,7 @@
 
 #include "fit/optima.hpp"
 #include "fit/table_one.hpp"
+#include "io/json_file.hpp"
 #include "io/output_file.hpp"
 #include "io/provenance.hpp"
 #include "run/average.hpp"
@@ -18,24 +19,6 @@
 
 namespace {
 
-nlohmann::json read_json(const std::string& path) {
-  std::ifstream in(path);
-  if (!in) throw std::invalid_argument(path + ": cannot open");
-  try {
-    return nlohmann::json::parse(in);
-  } catch (const nlohmann::json::exception& e) {
-    throw std::invalid_argument(path + ": not JSON (" + e.what() + ")");
-  }
-}
-
-std::vector<nlohmann::json> read_averages(const std::vector<std::string>& paths) {
-  std::vector<nlohmann::json> all;
-  for (const auto& path : paths) {
-    all.push_back(read_json(path));
-    rbc::run::check_average(all.back(), path);
-  }
-  return all;
-}
 
 nlohmann::json table_one(const std::string& path, double tolerance) {
   toml::table t;
@@ -84,9 +67,9 @@ int main(int argc, char** argv) {
     if ((kind == "adhesion" || kind == "table1") && inputs.size() != 1)
       throw std::invalid_argument("rbc-fit " + kind + " takes exactly one input");
     nlohmann::json fit;
-    if (kind == "hematocrit") fit = rbc::fit::optimal_hematocrit(read_averages(inputs));
-    if (kind == "viscosity") fit = rbc::fit::minimal_viscosity(read_averages(inputs));
-    if (kind == "adhesion") fit = rbc::fit::optimal_adhesion(read_json(inputs.front()));
+    if (kind == "hematocrit") fit = rbc::fit::optimal_hematocrit(rbc::run::read_averages(inputs));
+    if (kind == "viscosity") fit = rbc::fit::minimal_viscosity(rbc::run::read_averages(inputs));
+    if (kind == "adhesion") fit = rbc::fit::optimal_adhesion(rbc::io::read_json_file(inputs.front()));
     if (kind == "table1") fit = table_one(inputs.front(), tolerance);
     const rbc::io::Provenance p = rbc::io::provenance(argc, argv);
     fit["inputs"] = inputs;

@@ -3,6 +3,7 @@
 #include <filesystem>
 #include <fstream>
 
+#include "io/json_file.hpp"
 #include "io/output_file.hpp"
 #include "plot/figure.hpp"
 #include "run/stage.hpp"
@@ -49,12 +50,7 @@ int main(int argc, char** argv) {
         in.raws.push_back(path);
         continue;
       }
-      std::ifstream file(path);
-      try {
-        in.data.push_back(nlohmann::json::parse(file));
-      } catch (const nlohmann::json::exception& e) {
-        throw std::invalid_argument(path + ": not JSON (" + e.what() + ")");
-      }
+      in.data.push_back(rbc::io::read_json_file(path));
       in.origins.push_back(path);
     }
     const std::string png = fs::path(out).replace_extension(".png").string();

@@ -4,33 +4,10 @@
 #include <iostream>
 
 #include "claims/claims.hpp"
+#include "io/json_file.hpp"
 #include "io/output_file.hpp"
 #include "run/average.hpp"
 #include "run/stage.hpp"
-
-namespace {
-
-nlohmann::json read_json(const std::string& path) {
-  if (path.empty()) return nullptr;
-  std::ifstream in(path);
-  if (!in) throw std::invalid_argument(path + ": cannot open");
-  try {
-    return nlohmann::json::parse(in);
-  } catch (const nlohmann::json::exception& e) {
-    throw std::invalid_argument(path + ": not JSON (" + e.what() + ")");
-  }
-}
-
-std::vector<nlohmann::json> read_averages(const std::vector<std::string>& paths) {
-  std::vector<nlohmann::json> all;
-  for (const auto& p : paths) {
-    all.push_back(read_json(p));
-    rbc::run::check_average(all.back(), p);
-  }
-  return all;
-}
-
-}  // namespace
 
 int main(int argc, char** argv) {
   CLI::App app{"Checks the seed's claims (DESIGN.md sec. 6) against fits and averages."};
@@ -48,10 +25,17 @@ int main(int argc, char** argv) {
   app.add_option("-o,--output", out, "Markdown table to write")->required();
   app.add_flag("--overwrite", overwrite, "replace an existing output");
   return rbc::run::stage_main("rbc-validate", argc, argv, app, [&] {
-    rbc::claims::Evidence e{read_json(flux_fit),          read_json(adhesion_fit),
-                            read_json(viscosity_fit),     read_json(lambda10_fit),
-                            read_averages(flux_runs),     read_averages(lambda10_runs),
-                            read_averages(dense_runs)};
+    // An option not given is an empty fit: its claims come out "not resolved".
+    const auto fit = [](const std::string& path) {
+      return path.empty() ? nlohmann::json(nullptr) : rbc::io::read_json_file(path);
+    };
+    rbc::claims::Evidence e{fit(flux_fit),
+                            fit(adhesion_fit),
+                            fit(viscosity_fit),
+                            fit(lambda10_fit),
+                            rbc::run::read_averages(flux_runs),
+                            rbc::run::read_averages(lambda10_runs),
+                            rbc::run::read_averages(dense_runs)};
     const std::string md = rbc::claims::markdown(rbc::claims::check_claims(e), profile);
     rbc::io::OutputFile output(out, overwrite);
     std::ofstream(output.partial()) << md;

@@ -10,6 +10,7 @@
 
 #include "analysis/block_average.hpp"
 #include "analysis/steady_state.hpp"
+#include "io/json_file.hpp"
 #include "observe/clusters.hpp"
 #include "suspension/channel.hpp"
 
@@ -229,6 +230,15 @@ void check_average(const json& avg, const std::string& origin) {
   for (const char* key : {"y", "u", "stderr"})
     if (!avg["velocity_profile"].contains(key) || !avg["velocity_profile"][key].is_array())
       throw std::invalid_argument(origin + ": velocity_profile lacks \"" + key + "\"");
+}
+
+std::vector<json> read_averages(const std::vector<std::string>& paths) {
+  std::vector<json> all;
+  for (const auto& path : paths) {
+    all.push_back(io::read_json_file(path));
+    check_average(all.back(), path);
+  }
+  return all;
 }
 
 }  // namespace rbc::run

@@ -4,6 +4,8 @@
 #include <nlohmann/json.hpp>
 #include <optional>
 #include <span>
+#include <string>
+#include <vector>
 
 #include "io/run_files.hpp"
 
@@ -29,5 +31,8 @@ double flux_ratio_relative_error(std::span<const double> mean_velocity,
 
 /// Fields every avg.json has (rbc-plot and rbc-fit refuse files without them).
 void check_average(const nlohmann::json& avg, const std::string& origin);
+
+/// Reads avg.json files and checks each (io::read_json_file, check_average).
+std::vector<nlohmann::json> read_averages(const std::vector<std::string>& paths);
 
 }  // namespace rbc::run
