@@ -22,13 +22,20 @@ JOBS    ?= $(shell nproc 2>/dev/null || echo 2)
 MAKEFLAGS += -j$(JOBS)
 LAUNCH  ?=
 BUILD   ?= build
-BIN     := $(BUILD)/bin
-RUNS    := runs/$(PROFILE)
-FITS_DIR := fits/$(PROFILE)
+BIN     := $(abspath $(BUILD))/bin
+# Where runs, fits and made figures go (default: here; the pipeline test uses a temporary one).
+WORK    ?= .
+RUNS    := $(WORK)/runs/$(PROFILE)
+FITS_DIR := $(WORK)/fits/$(PROFILE)
+FIG_DIR := $(WORK)/figures
 PROFILE_FILE := study/profiles/$(PROFILE).toml
-STUDIES := poiseuille single-cell snapshots-dense flux-hematocrit flux-hematocrit-lambda10
-FIGURES := poiseuille single-cell snapshots-dense flux-hematocrit flux-hematocrit-lambda10 \
-           velocity-hematocrit viscosity-hematocrit viscosity-adhesion concentration-dense
+# Every study but table1 (which has no runs); a figure's runs are those of its study.
+STUDIES := $(filter-out table1,$(basename $(notdir $(wildcard study/*.toml))))
+# The seed's figures 1-15 in its order, then the two validation figures.
+FIGURES := snapshots-lambda1 snapshots-lambda10 flux-hematocrit-lambda10 flux-hematocrit \
+           flux-adhesion snapshots-ca0.9 snapshots-ca9 streamlines concentration-dense \
+           snapshots-dense velocity-hematocrit viscosity-hematocrit viscosity-adhesion \
+           viscosity-capillary schematic poiseuille single-cell
 
 # Debian 12 packages the project needs (installed with apt-get when missing).
 PACKAGES := cmake g++ make libeigen3-dev libhdf5-dev libgsl-dev gnuplot-nox libcli11-dev \
@@ -83,6 +90,7 @@ $(RUNS)/%.mk: study/%.toml $(PROFILE_FILE) | build
 	@mkdir -p $(RUNS)
 	$(BIN)/rbc-study $< --profile $(PROFILE_FILE) --runs $(RUNS) --make $@ > /dev/null
 
+.SECONDEXPANSION:
 # The stages, chained by files. Binaries are order-only prerequisites: rebuilding the code
 # does not rerun finished cases (make clean-runs does); a changed scene does.
 $(RUNS)/%/init.h5: $(RUNS)/%/scene.toml | build
@@ -94,52 +102,44 @@ $(RUNS)/%/raw.h5: $(RUNS)/%/init.h5 | build
 $(RUNS)/%/avg.json: $(RUNS)/%/raw.h5 | build
 	$(BIN)/rbc-average $< -o $@ --overwrite
 
-figure-poiseuille: figures/poiseuille.pdf
-figures/poiseuille.pdf: $(poiseuille_CASES:%=%/avg.json) figures/poiseuille.gp | build
-	$(BIN)/rbc-plot poiseuille $(filter %.json,$^) -o $@ --overwrite
+# Figures by what rbc-plot reads: membranes and fields (raw.h5), averages (avg.json), or
+# averages with the study's fits. Each depends on its runs, its script and the shared body
+# it loads.
+RAW_FIGURES := snapshots-lambda1 snapshots-lambda10 snapshots-ca0.9 snapshots-ca9 snapshots-dense \
+               streamlines schematic single-cell
+AVG_FIGURES := velocity-hematocrit viscosity-hematocrit concentration-dense viscosity-capillary poiseuille
+HEMATOCRIT_FIT_FIGURES := flux-hematocrit flux-hematocrit-lambda10
+shared_gp = $(if $(filter snapshots-%,$1),figures/snapshots.gp,$(if $(filter flux-% velocity-% viscosity-%,$1),figures/curves.gp))
 
-figure-single-cell: figures/single-cell.pdf
-figures/single-cell.pdf: $(single-cell_CASES:%=%/raw.h5) $(single-cell_CASES:%=%/avg.json) \
-                         figures/single-cell.gp | build
-	$(BIN)/rbc-plot single-cell $(filter %.h5,$^) -o $@ --overwrite
+$(FIGURES:%=figure-%): figure-%: $(FIG_DIR)/%.pdf
 
-figure-snapshots-dense: figures/snapshots-dense.pdf
-figures/snapshots-dense.pdf: $(snapshots-dense_CASES:%=%/raw.h5) figures/snapshots-dense.gp | build
-	$(BIN)/rbc-plot snapshots-dense $(filter %.h5,$^) -o $@ --overwrite
-
-# Observables against phi with error bars (lib/plot/curves_figure.cpp); the flux figures carry
-# their optimal-hematocrit fits. Figures 11 and 12 plot the runs of the flux-hematocrit study.
-CURVES_GP := figures/curves.gp
-figure-flux-hematocrit: figures/flux-hematocrit.pdf
-figures/flux-hematocrit.pdf: $(flux-hematocrit_CASES:%=%/avg.json) $(FITS_DIR)/flux-hematocrit-hematocrit.json \
-                             figures/flux-hematocrit.gp $(CURVES_GP) | build
-	$(BIN)/rbc-plot flux-hematocrit $(filter %.json,$^) -o $@ --overwrite
-figure-flux-hematocrit-lambda10: figures/flux-hematocrit-lambda10.pdf
-figures/flux-hematocrit-lambda10.pdf: $(flux-hematocrit-lambda10_CASES:%=%/avg.json) \
-    $(FITS_DIR)/flux-hematocrit-lambda10-hematocrit.json figures/flux-hematocrit-lambda10.gp $(CURVES_GP) | build
-	$(BIN)/rbc-plot flux-hematocrit-lambda10 $(filter %.json,$^) -o $@ --overwrite
-figure-velocity-hematocrit: figures/velocity-hematocrit.pdf
-figures/velocity-hematocrit.pdf: $(flux-hematocrit_CASES:%=%/avg.json) figures/velocity-hematocrit.gp $(CURVES_GP) | build
-	$(BIN)/rbc-plot velocity-hematocrit $(filter %.json,$^) -o $@ --overwrite
-figure-viscosity-hematocrit: figures/viscosity-hematocrit.pdf
-figures/viscosity-hematocrit.pdf: $(flux-hematocrit_CASES:%=%/avg.json) figures/viscosity-hematocrit.gp $(CURVES_GP) | build
-	$(BIN)/rbc-plot viscosity-hematocrit $(filter %.json,$^) -o $@ --overwrite
-
-# Fig. 13 plots the phi = 0.46 runs of flux-hematocrit; Fig. 9 the averages of snapshots-dense.
-figure-viscosity-adhesion: figures/viscosity-adhesion.pdf
-figures/viscosity-adhesion.pdf: $(filter %_phi0.46_reynolds1/avg.json %_phi0.46_reynolds0.4/avg.json,\
-                                  $(flux-hematocrit_CASES:%=%/avg.json)) figures/viscosity-adhesion.gp $(CURVES_GP) | build
-	$(BIN)/rbc-plot viscosity-adhesion $(filter %.json,$^) -o $@ --overwrite
-figure-concentration-dense: figures/concentration-dense.pdf
-figures/concentration-dense.pdf: $(snapshots-dense_CASES:%=%/avg.json) figures/concentration-dense.gp | build
-	$(BIN)/rbc-plot concentration-dense $(filter %.json,$^) -o $@ --overwrite
+$(RAW_FIGURES:%=$(FIG_DIR)/%.pdf): $(FIG_DIR)/%.pdf: $$(addsuffix /raw.h5,$$($$*_CASES)) \
+    figures/%.gp $$(call shared_gp,$$*) | build
+	@mkdir -p $(FIG_DIR)
+	$(BIN)/rbc-plot $* $(filter %.h5,$^) --script figures/$*.gp -o $@ --overwrite
+$(AVG_FIGURES:%=$(FIG_DIR)/%.pdf): $(FIG_DIR)/%.pdf: $$(addsuffix /avg.json,$$($$*_CASES)) \
+    figures/%.gp $$(call shared_gp,$$*) | build
+	@mkdir -p $(FIG_DIR)
+	$(BIN)/rbc-plot $* $(filter %.json,$^) --script figures/$*.gp -o $@ --overwrite
+$(HEMATOCRIT_FIT_FIGURES:%=$(FIG_DIR)/%.pdf): $(FIG_DIR)/%.pdf: $$(addsuffix /avg.json,$$($$*_CASES)) \
+    $(FITS_DIR)/%-hematocrit.json figures/%.gp figures/curves.gp | build
+	@mkdir -p $(FIG_DIR)
+	$(BIN)/rbc-plot $* $(filter %.json,$^) --script figures/$*.gp -o $@ --overwrite
+# Fig. 13 with its fitted minima; Fig. 5 from the fits alone.
+$(FIG_DIR)/viscosity-adhesion.pdf: $(viscosity-adhesion_CASES:%=%/avg.json) $(FITS_DIR)/viscosity-adhesion-viscosity.json \
+    figures/viscosity-adhesion.gp figures/curves.gp | build
+	@mkdir -p $(FIG_DIR)
+	$(BIN)/rbc-plot viscosity-adhesion $(filter %.json,$^) --script figures/viscosity-adhesion.gp -o $@ --overwrite
+$(FIG_DIR)/flux-adhesion.pdf: $(FITS_DIR)/flux-adhesion-hematocrit.json $(FITS_DIR)/flux-adhesion-adhesion.json \
+    figures/flux-adhesion.gp | build
+	@mkdir -p $(FIG_DIR)
+	$(BIN)/rbc-plot flux-adhesion $(filter %.json,$^) --script figures/flux-adhesion.gp -o $@ --overwrite
 
 # Fits (rbc-fit): of a study's averages, rebuilt when any of them changes.
-fits: fits/table1.json
-fits/table1.json: study/table1.toml | build
-	@mkdir -p fits
+fits: $(WORK)/fits/table1.json
+$(WORK)/fits/table1.json: study/table1.toml | build
+	@mkdir -p $(WORK)/fits
 	$(BIN)/rbc-fit table1 $< -o $@ --overwrite
-.SECONDEXPANSION:
 $(FITS_DIR)/%-hematocrit.json: $$(addsuffix /avg.json,$$($$*_CASES)) | build
 	@mkdir -p $(FITS_DIR)
 	$(BIN)/rbc-fit hematocrit $^ -o $@ --overwrite
@@ -150,10 +150,10 @@ $(FITS_DIR)/%-adhesion.json: $(FITS_DIR)/%-hematocrit.json | build
 	$(BIN)/rbc-fit adhesion $< -o $@ --overwrite
 
 # The seed's claims (DESIGN.md sec. 6), from the fits and averages of the studies.
-validate: figures/index.html
-figures/index.html: figures/validation.md $(FIGURES:%=figures/%.pdf) | build
+validate: $(FIG_DIR)/index.html
+$(FIG_DIR)/index.html: $(FIG_DIR)/validation.md $(FIGURES:%=$(FIG_DIR)/%.pdf) $(WORK)/fits/table1.json | build
 	$(BIN)/rbc-report --profile $(PROFILE) --validation $< $(FIGURES) -o $@ --overwrite
-figures/validation.md: $(FITS_DIR)/flux-hematocrit-hematocrit.json $(FITS_DIR)/flux-hematocrit-adhesion.json \
+$(FIG_DIR)/validation.md: $(FITS_DIR)/flux-hematocrit-hematocrit.json $(FITS_DIR)/flux-hematocrit-adhesion.json \
                        $(FITS_DIR)/flux-hematocrit-viscosity.json $(FITS_DIR)/flux-hematocrit-lambda10-hematocrit.json \
                        $(flux-hematocrit_CASES:%=%/avg.json) $(flux-hematocrit-lambda10_CASES:%=%/avg.json) \
                        $(snapshots-dense_CASES:%=%/avg.json) | build

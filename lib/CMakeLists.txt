@@ -30,14 +30,20 @@ add_library(rbc
   membrane/membrane_model.cpp
   observe/cell_sample.cpp
   observe/clusters.cpp
+  observe/field_snapshot.cpp
   observe/channel_flow.cpp
   observe/profile_average.cpp
+  observe/stream_function.cpp
   plot/concentration_figure.cpp
   plot/curves_figure.cpp
   plot/figure.cpp
+  plot/flux_adhesion_figure.cpp
+  plot/membranes_table.cpp
   plot/poiseuille_figure.cpp
+  plot/schematic_figure.cpp
   plot/single_cell_figure.cpp
-  plot/snapshots_dense_figure.cpp
+  plot/snapshots_figure.cpp
+  plot/streamlines_figure.cpp
   run/average.cpp
   run/progress.cpp
   run/simulate.cpp

@@ -30,7 +30,8 @@ double read_double_attribute(const H5::H5Object& object, const std::string& name
   return value;
 }
 
-GrowingDataset::GrowingDataset(H5::Group& group, const std::string& name, hsize_t width)
+GrowingDataset::GrowingDataset(H5::Group& group, const std::string& name, hsize_t width,
+                               const H5::PredType& stored)
     : width_(width) {
   const hsize_t dims[2] = {0, width};
   const hsize_t max_dims[2] = {H5S_UNLIMITED, width};
@@ -39,8 +40,7 @@ GrowingDataset::GrowingDataset(H5::Group& group, const std::string& name, hsize_
   // ~4 KiB chunks at least: small enough to flush often, large enough not to bloat the file.
   const hsize_t chunk[2] = {std::max<hsize_t>(1, 512 / width), width};
   properties.setChunk(rank, chunk);
-  dataset_ = group.createDataSet(name, H5::PredType::NATIVE_DOUBLE,
-                                 H5::DataSpace(rank, dims, max_dims), properties);
+  dataset_ = group.createDataSet(name, stored, H5::DataSpace(rank, dims, max_dims), properties);
 }
 
 void GrowingDataset::append(const double* row) {

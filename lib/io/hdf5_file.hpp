@@ -14,10 +14,12 @@ void write_attribute(H5::H5Object& object, const std::string& name, double value
 std::string read_string_attribute(const H5::H5Object& object, const std::string& name);
 double read_double_attribute(const H5::H5Object& object, const std::string& name);
 
-/// A dataset of rows of `width` doubles (width 1: a plain series), extended one row at a time.
+/// A dataset of rows of `width` doubles (width 1: a plain series), extended one row at a time;
+/// stored as `stored` (e.g. NATIVE_FLOAT for pictures of fields, converted by HDF5 on write).
 class GrowingDataset {
  public:
-  GrowingDataset(H5::Group& group, const std::string& name, hsize_t width);
+  GrowingDataset(H5::Group& group, const std::string& name, hsize_t width,
+                 const H5::PredType& stored = H5::PredType::NATIVE_DOUBLE);
   void append(const double* row);
   void append(double value) { append(&value); }
   hsize_t rows() const { return rows_; }

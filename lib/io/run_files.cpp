@@ -92,7 +92,9 @@ CaseHeader read_init(const std::string& path) {
 RawWriter::RawWriter(const std::string& path, const CaseHeader& header, const Provenance& p)
     : profile_width_(static_cast<std::size_t>(header.parameters.ny)),
       cells_(static_cast<std::size_t>(header.parameters.cells)),
-      nodes_(cells_ * static_cast<std::size_t>(header.parameters.nodes_per_cell)) {
+      nodes_(cells_ * static_cast<std::size_t>(header.parameters.nodes_per_cell)),
+      field_size_(static_cast<std::size_t>(header.parameters.nx) *
+                  static_cast<std::size_t>(header.parameters.ny)) {
   guarded(path, [&] {
     file_ = H5::H5File(path, H5F_ACC_TRUNC);
     write_header(file_, "rbc2d-raw", header, p);
@@ -125,6 +127,19 @@ RawWriter::RawWriter(const std::string& path, const CaseHeader& header, const Pr
       H5::Group snapshots = file_.createGroup("snapshots");
       snapshot_strain_ = std::make_unique<GrowingDataset>(snapshots, "strain", 1);
       snapshot_nodes_ = std::make_unique<GrowingDataset>(snapshots, "nodes", 2 * nodes_);
+    }
+    if (header.parameters.field_interval > 0) {
+      H5::Group fields = file_.createGroup("fields");
+      write_attribute(fields, "nx", static_cast<double>(header.parameters.nx));
+      write_attribute(fields, "ny", static_cast<double>(header.parameters.ny));
+      const auto field = [&](const char* name) {
+        return std::make_unique<GrowingDataset>(fields, name, field_size_, H5::PredType::NATIVE_FLOAT);
+      };
+      field_strain_ = std::make_unique<GrowingDataset>(fields, "strain", 1);
+      field_ux_ = field("velocity_x");
+      field_uy_ = field("velocity_y");
+      field_rho_ = field("density");
+      field_inside_ = field("inside");
     }
     return 0;
   });
@@ -178,7 +193,30 @@ void RawWriter::append_snapshot(double strain, std::span<const membrane::Vec2> n
   file_.flush(H5F_SCOPE_GLOBAL);
 }
 
+void RawWriter::append_fields(double strain, const observe::FieldSnapshot& f) {
+  if (!field_strain_) throw std::logic_error("field snapshot in a run without field_every");
+  for (const std::vector<double>* v : {&f.velocity_x, &f.velocity_y, &f.density, &f.inside})
+    if (v->size() != field_size_) throw std::logic_error("field snapshot has the wrong size");
+  field_strain_->append(strain);
+  field_ux_->append(f.velocity_x.data());
+  field_uy_->append(f.velocity_y.data());
+  field_rho_->append(f.density.data());
+  field_inside_->append(f.inside.data());
+  file_.flush(H5F_SCOPE_GLOBAL);
+}
+
 void RawWriter::close() { file_.close(); }
+
+observe::FieldSnapshot RawSeries::fields(std::size_t k) const {
+  if (k >= field_strain.size()) throw std::out_of_range("no such field snapshot");
+  const int nx = header.parameters.nx, ny = header.parameters.ny;
+  const auto size = static_cast<std::ptrdiff_t>(nx) * ny;
+  const auto slice = [&](const std::vector<double>& all) {
+    const auto first = all.begin() + static_cast<std::ptrdiff_t>(k) * size;
+    return std::vector<double>(first, first + size);
+  };
+  return {nx, ny, slice(field_velocity_x), slice(field_velocity_y), slice(field_density), slice(field_inside)};
+}
 
 RawSeries read_raw(const std::string& path) {
   return guarded(path, [&] {
@@ -230,6 +268,20 @@ RawSeries read_raw(const std::string& path) {
            s.concentration_profile.size() == n * static_cast<std::size_t>(s.header.parameters.ny) &&
            s.snapshot_nodes.size() == s.snapshot_strain.size() * 2 * nodes;
       if (!ok) throw std::invalid_argument("cell series have inconsistent lengths (truncated file?)");
+    }
+    if (file.nameExists("fields")) {
+      const H5::Group fields = file.openGroup("fields");
+      const auto size = static_cast<hsize_t>(s.header.parameters.nx) *
+                        static_cast<hsize_t>(s.header.parameters.ny);
+      s.field_strain = read_dataset(fields, "strain");
+      bool ok = true;
+      for (auto [name, into] : {std::pair{"velocity_x", &s.field_velocity_x}, std::pair{"velocity_y", &s.field_velocity_y},
+                                std::pair{"density", &s.field_density}, std::pair{"inside", &s.field_inside}}) {
+        hsize_t w = 0;
+        *into = read_dataset(fields, name, &w);
+        ok = ok && w == size && into->size() == s.field_strain.size() * size;
+      }
+      if (!ok) throw std::invalid_argument("field snapshots have inconsistent sizes (truncated file?)");
     }
     return s;
   });

@@ -10,7 +10,10 @@
 //            breakups since the previous row; crossings: net centroid crossings of x = 0 since
 //            the start; velocity and concentration profiles are means over the interval
 //            (observe/profile_average.hpp)), and membrane snapshots in group "snapshots" (strain, and
-//            nodes: one row of all (x, y) per snapshot).
+//            nodes: one row of all (x, y) per snapshot). With run.field_every > 0, field
+//            snapshots in group "fields" (attributes nx, ny; strain, and velocity_x, velocity_y,
+//            density, inside: one row of nx * ny per snapshot, index y * nx + x, stored as
+//            32-bit floats: they are for pictures and stream functions, not for restarts).
 #include <memory>
 #include <string>
 #include <vector>
@@ -19,13 +22,15 @@
 #include "io/provenance.hpp"
 #include "membrane/vec2.hpp"
 #include "observe/cell_sample.hpp"
+#include "observe/field_snapshot.hpp"
 #include "units/lattice_parameters.hpp"
 #include "units/scene.hpp"
 
 namespace rbc::io {
 
-/// 2: series/crossings and interval-averaged profiles. Files of another version are refused.
-inline constexpr double run_file_version = 2;
+/// 2: series/crossings and interval-averaged profiles; 3: run.field_every and group "fields".
+/// Files of another version are refused.
+inline constexpr double run_file_version = 3;
 
 /// What every run file starts with.
 struct CaseHeader {
@@ -58,6 +63,8 @@ class RawWriter {
   RawWriter(const std::string& path, const CaseHeader& header, const Provenance& p);
   void append(const SeriesRow& row);  // flushed to disk at once
   void append_snapshot(double strain, std::span<const membrane::Vec2> nodes);
+  /// Needs parameters.field_interval > 0 (the group is made only then).
+  void append_fields(double strain, const observe::FieldSnapshot& fields);
   void close();
 
  private:
@@ -67,9 +74,11 @@ class RawWriter {
   std::unique_ptr<GrowingDataset> cell_x_, cell_y_, cell_vx_, cell_vy_, cell_angle_, cell_phase_,
       area_drift_, perimeter_drift_, concentration_, clusters_, aggregated_, cluster_size_,
       breakups_, crossings_, snapshot_strain_, snapshot_nodes_;
+  std::unique_ptr<GrowingDataset> field_strain_, field_ux_, field_uy_, field_rho_, field_inside_;
   std::size_t profile_width_;
   std::size_t cells_;
   std::size_t nodes_;
+  std::size_t field_size_;
 };
 
 struct RawSeries {
@@ -83,8 +92,13 @@ struct RawSeries {
   std::vector<double> crossings;  ///< net centroid crossings of x = 0 since the start
   std::vector<double> snapshot_strain;
   std::vector<double> snapshot_nodes;  ///< snapshots x (2 x all nodes): x0 y0 x1 y1 ...
+  std::vector<double> field_strain;    ///< field snapshots (empty without them)
+  /// field snapshots x (nx x ny), index y * nx + x
+  std::vector<double> field_velocity_x, field_velocity_y, field_density, field_inside;
   std::size_t rows() const { return step.size(); }
   std::size_t cells() const { return static_cast<std::size_t>(header.parameters.cells); }
+  /// Field snapshot k (of field_strain) as written.
+  observe::FieldSnapshot fields(std::size_t k) const;
 };
 
 RawSeries read_raw(const std::string& path);

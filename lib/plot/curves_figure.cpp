@@ -27,6 +27,22 @@ std::string label(const std::string& key, double v) {
   return key == "hematocrit" ? fmt::format("{:.3g}", v) : fmt::format("{}", v);
 }
 
+// Whether fit group g is the one of (panel p, curve c): matched on the curve key and, where the
+// group names it, the panel key (a hematocrit to 0.01: fits record the achieved phi rounded).
+bool fitted_group(const json& g, const CurvesSpec& spec, double p, double c) {
+  if (!g.contains("coefficients") || !g["case"].contains(spec.curve) || g["case"][spec.curve] != c)
+    return false;
+  if (!g["case"].contains(spec.panel)) return true;
+  const double gp = g["case"][spec.panel].get<double>();
+  return spec.panel == "hematocrit" ? std::abs(gp - p) < 0.01 : gp == p;
+}
+
+double first_positive(const std::vector<std::array<double, 3>>& sorted) {
+  for (const auto& point : sorted)
+    if (point[0] > 0) return point[0];
+  return 0.0;
+}
+
 std::string words(const std::vector<std::string>& w) {
   std::string s;
   for (const auto& x : w) s += (s.empty() ? "" : " ") + x;
@@ -45,9 +61,9 @@ std::map<std::string, std::string> curves_figure(const CurvesSpec& spec, const I
   for (std::size_t i = 0; i < in.data.size(); ++i) {
     const json& d = in.data[i];
     if (d.contains("fit")) {
-      if (d["fit"] != "optimal_hematocrit" || fit)
+      if ((d["fit"] != "optimal_hematocrit" && d["fit"] != "minimal_viscosity") || fit)
         throw std::invalid_argument(in.origins[i] + ": figure " + spec.name +
-                                    " takes at most one optimal_hematocrit fit");
+                                    " takes at most one fit, optimal_hematocrit or minimal_viscosity");
       fit = &d;
       continue;
     }
@@ -79,23 +95,29 @@ std::map<std::string, std::string> curves_figure(const CurvesSpec& spec, const I
       bool drawn = false;
       if (fit)
         for (const json& g : (*fit)["groups"]) {
-          if (g["case"][spec.panel] != p || g["case"][spec.curve] != c || !g.contains("coefficients")) continue;
-          const double lo = points.front()[0], hi = points.back()[0];
+          if (!fitted_group(g, spec, p, c)) continue;
+          const bool in_phi = (*fit)["fit"] == "optimal_hematocrit";
+          // phi (a0 + a1 phi + ...) over the data, or b0 + b1 ln x + ... over its eps_bar > 0.
+          double lo = points.front()[0], hi = points.back()[0];
+          if (!in_phi) lo = first_positive(points);
+          if (!(lo > 0) && !in_phi) continue;
           const auto& k = g["coefficients"];
           for (int s = 0; s <= 60; ++s) {
-            const double x = lo + (hi - lo) * s / 60.0;
-            double y = 0, xp = x;
-            for (const auto& a : k) {  // powers 1, 2, (3): phi (a0 + a1 phi + a2 phi^2)
-              y += a.get<double>() * xp;
-              xp *= x;
+            const double x = in_phi ? lo + (hi - lo) * s / 60.0 : lo * std::pow(hi / lo, s / 60.0);
+            const double t = in_phi ? x : std::log(x);
+            double y = 0, tp = in_phi ? t : 1.0;
+            for (const auto& a : k) {
+              y += a.get<double>() * tp;
+              tp *= t;
             }
             curves << fmt::format("{:.6g} {:.6g}\n", x, y);
           }
           curves << "\n\n";
-          if (!g["phi_star"].is_null())
-            curves << fmt::format("{:.6g} {:.6g} {:.4g}\n", g["phi_star"]["mean"].get<double>(),
-                                  g["flux_ratio_extreme"]["mean"].get<double>(),
-                                  g["phi_star"]["stderr"].get<double>());
+          const char* star = in_phi ? "phi_star" : "adhesion_energy_star";
+          const char* extreme = in_phi ? "flux_ratio_extreme" : "normalized_viscosity_extreme";
+          if (!g[star].is_null())
+            curves << fmt::format("{:.6g} {:.6g} {:.4g}\n", g[star]["mean"].get<double>(),
+                                  g[extreme]["mean"].get<double>(), g[star]["stderr"].get<double>());
           else
             curves << "nan nan nan\n";
           curves << "\n\n";
@@ -107,7 +129,20 @@ std::map<std::string, std::string> curves_figure(const CurvesSpec& spec, const I
     }
   }
   if (!data || !curves) throw std::runtime_error(data_path + ": cannot write");
+  double min_positive = 0.0, hematocrit_sum = 0.0;
+  bool zero_x = false;
+  for (const json& d : in.data)
+    if (!d.contains("fit")) {
+      const double x = case_value(d, spec.x);
+      zero_x = zero_x || x <= 0;
+      if (x > 0 && (min_positive == 0.0 || x < min_positive)) min_positive = x;
+      hematocrit_sum += d["hematocrit"].get<double>();
+    }
+  const double mean_hematocrit = hematocrit_sum / static_cast<double>(in.data.size() - (fit ? 1 : 0));
   return {{"table", "'" + data_path + "'"},
+          {"min_positive_x", fmt::format("{:.6g}", min_positive)},
+          {"has_zero_x", zero_x ? "1" : "0"},
+          {"mean_hematocrit", fmt::format("{:.6g}", mean_hematocrit)},
           {"fit_table", "'" + fit_path + "'"},
           {"with_fit", fit ? "1" : "0"},
           {"panels", std::to_string(panels.size())},

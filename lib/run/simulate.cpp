@@ -8,6 +8,7 @@
 #include "fluid/health.hpp"
 #include "observe/cell_sample.hpp"
 #include "observe/channel_flow.hpp"
+#include "observe/field_snapshot.hpp"
 #include "observe/profile_average.hpp"
 #include "run/average.hpp"
 #include "run/progress.hpp"
@@ -93,10 +94,15 @@ double simulate(const io::CaseHeader& header, const std::vector<membrane::Vec2>&
     if (with_cells) raw.append_snapshot(static_cast<double>(step) / p.steps_per_strain,
                                         suspension.cells().nodes());
   };
+  const auto fields = [&](std::int64_t step) {
+    if (p.field_interval > 0)
+      raw.append_fields(static_cast<double>(step) / p.steps_per_strain, observe::field_snapshot(suspension));
+  };
 
   profiles.add(suspension);
   record(0);
   snapshot(0);
+  fields(0);
   for (std::int64_t step = 1; step <= steps; ++step) {
     try {
       suspension.step();
@@ -106,18 +112,23 @@ double simulate(const io::CaseHeader& header, const std::vector<membrane::Vec2>&
     if (step % profile_every == 0 || step % interval == 0) profiles.add(suspension);
     if (step % interval == 0) record(step);
     if (step % p.snapshot_interval == 0) snapshot(step);
+    if (p.field_interval > 0 && step % p.field_interval == 0) fields(step);
     progress.update(step);
     const double reached = static_cast<double>(step) / p.steps_per_strain;
     if (target > 0 && step % interval == 0 && reached >= min_strain) {
       const double error = flux_ratio_relative_error(fluxes, cell_velocities);
       if (error <= target) {
         if (step % p.snapshot_interval != 0) snapshot(step);  // the final state, always
+        if (p.field_interval > 0 && step % p.field_interval != 0) fields(step);
         log << fmt::format("stopped at strain {:.4g}: relative error of flux_ratio {:.3g} <= {:.3g}\n",
                            reached, error, target);
         return reached;
       }
     }
   }
+  // The final state, always (the snapshot figures and the stream function use the last one).
+  if (steps % p.snapshot_interval != 0) snapshot(steps);
+  if (p.field_interval > 0 && steps % p.field_interval != 0) fields(steps);
   return static_cast<double>(steps) / p.steps_per_strain;
 }
 

@@ -2,6 +2,7 @@
 
 #include <fmt/format.h>
 
+#include <filesystem>
 #include <set>
 #include <sstream>
 #include <stdexcept>
@@ -62,6 +63,62 @@ std::vector<std::pair<std::string, std::string>> flat(const units::Scene& s) {
   return keys;
 }
 
+// Whether a case's canonical value of `key` is one of `wanted` (numbers compared as numbers).
+bool matches(const std::vector<std::pair<std::string, std::string>>& keys, const std::string& key,
+             const toml::array& wanted) {
+  for (const auto& [k, v] : keys) {
+    if (k != key) continue;
+    for (auto& w : wanted) {
+      if (const auto d = w.value<double>()) {
+        double have = 0;
+        try {
+          have = std::stod(v);
+        } catch (const std::exception&) {
+          continue;
+        }
+        if (have == *d) return true;
+      } else if (const auto text = w.value<std::string>()) {
+        if (v == "\"" + *text + "\"" || v == "'" + *text + "'" || v == *text) return true;
+      }
+    }
+    return false;
+  }
+  return false;
+}
+
+// The cases of study `of` (a file beside `study_path`) that pass the [select] filter.
+Study select_cases(const toml::table& study, const std::string& study_path, const std::string& of,
+                   const std::string& profile_path) {
+  for (const char* own : {"base", "pinned", "sweep"})
+    if (study.contains(own))
+      fail(study_path + ": a study with cases_of takes its cases from " + of + ", not from [" + own + "]");
+  const std::filesystem::path other = std::filesystem::path(study_path).parent_path() / (of + ".toml");
+  if (!std::filesystem::exists(other)) fail(study_path + ": cases_of names " + of + ", but " + other.string() + " does not exist");
+  if (parse_file(other.string())["study"]["cases_of"])
+    fail(study_path + ": cases_of must name a study with its own sweep, and " + of + " has cases_of itself");
+  Study source = expand(other.string(), profile_path);
+  const toml::table* select = study["select"].as_table();
+  if (study.contains("select") && !select) fail(study_path + ": select must be a table");
+  Study out;
+  for (Case& c : source.cases) {
+    const auto keys = flat(c.scene);
+    bool keep = true;
+    if (select)
+      for (auto&& [key, node] : *select) {
+        const std::string k(key.str());
+        const toml::array* values = node.as_array();
+        if (!values || values->empty()) fail(study_path + ": select." + k + " must be a non-empty array");
+        bool known = false;
+        for (const auto& kv : keys) known = known || kv.first == k;
+        if (!known) fail(study_path + ": select key " + k + " is not a scene key (section.key)");
+        keep = keep && matches(keys, k, *values);
+      }
+    if (keep) out.cases.push_back(std::move(c));
+  }
+  if (out.cases.empty()) fail(study_path + ": select matches no case of " + of);
+  return out;
+}
+
 }  // namespace
 
 std::string case_name(const units::Scene& s, const units::Scene& reference) {
@@ -96,21 +153,30 @@ Study expand(const std::string& study_path, const std::string& profile_path) {
   Study out;
   for (auto&& [key, node] : study) {
     const std::string k(key.str());
-    if (k != "study" && k != "base" && k != "pinned" && k != "sweep")
-      fail(study_path + ": unknown section [" + k + "] (expected study, base, pinned, sweep)");
+    if (k != "study" && k != "base" && k != "pinned" && k != "sweep" && k != "select")
+      fail(study_path + ": unknown section [" + k + "] (expected study, base, pinned, sweep, select)");
     const bool groups = k == "sweep" && node.is_array_of_tables();
     if (!node.is_table() && !groups) fail(study_path + ": " + k + " must be a table");
   }
   if (const auto* meta = study["study"].as_table()) {
     for (auto&& [key, node] : *meta) {
       const std::string k(key.str());
-      if (k != "name" && k != "description") fail(study_path + ": unknown key study." + k);
+      if (k != "name" && k != "description" && k != "cases_of")
+        fail(study_path + ": unknown key study." + k);
       if (!node.is_string()) fail(study_path + ": study." + k + " must be a string");
     }
     out.name = (*meta)["name"].value_or(std::string());
     out.description = (*meta)["description"].value_or(std::string());
   }
   if (out.name.empty()) fail(study_path + ": study.name is missing");
+  if (const auto of = study["study"]["cases_of"].value<std::string>()) {
+    if (*of == out.name) fail(study_path + ": cases_of names the study itself");
+    Study selected = select_cases(study, study_path, *of, profile_path);
+    selected.name = out.name;
+    selected.description = out.description;
+    return selected;
+  }
+  if (study.contains("select")) fail(study_path + ": [select] needs study.cases_of");
 
   toml::table defaults = toml::parse(units::to_toml(units::Scene{}));
   toml::table reference_table = defaults;

@@ -11,6 +11,12 @@
 //     [pinned.<section>]  key = value ...       (scene keys, over the profile)
 //     [sweep]  "<section>.<key>" = [v1, v2, ...] (cartesian product over all listed keys)
 //   or several [[sweep]] groups: the union of their products (cases named alike kept once)
+// A figure that plots runs of another study names them instead of repeating its sweep:
+//     [study]  name = "...", description = "...", cases_of = "<other study's name>"
+//     [select] "<section>.<key>" = [v1, v2, ...]  (optional: the cases with one of these values)
+// The other study is study/<cases_of>.toml beside this file, expanded under the same profile;
+// its cases keep their directories (a directory is named by the parameters), so no run is
+// repeated.
 #include <string>
 #include <vector>
 

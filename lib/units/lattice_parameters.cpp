@@ -97,6 +97,9 @@ LatticeParameters derive(const Scene& s) {
   p.steps = steps_for(s.run.strain, p.steps_per_strain, "run.strain");
   p.output_interval = steps_for(s.run.output_every, p.steps_per_strain, "run.output_every");
   p.snapshot_interval = steps_for(s.run.snapshot_every, p.steps_per_strain, "run.snapshot_every");
+  p.field_interval = s.run.field_every > 0
+                         ? steps_for(s.run.field_every, p.steps_per_strain, "run.field_every")
+                         : 0;
   return p;
 }
 
@@ -135,7 +138,8 @@ std::vector<std::pair<std::string, double>> named_values(const LatticeParameters
           {"steps_per_strain", p.steps_per_strain},
           {"steps", d(p.steps)},
           {"output_interval", d(p.output_interval)},
-          {"snapshot_interval", d(p.snapshot_interval)}};
+          {"snapshot_interval", d(p.snapshot_interval)},
+          {"field_interval", d(p.field_interval)}};
 }
 
 }  // namespace rbc::units

@@ -84,6 +84,7 @@ struct LatticeParameters {
   std::int64_t steps = 0;         ///< run length
   std::int64_t output_interval = 0;    ///< steps between time-series samples
   std::int64_t snapshot_interval = 0;  ///< steps between snapshots
+  std::int64_t field_interval = 0;     ///< steps between field snapshots; 0: none
 };
 
 /// Derives lattice parameters; throws std::invalid_argument with a one-line reason when the

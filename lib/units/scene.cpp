@@ -79,6 +79,7 @@ std::map<std::string, Table> schema(Scene& s) {
        {{"strain", number(s.run.strain)},
         {"output_every", number(s.run.output_every)},
         {"snapshot_every", number(s.run.snapshot_every)},
+        {"field_every", number(s.run.field_every)},
         {"target_error", number(s.run.target_error)},
         {"min_strain", number(s.run.min_strain)}}},
   };
@@ -132,6 +133,7 @@ void validate(const Scene& s) {
   require(s.run.output_every > 0 && s.run.output_every <= s.run.strain,
           "run.output_every must be positive and at most run.strain");
   require(s.run.snapshot_every > 0, "run.snapshot_every must be positive");
+  require(s.run.field_every >= 0, "run.field_every must not be negative (0: no field snapshots)");
   require(s.run.target_error >= 0 && s.run.target_error < 1,
           "run.target_error (relative standard error of flux_ratio) must lie in [0, 1)");
   require(s.run.min_strain >= 0 && s.run.min_strain <= s.run.strain,
@@ -227,6 +229,7 @@ std::string to_toml(const Scene& s) {
   line("strain", s.run.strain);
   line("output_every", s.run.output_every);
   line("snapshot_every", s.run.snapshot_every);
+  line("field_every", s.run.field_every);
   line("target_error", s.run.target_error);
   line("min_strain", s.run.min_strain);
   return out;

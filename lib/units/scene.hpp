@@ -47,7 +47,9 @@ struct Scene {
   struct Run {
     double strain = 50.0;         ///< run length in strain units <gamma_dot> t
     double output_every = 0.05;   ///< time-series interval, strain units
-    double snapshot_every = 5.0;  ///< membrane/field snapshot interval, strain units
+    double snapshot_every = 5.0;  ///< membrane snapshot interval, strain units
+    /// Field snapshot (velocity, density, inside cells) interval, strain units; 0: none.
+    double field_every = 0.0;
     /// With cells in the channel: stop once the relative standard error of flux_ratio is at
     /// most this (checked at every output from min_strain on); 0: run the full run.strain.
     double target_error = 0.0;

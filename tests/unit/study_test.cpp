@@ -115,5 +115,56 @@ TEST(Study, BadStudiesAreRefused) {
                std::invalid_argument);
 }
 
+// A figure's study may take (some of) another study's cases: same scenes, same directories.
+TEST(Study, CasesOfAnotherStudyAreSelectedByValue) {
+  Files f;
+  f.write("all.toml", R"([study]
+name = "all"
+[[sweep]]
+"flow.capillary" = [0.9]
+"adhesion.energy" = [0.0, 5.2]
+"cells.hematocrit" = [0.1, 0.2, 0.4]
+[[sweep]]
+"flow.capillary" = [9.0]
+"adhesion.energy" = [0.0, 27.5]
+"cells.hematocrit" = [0.1, 0.4]
+)");
+  const auto profile = f.write("p.toml", "[run]\nstrain = 2.0\n");
+  const auto some = f.write("some.toml", R"([study]
+name = "some"
+cases_of = "all"
+[select]
+"cells.hematocrit" = [0.1, 0.4]
+"flow.capillary" = [9]
+)");
+  const Study all = expand((f.dir / "all.toml").string(), profile);
+  const Study s = expand(some, profile);
+  EXPECT_EQ(s.name, "some");
+  ASSERT_EQ(s.cases.size(), 4u);
+  for (const Case& c : s.cases) {
+    EXPECT_DOUBLE_EQ(c.scene.flow.capillary, 9.0);
+    bool in_all = false;
+    for (const Case& a : all.cases) in_all = in_all || (a.name == c.name && a.scene_text == c.scene_text);
+    EXPECT_TRUE(in_all) << c.name;
+  }
+  const auto every = f.write("every.toml", "[study]\nname = \"every\"\ncases_of = \"all\"\n");
+  EXPECT_EQ(expand(every, profile).cases.size(), all.cases.size());
+}
+
+TEST(Study, BadSelectionsAreRefused) {
+  Files f;
+  f.write("all.toml", "[study]\nname = \"all\"\n[sweep]\n\"cells.hematocrit\" = [0.1, 0.2]\n");
+  const auto profile = f.write("p.toml", "");
+  const auto bad = [&](const std::string& name, const std::string& text) {
+    EXPECT_THROW(expand(f.write(name, text), profile), std::invalid_argument) << text;
+  };
+  bad("a.toml", "[study]\nname = \"a\"\ncases_of = \"none\"\n");  // no such study
+  bad("b.toml", "[study]\nname = \"b\"\ncases_of = \"all\"\n[select]\n\"cells.hematocrit\" = [0.3]\n");
+  bad("c.toml", "[study]\nname = \"c\"\ncases_of = \"all\"\n[select]\n\"cells.hematokrit\" = [0.1]\n");
+  bad("d.toml", "[study]\nname = \"d\"\ncases_of = \"all\"\n[sweep]\n\"cells.hematocrit\" = [0.1]\n");
+  bad("e.toml", "[study]\nname = \"e\"\n[select]\n\"cells.hematocrit\" = [0.1]\n");
+  bad("f.toml", "[study]\nname = \"f\"\ncases_of = \"b\"\n");  // b has cases_of itself
+}
+
 }  // namespace
 }  // namespace rbc::study
