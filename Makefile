@@ -151,17 +151,21 @@ $(FITS_DIR)/%-adhesion.json: $(FITS_DIR)/%-hematocrit.json | build
 
 # The seed's claims (DESIGN.md sec. 6), from the fits and averages of the studies.
 validate: $(FIG_DIR)/index.html
-$(FIG_DIR)/index.html: $(FIG_DIR)/validation.md $(FIGURES:%=$(FIG_DIR)/%.pdf) $(WORK)/fits/table1.json | build
-	$(BIN)/rbc-report --profile $(PROFILE) --validation $< $(FIGURES) -o $@ --overwrite
+# Every run of the profile's studies, once (for the report's cost).
+ALL_RUNS = $(sort $(foreach s,$(STUDIES),$($(s)_CASES)))
+$(FIG_DIR)/index.html: $(FIG_DIR)/validation.md $(FIGURES:%=$(FIG_DIR)/%.pdf) $(WORK)/fits/table1.json \
+                       $(ALL_RUNS:%=%/avg.json) | build
+	$(BIN)/rbc-report --profile $(PROFILE) --validation $< --table1 $(WORK)/fits/table1.json \
+	  -o $@ --overwrite $(FIGURES) --runs $(filter %/avg.json,$^)
 $(FIG_DIR)/validation.md: $(FITS_DIR)/flux-hematocrit-hematocrit.json $(FITS_DIR)/flux-hematocrit-adhesion.json \
                        $(FITS_DIR)/flux-hematocrit-viscosity.json $(FITS_DIR)/flux-hematocrit-lambda10-hematocrit.json \
                        $(flux-hematocrit_CASES:%=%/avg.json) $(flux-hematocrit-lambda10_CASES:%=%/avg.json) \
-                       $(snapshots-dense_CASES:%=%/avg.json) | build
+                       $(snapshots-dense_CASES:%=%/avg.json) $(viscosity-capillary_CASES:%=%/avg.json) | build
 	$(BIN)/rbc-validate --profile $(PROFILE) -o $@ --overwrite \
 	  --flux-fit $(FITS_DIR)/flux-hematocrit-hematocrit.json --adhesion-fit $(FITS_DIR)/flux-hematocrit-adhesion.json \
 	  --viscosity-fit $(FITS_DIR)/flux-hematocrit-viscosity.json --lambda10-fit $(FITS_DIR)/flux-hematocrit-lambda10-hematocrit.json \
 	  --flux-runs $(flux-hematocrit_CASES:%=%/avg.json) --lambda10-runs $(flux-hematocrit-lambda10_CASES:%=%/avg.json) \
-	  --dense-runs $(snapshots-dense_CASES:%=%/avg.json)
+	  --dense-runs $(snapshots-dense_CASES:%=%/avg.json) --capillary-runs $(viscosity-capillary_CASES:%=%/avg.json)
 
 clean-runs:
 	rm -rf $(RUNS)

@@ -1,5 +1,7 @@
-// rbc-report --profile P --validation figures/validation.md FIGURE... -o figures/index.html :
-// one page with every figure (its PNG, caption and data source) and the claims table, so the
+// rbc-report --profile P --validation figures/validation.md --table1 fits/table1.json
+//            --runs AVG.json... FIGURE... -o figures/index.html :
+// one page with every figure (its PNG, caption and data source), the profile's cost (summed
+// from the runs' avg.json), the seed's Table 1 as we fit it, and the claims table, so the
 // reproduction can be judged at a glance.
 #include <fmt/format.h>
 
@@ -7,6 +9,7 @@
 #include <fstream>
 #include <sstream>
 
+#include "io/json_file.hpp"
 #include "io/output_file.hpp"
 #include "plot/figure.hpp"
 #include "run/stage.hpp"
@@ -52,16 +55,69 @@ std::string table_html(const std::string& md) {
   return html + (header ? "" : "</table>\n");
 }
 
+// The profile's cost: runs, summed CPU and wall time, the longest run.
+std::string cost_html(const std::vector<std::string>& runs, const std::string& profile) {
+  if (runs.empty()) return "";
+  double cpu = 0, wall = 0, longest = 0, updates = 0;
+  std::size_t recorded = 0;
+  std::string longest_case;
+  for (const auto& path : runs) {
+    const nlohmann::json avg = rbc::io::read_json_file(path);
+    if (!avg.contains("cost") || avg["cost"].is_null()) continue;
+    ++recorded;
+    const auto& c = avg["cost"];
+    cpu += c["cpu_seconds"].get<double>();
+    wall += c["wall_seconds"].get<double>();
+    updates += c["lattice_updates"].get<double>();
+    if (c["wall_seconds"].get<double>() > longest) {
+      longest = c["wall_seconds"].get<double>();
+      longest_case = std::filesystem::path(path).parent_path().filename().string();
+    }
+  }
+  if (recorded == 0) return "<p>The runs did not record their cost.</p>\n";
+  return fmt::format(
+      "<h2>Cost of profile {}</h2>\n<p>{} runs ({} recorded their cost): {:.3g} CPU hours, "
+      "{:.3g} hours of run time summed (divide by the runs made side by side, JOBS, for the "
+      "time to wait); the longest run {:.3g} min ({}); {:.3g} million lattice updates per CPU "
+      "second overall.</p>\n",
+      escaped(profile), runs.size(), recorded, cpu / 3600, wall / 3600, longest / 60,
+      escaped(longest_case), cpu > 0 ? updates / cpu / 1e6 : 0.0);
+}
+
+// Table 1 of the seed with our fit of eps_bar against the AFM energy (rbc-fit table1).
+std::string table1_html(const std::string& path) {
+  if (path.empty()) return "";
+  const nlohmann::json t = rbc::io::read_json_file(path);
+  std::string rows;
+  for (const auto& r : t["rows"])
+    rows += fmt::format("<tr><td>{}</td><td>{}</td><td>{}</td><td>{:.1f}</td><td>{:.3g}</td><td>{:.0f} %</td><td>{}</td></tr>\n",
+                        r["fibrinogen_mg_ml"].get<double>(), r["energy_uJ_m2"].get<double>(),
+                        r["eps_bar"].get<double>(), r["eps_bar_per_uJ_m2"].get<double>(),
+                        r["fitted"].get<double>(), 100 * r["relative_residual"].get<double>(),
+                        r["off_the_line"].get<bool>() ? "off the line" : "on it");
+  return fmt::format(
+      "<h2>Table 1: fibrinogen, adhesion energy, eps_bar</h2>\n<p>The seed's rows with eps_bar / |E| "
+      "and a fit through the origin, k = {:.4g} per uJ/m^2 (bending rigidity implied at R0 = {} um: "
+      "{:.3g} J = {:.3g} kT): rows more than {:.0f} % off the line are flagged ({} of {}).</p>\n"
+      "<table>\n<tr><th>fibrinogen (mg/ml)</th><th>E (uJ/m^2)</th><th>eps_bar (seed)</th>"
+      "<th>eps_bar / |E|</th><th>k |E| (fit)</th><th>off by</th><th></th></tr>\n{}</table>\n",
+      t["k_per_uJ_m2"]["mean"].get<double>(), t["radius_um"].get<double>(),
+      t["implied_kappa_J"].get<double>(), t["implied_kappa_kT_310K"].get<double>(),
+      100 * t["tolerance"].get<double>(), t["rows_off_the_line"].get<int>(), t["rows"].size(), rows);
+}
+
 }  // namespace
 
 int main(int argc, char** argv) {
   CLI::App app{"Writes figures/index.html: every figure with its caption, and the claims table."};
-  std::string profile = "quick", validation, out;
-  std::vector<std::string> figures;
+  std::string profile = "quick", validation, table1, out;
+  std::vector<std::string> figures, runs;
   bool overwrite = false;
   app.add_option("figures", figures, "figure names (their PNGs sit beside the output)")->required();
   app.add_option("--profile", profile, "profile the figures were made at");
   app.add_option("--validation", validation, "the claims table (rbc-validate)")->check(CLI::ExistingFile);
+  app.add_option("--table1", table1, "rbc-fit table1 output")->check(CLI::ExistingFile);
+  app.add_option("--runs", runs, "avg.json of every run of the profile (for its cost)")->check(CLI::ExistingFile);
   app.add_option("-o,--output", out, "HTML page to write")->required();
   app.add_flag("--overwrite", overwrite, "replace an existing output");
   return rbc::run::stage_main("rbc-report", argc, argv, app, [&] {
@@ -87,8 +143,8 @@ int main(int argc, char** argv) {
         "<h1>rbc2d: red blood cell aggregates in a 2D channel, rebuilt from raw runs</h1>\n"
         "<p>Profile <code>{0}</code> (study/profiles/{0}.toml; cost and accuracy of each profile: "
         "README.md). Every figure below is made by <code>make figures PROFILE={0}</code> from the runs in "
-        "runs/{0}/; error bars are standard errors from block averaging.</p>\n{1}{2}</body></html>\n",
-        escaped(profile), body, claims);
+        "runs/{0}/; error bars are standard errors from block averaging.</p>\n{3}{1}{4}{2}</body></html>\n",
+        escaped(profile), body, claims, cost_html(runs, profile), table1_html(table1));
     rbc::io::OutputFile output(out, overwrite);
     std::ofstream(output.partial()) << page;
     output.commit();

@@ -1,4 +1,6 @@
 // rbc-simulate init.h5 -o raw.h5 : runs a case and writes its time series.
+#include <chrono>
+#include <ctime>
 #include <iostream>
 
 #include "io/output_file.hpp"
@@ -34,7 +36,11 @@ int main(int argc, char** argv) {
     rbc::io::OutputFile output(out, overwrite);
     {
       rbc::io::RawWriter raw(output.partial(), header, rbc::io::provenance(argc, argv));
+      const auto wall = std::chrono::steady_clock::now();
+      const std::clock_t cpu = std::clock();
       rbc::run::simulate(header, rbc::io::read_initial_nodes(init), options, raw, std::cerr);
+      raw.write_cost(std::chrono::duration<double>(std::chrono::steady_clock::now() - wall).count(),
+                     static_cast<double>(std::clock() - cpu) / CLOCKS_PER_SEC, options.threads);
       raw.close();
     }
     output.commit();

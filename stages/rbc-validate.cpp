@@ -12,7 +12,7 @@
 int main(int argc, char** argv) {
   CLI::App app{"Checks the seed's claims (DESIGN.md sec. 6) against fits and averages."};
   std::string flux_fit, adhesion_fit, viscosity_fit, lambda10_fit, profile = "quick", out;
-  std::vector<std::string> flux_runs, lambda10_runs, dense_runs;
+  std::vector<std::string> flux_runs, lambda10_runs, dense_runs, capillary_runs;
   bool overwrite = false;
   app.add_option("--flux-fit", flux_fit, "rbc-fit hematocrit of study flux-hematocrit")->check(CLI::ExistingFile);
   app.add_option("--adhesion-fit", adhesion_fit, "rbc-fit adhesion of that fit")->check(CLI::ExistingFile);
@@ -21,6 +21,7 @@ int main(int argc, char** argv) {
   app.add_option("--flux-runs", flux_runs, "avg.json of flux-hematocrit")->check(CLI::ExistingFile);
   app.add_option("--lambda10-runs", lambda10_runs, "avg.json of flux-hematocrit-lambda10")->check(CLI::ExistingFile);
   app.add_option("--dense-runs", dense_runs, "avg.json of snapshots-dense")->check(CLI::ExistingFile);
+  app.add_option("--capillary-runs", capillary_runs, "avg.json of viscosity-capillary")->check(CLI::ExistingFile);
   app.add_option("--profile", profile, "profile name, for the report");
   app.add_option("-o,--output", out, "Markdown table to write")->required();
   app.add_flag("--overwrite", overwrite, "replace an existing output");
@@ -35,7 +36,8 @@ int main(int argc, char** argv) {
                             fit(lambda10_fit),
                             rbc::run::read_averages(flux_runs),
                             rbc::run::read_averages(lambda10_runs),
-                            rbc::run::read_averages(dense_runs)};
+                            rbc::run::read_averages(dense_runs),
+                            rbc::run::read_averages(capillary_runs)};
     const std::string md = rbc::claims::markdown(rbc::claims::check_claims(e), profile);
     rbc::io::OutputFile output(out, overwrite);
     std::ofstream(output.partial()) << md;

@@ -48,6 +48,15 @@ target_compile_definitions(pipeline_stages PRIVATE RBC_BIN_DIR="${CMAKE_BINARY_D
                                                    RBC_SOURCE_DIR="${CMAKE_SOURCE_DIR}")
 add_dependencies(pipeline_stages rbc-study rbc-init rbc-simulate rbc-average rbc-fit rbc-plot
                  rbc-validate rbc-report)
+# `make validate PROFILE=smoke` into a temporary directory (minutes: the release build only).
+if(NOT RBC_SANITIZE)
+  set(pipeline_make_figures_COST 200)
+  rbc_test(pipeline_make_figures pipeline pipeline/make_figures_test.cpp)
+  target_compile_definitions(pipeline_make_figures PRIVATE RBC_SOURCE_DIR="${CMAKE_SOURCE_DIR}"
+                                                           RBC_BUILD_DIR="${CMAKE_BINARY_DIR}")
+  add_dependencies(pipeline_make_figures rbc-study rbc-init rbc-simulate rbc-average rbc-fit
+                   rbc-plot rbc-validate rbc-report)
+endif()
 # Eigen's AVX-512 complex kernels trip GCC 12's (maybe-)uninitialized warnings inside the
 # intrinsics headers (seen with -O2 -fsanitize=address).
 set_source_files_properties(validation/shear_wave_test.cpp PROPERTIES COMPILE_OPTIONS

@@ -205,6 +205,13 @@ void RawWriter::append_fields(double strain, const observe::FieldSnapshot& f) {
   file_.flush(H5F_SCOPE_GLOBAL);
 }
 
+void RawWriter::write_cost(double wall_seconds, double cpu_seconds, int threads) {
+  write_attribute(file_, "wall_seconds", wall_seconds);
+  write_attribute(file_, "cpu_seconds", cpu_seconds);
+  write_attribute(file_, "threads", static_cast<double>(threads));
+  file_.flush(H5F_SCOPE_GLOBAL);
+}
+
 void RawWriter::close() { file_.close(); }
 
 observe::FieldSnapshot RawSeries::fields(std::size_t k) const {
@@ -223,6 +230,11 @@ RawSeries read_raw(const std::string& path) {
     const H5::H5File file = open_ours(path, "rbc2d-raw");
     RawSeries s;
     s.header = read_header(file, path);
+    if (file.attrExists("wall_seconds")) {
+      s.wall_seconds = read_double_attribute(file, "wall_seconds");
+      s.cpu_seconds = read_double_attribute(file, "cpu_seconds");
+      s.threads = read_double_attribute(file, "threads");
+    }
     const H5::Group series = file.openGroup("series");
     s.step = read_dataset(series, "step");
     s.strain = read_dataset(series, "strain");

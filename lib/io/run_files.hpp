@@ -14,6 +14,7 @@
 //            snapshots in group "fields" (attributes nx, ny; strain, and velocity_x, velocity_y,
 //            density, inside: one row of nx * ny per snapshot, index y * nx + x, stored as
 //            32-bit floats: they are for pictures and stream functions, not for restarts).
+#include <cmath>
 #include <memory>
 #include <string>
 #include <vector>
@@ -65,6 +66,8 @@ class RawWriter {
   void append_snapshot(double strain, std::span<const membrane::Vec2> nodes);
   /// Needs parameters.field_interval > 0 (the group is made only then).
   void append_fields(double strain, const observe::FieldSnapshot& fields);
+  /// What the run cost: root attributes wall_seconds, cpu_seconds (all threads), threads.
+  void write_cost(double wall_seconds, double cpu_seconds, int threads);
   void close();
 
  private:
@@ -92,6 +95,7 @@ struct RawSeries {
   std::vector<double> crossings;  ///< net centroid crossings of x = 0 since the start
   std::vector<double> snapshot_strain;
   std::vector<double> snapshot_nodes;  ///< snapshots x (2 x all nodes): x0 y0 x1 y1 ...
+  double wall_seconds = NAN, cpu_seconds = NAN, threads = NAN;  ///< NaN if not recorded
   std::vector<double> field_strain;    ///< field snapshots (empty without them)
   /// field snapshots x (nx x ny), index y * nx + x
   std::vector<double> field_velocity_x, field_velocity_y, field_density, field_inside;

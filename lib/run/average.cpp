@@ -127,6 +127,11 @@ json average(const io::RawSeries& raw, const AverageOptions& options) {
   avg["steady_from"] = raw.strain[first];
   avg["samples"] = n - first;
   avg["strain"] = raw.strain.back();
+  // What the run cost (null for runs that did not record it).
+  avg["cost"] = std::isfinite(raw.wall_seconds)
+                    ? json{{"wall_seconds", raw.wall_seconds}, {"cpu_seconds", raw.cpu_seconds},
+                           {"threads", raw.threads}, {"lattice_updates", raw.step.back() * p.nx * p.ny}}
+                    : json(nullptr);
   avg["flux_ratio"] = estimate({0.0, 0.0});
   avg["cell_velocity"] = nullptr;
   avg["flux_ratio_crossings"] = nullptr;

@@ -26,6 +26,19 @@ json dense(double eps, double breakups, double strain) {
           {"concentration_profile", {{"y", {0.25, 0.5, 0.75}}, {"phi", {0.3, 0.3, 0.3}}}}};
 }
 
+json sweep_point(double lambda, double eps, double ca, double eta) {
+  return {{"case", {{"viscosity_contrast", lambda}, {"adhesion_energy", eps}, {"capillary", ca}}},
+          {"relative_viscosity", estimate(eta, 0.01)}};
+}
+
+// eta_eff at Ca 0.9 and 90 for eps_bar 0 and 220.91 at lambda 1 and 10.
+std::vector<json> capillary_sweep(double low1, double high1, double low10, double high10) {
+  return {sweep_point(1, 0, 0.9, 1.9),    sweep_point(1, 0, 90, 1.80),
+          sweep_point(1, 220.91, 0.9, low1), sweep_point(1, 220.91, 90, high1),
+          sweep_point(10, 0, 0.9, 2.4),   sweep_point(10, 0, 90, 2.30),
+          sweep_point(10, 220.91, 0.9, low10), sweep_point(10, 220.91, 90, high10)};
+}
+
 const Verdict& find(const std::vector<Verdict>& v, int claim) { return v.at(static_cast<std::size_t>(claim - 1)); }
 
 TEST(Claims, VerdictsFollowTheirCriteria) {
@@ -54,6 +67,20 @@ TEST(Claims, BreakUpRatesNeedLongRuns) {
   e.dense_runs = {dense(0, 1.5, 50), dense(36.81, 0.0, 50), dense(1060.37, 0.0, 50)};
   EXPECT_EQ(find(check_claims(e), 10).verdict, "not reproduced");
   EXPECT_NE(markdown(check_claims(e), "quick").find("| 10 |"), std::string::npos);
+}
+
+TEST(Claims, ShearThinningAndMergingAtHighCa) {
+  Evidence e;
+  e.capillary_runs = capillary_sweep(2.3, 1.81, 2.6, 2.45);
+  EXPECT_EQ(find(check_claims(e), 7).verdict, "reproduced");  // lambda 1 merges, lambda 10 not
+  e.capillary_runs = capillary_sweep(2.3, 1.81, 2.6, 2.31);
+  EXPECT_EQ(find(check_claims(e), 7).verdict, "not resolved");  // lambda 10 merges too
+  e.capillary_runs = capillary_sweep(2.3, 2.0, 2.6, 2.45);
+  EXPECT_EQ(find(check_claims(e), 7).verdict, "not reproduced");  // lambda 1 stays apart
+  e.capillary_runs = capillary_sweep(1.7, 1.81, 2.6, 2.45);
+  EXPECT_EQ(find(check_claims(e), 7).verdict, "not reproduced");  // thickens
+  e.capillary_runs.resize(4);
+  EXPECT_EQ(find(check_claims(e), 7).verdict, "not resolved");  // no lambda = 10 sweep
 }
 
 }  // namespace
