@@ -61,8 +61,14 @@ deps:
 $(BUILD)/CMakeCache.txt: | deps
 	cmake -S . -B $(BUILD) -DCMAKE_BUILD_TYPE=Release
 
+ifeq ($(SKIP_BUILD),)
 build: deps $(BUILD)/CMakeCache.txt
 	cmake --build $(BUILD) -j $(JOBS)
+else
+# SKIP_BUILD=1: the binaries in BUILD are current (the pipeline test runs make from inside a
+# finished build; building there would race the tests running beside it).
+build: ;
+endif
 
 test: build
 	cd $(BUILD) && ctest --output-on-failure -j $(JOBS)

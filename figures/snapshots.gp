@@ -15,7 +15,7 @@ set size ratio -1
 unset xtics
 unset ytics
 set border lw 0.5
-set margins 1,1,0.5,1.5
+set margins 1,1,0.5,2.5
 do for [k = 1:rows * columns] {
   set title value(sprintf('title_%d', k)) font ',7'
   plot table index (k - 1) using 1:2:(int($3) % 8) with lines lw 0.8 lc palette

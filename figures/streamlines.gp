@@ -23,7 +23,7 @@ set size ratio -1
 unset xtics
 unset ytics
 set border lw 0.5
-set margins 1,1,0.5,1.5
+set margins 1,1,0.5,2.5
 do for [k = 1:rows] {
   set title value(sprintf('title_%d', k)) font ',7'
   plot sprintf('%s-%d.dat', contour_stem, k) using 1:2 with lines lw 0.5 lc rgb '#777777', \

@@ -27,7 +27,8 @@ TEST(MakeFigures, TheSmokeProfileMakesEveryFigureAndTheClaimsTable) {
   const fs::path work = fs::temp_directory_path() / "rbc_make_figures_smoke";
   fs::remove_all(work);
   fs::create_directories(work);
-  const std::string make = "make -C '" RBC_SOURCE_DIR "' --no-print-directory PROFILE=smoke JOBS=2 WORK='" +
+  // A clean make (not a sub-make of `make test`: its jobserver is not ours).
+  const std::string make = "env -u MAKEFLAGS -u MFLAGS -u MAKELEVEL make -C '" RBC_SOURCE_DIR "' --no-print-directory PROFILE=smoke JOBS=2 SKIP_BUILD=1 WORK='" +
                            work.string() + "' BUILD='" RBC_BUILD_DIR "' ";
   ASSERT_EQ(std::system((make + "validate > '" + (work / "make.log").string() + "' 2>&1").c_str()), 0)
       << read(work / "make.log");
