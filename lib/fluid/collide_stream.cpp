@@ -6,6 +6,8 @@ namespace rbc::fluid {
 namespace {
 
 using d2q9::Q;
+// One population of each opposite pair (1-3, 2-4, 5-7, 6-8).
+constexpr std::array<std::size_t, 4> pair_heads{1, 2, 5, 6};
 
 // One population pair (i, opposite(i)) of the TRT collision, or a single BGK population.
 // Guo's forcing term w_i [3 (c_i - u).F + 9 (c_i.u)(c_i.F)] is split the same way as the
@@ -62,23 +64,34 @@ void rows(const Populations& src, Populations& dst, const FluidConfig& config,
       if constexpr (C == Collision::bgk) {
         const double keep = 1.0 - omega;
         const double source = 1.0 - 0.5 * omega;
-#pragma GCC unroll 9
-        for (std::size_t i = 0; i < Q; ++i) {
+        out[0][x] = keep * f[0] + omega * d2q9::w[0] * rho * (1.0 - 1.5 * uu) -
+                    source * d2q9::w[0] * 3.0 * uf;
+        // Pairs as in TRT below: the equilibrium and the forcing split into parts even and odd
+        // in c_i, computed once for i and o = opposite(i).
+#pragma GCC unroll 4
+        for (const std::size_t i : pair_heads) {
+          const std::size_t o = d2q9::opposite[i];
           const double cu = d2q9::cx[i] * ux + d2q9::cy[i] * uy;
           const double cf = d2q9::cx[i] * fx + d2q9::cy[i] * fy;
-          const double feq = d2q9::w[i] * rho * (1.0 + 3.0 * cu + 4.5 * cu * cu - 1.5 * uu);
-          const double guo = d2q9::w[i] * (3.0 * (cf - uf) + 9.0 * cu * cf);
-          out[i][x] = keep * f[i] + omega * feq + source * guo;
+          const double even = omega * d2q9::w[i] * rho * (1.0 + 4.5 * cu * cu - 1.5 * uu) +
+                              source * d2q9::w[i] * (9.0 * cu * cf - 3.0 * uf);
+          const double odd = omega * d2q9::w[i] * rho * 3.0 * cu + source * d2q9::w[i] * 3.0 * cf;
+          out[i][x] = keep * f[i] + even + odd;
+          out[o][x] = keep * f[o] + even - odd;
         }
       } else {
         // omega- from the magic parameter: (1/omega+ - 1/2)(1/omega- - 1/2) = Lambda.
         const double omega_minus = 1.0 / (trt_magic / (1.0 / omega - 0.5) + 0.5);
         const double source_plus = 1.0 - 0.5 * omega;
         const double source_minus = 1.0 - 0.5 * omega_minus;
-        // Every population with its opposite: each pair is evaluated from both ends, which
-        // costs a few flops but keeps the loop over i uniform, so the x loop vectorises.
-#pragma GCC unroll 9
-        for (std::size_t i = 0; i < Q; ++i) {
+        // The rest population has no odd part.
+        out[0][x] = f[0] - omega * (f[0] - d2q9::w[0] * rho * (1.0 - 1.5 * uu)) -
+                    source_plus * d2q9::w[0] * 3.0 * uf;
+        // Each pair (i, o = opposite(i)) once: the even parts (equilibrium, forcing) are the
+        // same for i and o, the odd parts change sign, so out_i = f_i + even + odd and
+        // out_o = f_o + even - odd.
+#pragma GCC unroll 4
+        for (const std::size_t i : pair_heads) {
           const std::size_t o = d2q9::opposite[i];
           const double cu = d2q9::cx[i] * ux + d2q9::cy[i] * uy;
           const double cf = d2q9::cx[i] * fx + d2q9::cy[i] * fy;
@@ -86,8 +99,10 @@ void rows(const Populations& src, Populations& dst, const FluidConfig& config,
           const double feq_minus = d2q9::w[i] * rho * 3.0 * cu;
           const double guo_plus = d2q9::w[i] * (9.0 * cu * cf - 3.0 * uf);
           const double guo_minus = d2q9::w[i] * 3.0 * cf;
-          out[i][x] = f[i] - omega * (0.5 * (f[i] + f[o]) - feq_plus) + source_plus * guo_plus -
-                      omega_minus * (0.5 * (f[i] - f[o]) - feq_minus) + source_minus * guo_minus;
+          const double even = source_plus * guo_plus - omega * (0.5 * (f[i] + f[o]) - feq_plus);
+          const double odd = source_minus * guo_minus - omega_minus * (0.5 * (f[i] - f[o]) - feq_minus);
+          out[i][x] = f[i] + even + odd;
+          out[o][x] = f[o] + even - odd;
         }
       }
     }
