@@ -26,7 +26,11 @@ bool PairList::update(std::span<const membrane::Vec2> nodes, std::size_t group) 
   cells_.build(nodes, group);
   pairs_.clear();
   cells_.for_each_pair([&](std::size_t i, std::size_t j, membrane::Vec2 d) {
-    const double image = length_ * std::round((d.x - (nodes[i].x - nodes[j].x)) / length_);
+    // d.x is the raw difference of the unwrapped positions shifted by a whole number of
+    // periods; floor(q + 1/2) finds it (inlined, where std::round is a library call: this
+    // runs for every candidate pair of a rebuild).
+    const double image =
+        length_ * std::floor((d.x - (nodes[i].x - nodes[j].x)) / length_ + 0.5);
     pairs_.push_back({static_cast<std::uint32_t>(i), static_cast<std::uint32_t>(j), image});
   });
   reference_.assign(nodes.begin(), nodes.end());
