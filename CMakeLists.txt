@@ -13,6 +13,7 @@ endif()
 
 option(RBC_SANITIZE "Build with AddressSanitizer and UndefinedBehaviorSanitizer" OFF)
 option(RBC_NATIVE "Optimise for the build machine (-march=native)" ON)
+option(RBC_FLOAT "Store the populations in single precision (deviations from rest; docs/performance.md)" OFF)
 
 set(CMAKE_RUNTIME_OUTPUT_DIRECTORY ${CMAKE_BINARY_DIR}/bin)
 
@@ -39,6 +40,9 @@ target_compile_options(rbc_warnings INTERFACE
 add_library(rbc_options INTERFACE)
 if(RBC_NATIVE)
   target_compile_options(rbc_options INTERFACE -march=native)
+endif()
+if(RBC_FLOAT)
+  target_compile_definitions(rbc_options INTERFACE RBC_FLOAT_POPULATIONS)
 endif()
 if(RBC_SANITIZE)
   target_compile_options(rbc_options INTERFACE -fsanitize=address,undefined -fno-omit-frame-pointer

@@ -6,6 +6,7 @@
 #                       (validation runs in the release build only: under the sanitizers its long
 #                       runs take most of an hour; the pipeline tests run the same coupled code
 #                       on small cases)
+#   make test-float     the single-precision build (cmake -DRBC_FLOAT=ON) and its storage test
 #   make build          build only
 #   make validate       the seed's claims checked against the runs (figures/validation.md) and
 #                       the report figures/index.html (every figure, caption, claims table)
@@ -42,7 +43,7 @@ PACKAGES := cmake g++ make libeigen3-dev libhdf5-dev libgsl-dev gnuplot-nox libc
             libtomlplusplus-dev nlohmann-json3-dev libfmt-dev libgtest-dev libgmock-dev \
             libbenchmark-dev
 
-.PHONY: all build deps test test-sanitize figures fits validate bench clean clean-runs $(FIGURES:%=figure-%)
+.PHONY: all build deps test test-sanitize test-float figures fits validate bench clean clean-runs $(FIGURES:%=figure-%)
 .DELETE_ON_ERROR:
 # Keep every run file: init.h5 and raw.h5 are intermediate to Make but are results to us.
 .SECONDARY:
@@ -80,6 +81,17 @@ test-sanitize: deps build-sanitize/CMakeCache.txt
 	cmake --build build-sanitize -j $(JOBS)
 	cd build-sanitize && ASAN_OPTIONS=detect_leaks=1 UBSAN_OPTIONS=print_stacktrace=1 \
 	  ctest --output-on-failure -j $(JOBS) -L 'unit|pipeline'
+
+# The single-precision build (populations in float, docs/performance.md): its storage test.
+# (The validation tests assert double round-off, 1e-10 and below; the float build's accuracy is
+# measured on Qc/Q0 instead, docs/performance.md.)
+build-float/CMakeCache.txt: | deps
+	cmake -S . -B build-float -DCMAKE_BUILD_TYPE=Release -DRBC_FLOAT=ON
+
+test-float: deps build-float/CMakeCache.txt
+	cmake -S . -B build-float > /dev/null
+	cmake --build build-float -j $(JOBS) --target unit_fluid
+	OMP_NUM_THREADS=1 build-float/bin/unit_fluid
 
 bench: build
 	$(BIN)/rbc-bench
@@ -177,4 +189,4 @@ clean-runs:
 	rm -rf $(RUNS)
 
 clean:
-	rm -rf $(BUILD) build-sanitize
+	rm -rf $(BUILD) build-sanitize build-float

@@ -20,6 +20,7 @@ set(validation_dense_COST 100)
 set(validation_single_cell_COST 30)
 
 rbc_test(unit_lattice unit unit/lattice_test.cpp)
+rbc_test(unit_fluid unit unit/populations_test.cpp)
 rbc_test(unit_units unit unit/units_test.cpp unit/scene_test.cpp)
 rbc_test(unit_analysis unit unit/analysis_test.cpp unit/average_test.cpp)
 rbc_test(unit_io unit unit/io_test.cpp)

@@ -9,8 +9,8 @@ void periodic_x(Populations& f) {
   const int nx = f.nx();
   for (std::size_t i = 0; i < Q; ++i) {
     for (int y = 0; y < f.ny(); ++y) {
-      f.at(i, -1, y) = f.at(i, nx - 1, y);
-      f.at(i, nx, y) = f.at(i, 0, y);
+      f.deviation(i, -1, y) = f.deviation(i, nx - 1, y);
+      f.deviation(i, nx, y) = f.deviation(i, 0, y);
     }
   }
 }
@@ -19,8 +19,8 @@ void periodic_y(Populations& f) {
   const int ny = f.ny();
   for (std::size_t i = 0; i < Q; ++i) {
     for (int x = -1; x <= f.nx(); ++x) {  // corners too: they are images of ghost columns
-      f.at(i, x, -1) = f.at(i, x, ny - 1);
-      f.at(i, x, ny) = f.at(i, x, 0);
+      f.deviation(i, x, -1) = f.deviation(i, x, ny - 1);
+      f.deviation(i, x, ny) = f.deviation(i, x, 0);
     }
   }
 }
@@ -32,9 +32,10 @@ void bounce_back(Populations& f, int row, int ghost, int into, double wall_speed
     if (d2q9::cy[d] != -into) continue;
     const std::size_t o = d2q9::opposite[d];
     const double correction = 2.0 * d2q9::w[d] * d2q9::cx[d] * wall_speed / d2q9::cs2;
-    for (int x = 0; x < f.nx(); ++x) {
-      f.at(d, x - d2q9::cx[d], ghost) = f.at(o, x, row) + correction;
-    }
+    // w_d = w_o, so the deviations bounce back as the populations do.
+    for (int x = 0; x < f.nx(); ++x)
+      f.deviation(d, x - d2q9::cx[d], ghost) =
+          static_cast<Stored>(static_cast<double>(f.deviation(o, x, row)) + correction);
   }
 }
 

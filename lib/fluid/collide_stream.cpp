@@ -24,8 +24,8 @@ void rows(const Populations& src, Populations& dst, const FluidConfig& config,
 
   for (int y = y_begin; y < y_end; ++y) {
     const std::size_t row = src.index(0, y);
-    std::array<const double*, Q> in{};
-    std::array<double*, Q> out{};
+    std::array<const Stored*, Q> in{};
+    std::array<Stored*, Q> out{};
     for (std::size_t i = 0; i < Q; ++i) {
       in[i] = src.data(i) + static_cast<std::ptrdiff_t>(row) + src.upstream_offset(i);
       out[i] = dst.data(i) + row;
@@ -38,9 +38,12 @@ void rows(const Populations& src, Populations& dst, const FluidConfig& config,
 
 #pragma omp simd
     for (int x = 0; x < nx; ++x) {
-      double f[Q];
+      // Deviations d_i = f_i - w_i, as stored: the collision below is written in them (the
+      // w_i cancel from the momentum, and from f - f_eq up to w_i (rho - 1)), so storing
+      // deviations costs no flops.
+      double d[Q];
 #pragma GCC unroll 9
-      for (std::size_t i = 0; i < Q; ++i) f[i] = in[i][x];
+      for (std::size_t i = 0; i < Q; ++i) d[i] = static_cast<double>(in[i][x]);
 
       double fx = gx;
       double fy = gy;
@@ -48,11 +51,12 @@ void rows(const Populations& src, Populations& dst, const FluidConfig& config,
         fx += fx_node[x];
         fy += fy_node[x];
       }
-      const double rho = f[0] + f[1] + f[2] + f[3] + f[4] + f[5] + f[6] + f[7] + f[8];
+      const double drho = d[0] + d[1] + d[2] + d[3] + d[4] + d[5] + d[6] + d[7] + d[8];
+      const double rho = 1.0 + drho;
       const double inv_rho = 1.0 / rho;
       // Velocity with the half-force correction (Guo, Zheng, Shi, PRE 65, 046308, 2002).
-      const double ux = (f[1] - f[3] + f[5] - f[6] - f[7] + f[8] + 0.5 * fx) * inv_rho;
-      const double uy = (f[2] - f[4] + f[5] + f[6] - f[7] - f[8] + 0.5 * fy) * inv_rho;
+      const double ux = (d[1] - d[3] + d[5] - d[6] - d[7] + d[8] + 0.5 * fx) * inv_rho;
+      const double uy = (d[2] - d[4] + d[5] + d[6] - d[7] - d[8] + 0.5 * fy) * inv_rho;
       if constexpr (HasForce) {
         ux_node[x] = ux;
         uy_node[x] = uy;
@@ -61,48 +65,45 @@ void rows(const Populations& src, Populations& dst, const FluidConfig& config,
       const double uf = ux * fx + uy * fy;
       const double omega = HasTau ? 1.0 / tau_node[x] : uniform_omega;
 
+      // f_eq,i - w_i = w_i [drho + rho (3 cu + 4.5 cu^2 - 1.5 uu)]: an even part (in c_i) and
+      // an odd one (3 w_i rho cu); Guo's term likewise (even 9 cu cf - 3 uf, odd 3 cf). For the
+      // pair (i, o = opposite(i)) the even parts are equal and the odd ones change sign, so
+      // each pair is evaluated once: out_i = ... + even + odd, out_o = ... + even - odd.
       if constexpr (C == Collision::bgk) {
         const double keep = 1.0 - omega;
         const double source = 1.0 - 0.5 * omega;
-        out[0][x] = keep * f[0] + omega * d2q9::w[0] * rho * (1.0 - 1.5 * uu) -
-                    source * d2q9::w[0] * 3.0 * uf;
-        // Pairs as in TRT below: the equilibrium and the forcing split into parts even and odd
-        // in c_i, computed once for i and o = opposite(i).
+        out[0][x] = static_cast<Stored>(keep * d[0] + omega * d2q9::w[0] * (drho - 1.5 * rho * uu) -
+                                        source * d2q9::w[0] * 3.0 * uf);
 #pragma GCC unroll 4
         for (const std::size_t i : pair_heads) {
           const std::size_t o = d2q9::opposite[i];
           const double cu = d2q9::cx[i] * ux + d2q9::cy[i] * uy;
           const double cf = d2q9::cx[i] * fx + d2q9::cy[i] * fy;
-          const double even = omega * d2q9::w[i] * rho * (1.0 + 4.5 * cu * cu - 1.5 * uu) +
+          const double even = omega * d2q9::w[i] * (drho + rho * (4.5 * cu * cu - 1.5 * uu)) +
                               source * d2q9::w[i] * (9.0 * cu * cf - 3.0 * uf);
           const double odd = omega * d2q9::w[i] * rho * 3.0 * cu + source * d2q9::w[i] * 3.0 * cf;
-          out[i][x] = keep * f[i] + even + odd;
-          out[o][x] = keep * f[o] + even - odd;
+          out[i][x] = static_cast<Stored>(keep * d[i] + even + odd);
+          out[o][x] = static_cast<Stored>(keep * d[o] + even - odd);
         }
       } else {
-        // omega- from the magic parameter: (1/omega+ - 1/2)(1/omega- - 1/2) = Lambda.
+        // omega- from the magic parameter: (1/omega+ - 1/2)(1/omega- - 1/2) = Lambda. The even
+        // part relaxes with omega+, the odd part with omega-.
         const double omega_minus = 1.0 / (trt_magic / (1.0 / omega - 0.5) + 0.5);
         const double source_plus = 1.0 - 0.5 * omega;
         const double source_minus = 1.0 - 0.5 * omega_minus;
-        // The rest population has no odd part.
-        out[0][x] = f[0] - omega * (f[0] - d2q9::w[0] * rho * (1.0 - 1.5 * uu)) -
-                    source_plus * d2q9::w[0] * 3.0 * uf;
-        // Each pair (i, o = opposite(i)) once: the even parts (equilibrium, forcing) are the
-        // same for i and o, the odd parts change sign, so out_i = f_i + even + odd and
-        // out_o = f_o + even - odd.
+        out[0][x] = static_cast<Stored>(d[0] - omega * (d[0] - d2q9::w[0] * (drho - 1.5 * rho * uu)) -
+                                        source_plus * d2q9::w[0] * 3.0 * uf);
 #pragma GCC unroll 4
         for (const std::size_t i : pair_heads) {
           const std::size_t o = d2q9::opposite[i];
           const double cu = d2q9::cx[i] * ux + d2q9::cy[i] * uy;
           const double cf = d2q9::cx[i] * fx + d2q9::cy[i] * fy;
-          const double feq_plus = d2q9::w[i] * rho * (1.0 + 4.5 * cu * cu - 1.5 * uu);
-          const double feq_minus = d2q9::w[i] * rho * 3.0 * cu;
-          const double guo_plus = d2q9::w[i] * (9.0 * cu * cf - 3.0 * uf);
-          const double guo_minus = d2q9::w[i] * 3.0 * cf;
-          const double even = source_plus * guo_plus - omega * (0.5 * (f[i] + f[o]) - feq_plus);
-          const double odd = source_minus * guo_minus - omega_minus * (0.5 * (f[i] - f[o]) - feq_minus);
-          out[i][x] = f[i] + even + odd;
-          out[o][x] = f[o] + even - odd;
+          const double neq_plus = 0.5 * (d[i] + d[o]) - d2q9::w[i] * (drho + rho * (4.5 * cu * cu - 1.5 * uu));
+          const double neq_minus = 0.5 * (d[i] - d[o]) - d2q9::w[i] * rho * 3.0 * cu;
+          const double even = source_plus * d2q9::w[i] * (9.0 * cu * cf - 3.0 * uf) - omega * neq_plus;
+          const double odd = source_minus * d2q9::w[i] * 3.0 * cf - omega_minus * neq_minus;
+          out[i][x] = static_cast<Stored>(d[i] + even + odd);
+          out[o][x] = static_cast<Stored>(d[o] + even - odd);
         }
       }
     }

@@ -40,7 +40,7 @@ class Fluid {
       for (int x = 0; x < nx(); ++x) {
         const Moments m = field(x, y);
         for (std::size_t i = 0; i < d2q9::Q; ++i)
-          current_.at(i, x, y) = d2q9::equilibrium(i, m.rho, m.ux, m.uy);
+          current_.set(i, x, y, d2q9::equilibrium(i, m.rho, m.ux, m.uy));
       }
     refresh_ghosts();
   }

@@ -13,6 +13,6 @@ int checked_extent(int n) {
 Populations::Populations(int nx, int ny)
     : nx_(checked_extent(nx)), ny_(checked_extent(ny)), stride_(nx_ + 2),
       size_(static_cast<std::size_t>(nx + 2) * static_cast<std::size_t>(ny + 2)),
-      values_(d2q9::Q * size_, 0.0) {}
+      values_(d2q9::Q * size_, Stored{0}) {}
 
 }  // namespace rbc::fluid
