@@ -11,6 +11,7 @@
 #   make validate       the seed's claims checked against the runs (figures/validation.md) and
 #                       the report figures/index.html (every figure, caption, claims table)
 #   make bench          run the benchmarks (build/bin/rbc-bench)
+#   make tradeoff       the speed-accuracy table: figures/tradeoff.md (hours at quick)
 #   make fits           the fits that need no runs (the seed's Table 1); a study's fits are
 #                       fits/PROFILE/STUDY-{hematocrit,adhesion,viscosity}.json
 # Knobs: PROFILE=smoke|quick|paper, JOBS (parallel runs), LAUNCH (prefix for each simulation,
@@ -30,8 +31,10 @@ RUNS    := $(WORK)/runs/$(PROFILE)
 FITS_DIR := $(WORK)/fits/$(PROFILE)
 FIG_DIR := $(WORK)/figures
 PROFILE_FILE := study/profiles/$(PROFILE).toml
-# Every study but table1 (which has no runs); a figure's runs are those of its study.
+# Every study but table1 (which has no runs); a figure's runs are those of its study. The
+# tradeoff study is not a figure's: `make tradeoff` runs it.
 STUDIES := $(filter-out table1,$(basename $(notdir $(wildcard study/*.toml))))
+FIGURE_STUDIES := $(filter-out tradeoff,$(STUDIES))
 # The seed's figures 1-15 in its order, then the two validation figures.
 FIGURES := snapshots-lambda1 snapshots-lambda10 flux-hematocrit-lambda10 flux-hematocrit \
            flux-adhesion snapshots-ca0.9 snapshots-ca9 streamlines concentration-dense \
@@ -43,7 +46,7 @@ PACKAGES := cmake g++ make libeigen3-dev libhdf5-dev libgsl-dev gnuplot-nox libc
             libtomlplusplus-dev nlohmann-json3-dev libfmt-dev libgtest-dev libgmock-dev \
             libbenchmark-dev
 
-.PHONY: all build deps test test-sanitize test-float figures fits validate bench clean clean-runs $(FIGURES:%=figure-%)
+.PHONY: all build deps test test-sanitize test-float tradeoff figures fits validate bench clean clean-runs $(FIGURES:%=figure-%)
 .DELETE_ON_ERROR:
 # Keep every run file: init.h5 and raw.h5 are intermediate to Make but are results to us.
 .SECONDARY:
@@ -100,7 +103,7 @@ figures: $(FIGURES:%=figure-%)
 
 # The studies' case lists; rebuilt (with their scene files) when a study or the profile
 # changes. Only read when a goal needs runs, so `make test` does not expand studies.
-ifneq ($(filter figures figure-% validate fits/%,$(MAKECMDGOALS)),)
+ifneq ($(filter figures figure-% validate fits/% tradeoff,$(MAKECMDGOALS)),)
 include $(STUDIES:%=$(RUNS)/%.mk)
 endif
 
@@ -170,7 +173,7 @@ $(FITS_DIR)/%-adhesion.json: $(FITS_DIR)/%-hematocrit.json | build
 # The seed's claims (DESIGN.md sec. 6), from the fits and averages of the studies.
 validate: $(FIG_DIR)/index.html
 # Every run of the profile's studies, once (for the report's cost).
-ALL_RUNS = $(sort $(foreach s,$(STUDIES),$($(s)_CASES)))
+ALL_RUNS = $(sort $(foreach s,$(FIGURE_STUDIES),$($(s)_CASES)))
 $(FIG_DIR)/index.html: $(FIG_DIR)/validation.md $(FIGURES:%=$(FIG_DIR)/%.pdf) $(WORK)/fits/table1.json \
                        $(ALL_RUNS:%=%/avg.json) | build
 	$(BIN)/rbc-report --profile $(PROFILE) --validation $< --table1 $(WORK)/fits/table1.json \
@@ -184,6 +187,13 @@ $(FIG_DIR)/validation.md: $(FITS_DIR)/flux-hematocrit-hematocrit.json $(FITS_DIR
 	  --viscosity-fit $(FITS_DIR)/flux-hematocrit-viscosity.json --lambda10-fit $(FITS_DIR)/flux-hematocrit-lambda10-hematocrit.json \
 	  --flux-runs $(flux-hematocrit_CASES:%=%/avg.json) --lambda10-runs $(flux-hematocrit-lambda10_CASES:%=%/avg.json) \
 	  --dense-runs $(snapshots-dense_CASES:%=%/avg.json) --capillary-runs $(viscosity-capillary_CASES:%=%/avg.json)
+
+# The speed-accuracy table (issue 7): each numerical knob against its finest value, with its
+# cost (lib/fit/tradeoff.hpp); docs/accuracy.md discusses it.
+tradeoff: $(FIG_DIR)/tradeoff.md
+$(FIG_DIR)/tradeoff.md: $(tradeoff_CASES:%=%/avg.json) | build
+	@mkdir -p $(FITS_DIR) $(FIG_DIR)
+	$(BIN)/rbc-fit tradeoff $(filter %.json,$^) -o $(FITS_DIR)/tradeoff.json --table $@ --overwrite
 
 clean-runs:
 	rm -rf $(RUNS)

@@ -13,6 +13,7 @@ add_library(rbc
   fit/optima.cpp
   fit/polynomial_fit.cpp
   fit/table_one.cpp
+  fit/tradeoff.cpp
   fluid/boundaries.cpp
   fluid/collide_stream.cpp
   fluid/fluid.cpp

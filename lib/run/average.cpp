@@ -120,6 +120,7 @@ json average(const io::RawSeries& raw, const AverageOptions& options) {
                  {"width", p.ny},
                  {"length", p.nx},
                  {"collision", scene.numerics.collision},
+                 {"kernel", scene.numerics.kernel},
                  {"tau_out", p.tau_out}};
   avg["hematocrit"] = p.hematocrit;
   avg["cells"] = p.cells;

@@ -1,0 +1,164 @@
+#include "fit/tradeoff.hpp"
+
+#include <fmt/format.h>
+
+#include <algorithm>
+#include <cmath>
+#include <map>
+#include <stdexcept>
+
+namespace rbc::fit {
+namespace {
+
+using nlohmann::json;
+
+struct Knob {
+  const char* key;
+  // Orders values so that the finest comes last.
+  bool (*coarser)(const json& a, const json& b);
+};
+
+bool larger_finer(const json& a, const json& b) { return a.get<double>() < b.get<double>(); }
+bool smaller_finer(const json& a, const json& b) { return a.get<double>() > b.get<double>(); }
+bool peskin4_finest(const json& a, const json& b) { return a != "peskin4" && b == "peskin4"; }
+bool trt_finest(const json& a, const json& b) { return a != "trt" && b == "trt"; }
+
+const std::vector<Knob>& knobs() {
+  static const std::vector<Knob> k{{"radius_lattice", larger_finer}, {"reynolds", smaller_finer},
+                                   {"length", larger_finer},         {"kernel", peskin4_finest},
+                                   {"collision", trt_finest},        {"tau_out", smaller_finer}};
+  return k;
+}
+
+// L/W from the lattice (length is stored in lattice units in avg.json).
+json knob_value(const json& avg, const char* key) {
+  const json& c = avg["case"];
+  if (std::string(key) == "length")
+    return std::round(100.0 * c["length"].get<double>() / c["width"].get<double>()) / 100.0;
+  if (!c.contains(key)) throw std::invalid_argument(std::string("avg.json case lacks \"") + key + "\"");
+  return c[key];
+}
+
+// Relative L2 difference of two concentration profiles on their own y/W grids (b interpolated
+// onto a's), against b's mean.
+double profile_difference(const json& a, const json& b) {
+  const auto ya = a["y"].get<std::vector<double>>(), pa = a["phi"].get<std::vector<double>>();
+  const auto yb = b["y"].get<std::vector<double>>(), pb = b["phi"].get<std::vector<double>>();
+  if (ya.empty() || yb.size() < 2) return NAN;
+  double sum = 0, norm = 0;
+  for (std::size_t k = 0; k < ya.size(); ++k) {
+    const auto it = std::lower_bound(yb.begin(), yb.end(), ya[k]);
+    const std::size_t j = std::clamp<std::size_t>(static_cast<std::size_t>(it - yb.begin()), 1, yb.size() - 1);
+    const double t = std::clamp((ya[k] - yb[j - 1]) / (yb[j] - yb[j - 1]), 0.0, 1.0);
+    const double interpolated = pb[j - 1] + t * (pb[j] - pb[j - 1]);
+    sum += (pa[k] - interpolated) * (pa[k] - interpolated);
+    norm += interpolated;
+  }
+  const double mean = norm / static_cast<double>(ya.size());
+  return mean > 0 ? std::sqrt(sum / static_cast<double>(ya.size())) / mean : NAN;
+}
+
+json relative_change(const json& x, const json& reference) {
+  if (!x.is_object() || !reference.is_object()) return nullptr;
+  const double r = reference["mean"].get<double>();
+  return {{"mean", (x["mean"].get<double>() - r) / r},
+          {"stderr", std::hypot(x["stderr"].get<double>(), reference["stderr"].get<double>()) / std::abs(r)}};
+}
+
+}  // namespace
+
+json tradeoff(const std::vector<json>& averages) {
+  // Physical cases: runs alike in Ca, lambda, eps_bar and (to 0.02) phi.
+  std::map<std::vector<double>, std::vector<const json*>> cases;
+  for (const json& a : averages) {
+    if (!a.contains("cost") || a["cost"].is_null())
+      throw std::invalid_argument("tradeoff: a run without a recorded cost (rerun it)");
+    cases[{a["case"]["capillary"].get<double>(), a["case"]["viscosity_contrast"].get<double>(),
+           a["case"]["adhesion_energy"].get<double>(), std::round(a["hematocrit"].get<double>() / 0.02)}]
+        .push_back(&a);
+  }
+  json groups = json::array();
+  for (const auto& [key, runs] : cases) {
+    // The centre: each knob's most frequent value (every knob's series passes through it).
+    std::map<std::string, json> centre;
+    for (const Knob& k : knobs()) {
+      std::map<std::string, std::pair<int, json>> count;
+      for (const json* r : runs) {
+        const json v = knob_value(*r, k.key);
+        auto& [n, value] = count[v.dump()];
+        ++n;
+        value = v;
+      }
+      int best = 0;
+      for (const auto& [text, nv] : count)
+        if (nv.first > best) {
+          best = nv.first;
+          centre[k.key] = nv.second;
+        }
+    }
+    for (const Knob& k : knobs()) {
+      std::vector<const json*> series;
+      for (const json* r : runs) {
+        bool others_central = true;
+        for (const Knob& other : knobs())
+          if (std::string(other.key) != k.key) others_central = others_central && knob_value(*r, other.key) == centre[other.key];
+        if (others_central) series.push_back(r);
+      }
+      if (series.size() < 2) continue;
+      std::sort(series.begin(), series.end(), [&](const json* a, const json* b) {
+        return k.coarser(knob_value(*a, k.key), knob_value(*b, k.key));
+      });
+      const json& finest = *series.back();
+      json list = json::array();
+      for (const json* r : series) {
+        const double strain = (*r)["strain"].get<double>();
+        list.push_back({{"value", knob_value(*r, k.key)},
+                        {"flux_ratio", (*r)["flux_ratio"]},
+                        {"normalized_viscosity", (*r)["normalized_viscosity"]},
+                        {"flux_ratio_change", relative_change((*r)["flux_ratio"], finest["flux_ratio"])},
+                        {"viscosity_change", relative_change((*r)["normalized_viscosity"], finest["normalized_viscosity"])},
+                        {"concentration_difference", profile_difference((*r)["concentration_profile"], finest["concentration_profile"])},
+                        {"cpu_seconds_per_strain", (*r)["cost"]["cpu_seconds"].get<double>() / strain},
+                        {"strain", strain}});
+      }
+      groups.push_back({{"case", {{"capillary", key[0]}, {"viscosity_contrast", key[1]}, {"adhesion_energy", key[2]},
+                                  {"hematocrit", finest["hematocrit"]}}},
+                        {"knob", k.key},
+                        {"centre", centre},
+                        {"finest", knob_value(finest, k.key)},
+                        {"runs", list}});
+    }
+  }
+  if (groups.empty()) throw std::invalid_argument("tradeoff: no knob is varied around a common centre");
+  return {{"fit", "tradeoff"},
+          {"model", "one knob at a time around the centre; changes relative to the knob's finest value"},
+          {"groups", groups}};
+}
+
+std::string tradeoff_markdown(const json& t) {
+  const auto pct = [](const json& e) {
+    return e.is_object() ? fmt::format("{:+.2f} ± {:.2f} %", 100 * e["mean"].get<double>(), 100 * e["stderr"].get<double>())
+                         : std::string("n/a");
+  };
+  std::string md =
+      "| case (Ca, λ, ε̄, φ) | knob | value | Qc/Q0 − finest | [η] − finest | concentration profile L2 | CPU s per strain unit |\n"
+      "|---|---|---|---|---|---|---|\n";
+  for (const json& g : t["groups"]) {
+    const json& c = g["case"];
+    const std::string label = fmt::format("{}, {}, {}, {:.2f}", c["capillary"].get<double>(), c["viscosity_contrast"].get<double>(),
+                                          c["adhesion_energy"].get<double>(), c["hematocrit"].get<double>());
+    for (const json& r : g["runs"]) {
+      const std::string value = r["value"].is_string() ? r["value"].get<std::string>() : fmt::format("{}", r["value"].get<double>());
+      const bool finest = r["value"] == g["finest"];
+      const double l2 = r["concentration_difference"].is_number() ? r["concentration_difference"].get<double>() : NAN;
+      md += fmt::format("| {} | {} | {}{} | {} | {} | {} | {:.3g} |\n", label, g["knob"].get<std::string>(), value,
+                        finest ? " (finest)" : "", finest ? "—" : pct(r["flux_ratio_change"]),
+                        finest ? "—" : pct(r["viscosity_change"]),
+                        finest || !std::isfinite(l2) ? "—" : fmt::format("{:.1f} %", 100 * l2),
+                        r["cpu_seconds_per_strain"].get<double>());
+    }
+  }
+  return md;
+}
+
+}  // namespace rbc::fit

@@ -1,0 +1,23 @@
+#pragma once
+// The speed-accuracy trade (issue 7, `make tradeoff`): runs of study/tradeoff.toml vary one
+// numerical knob at a time around a centre setting, for a few physical cases. For each case
+// (Ca, lambda, eps_bar) and knob the runs that differ from the centre in that knob only are
+// compared with the run at the knob's finest value:
+//   radius_lattice  largest is finest     reynolds  smallest (closest to Stokes flow)
+//   length          largest (L/W)         kernel    peskin4
+//   collision       trt                   tau_out   smallest (tau_in = 1/2 + lambda (tau_out - 1/2))
+// giving the relative change of Qc/Q0 and [eta] (with combined standard errors), the relative
+// L2 difference of the concentration profiles, and the CPU seconds per strain unit.
+#include <nlohmann/json.hpp>
+#include <string>
+#include <vector>
+
+namespace rbc::fit {
+
+/// {"fit": "tradeoff", "groups": [{"case", "knob", "centre", "finest", "runs": [...]}]}.
+nlohmann::json tradeoff(const std::vector<nlohmann::json>& averages);
+
+/// The groups as a Markdown table (figures/tradeoff.md, docs/accuracy.md).
+std::string tradeoff_markdown(const nlohmann::json& tradeoff);
+
+}  // namespace rbc::fit
