@@ -148,7 +148,7 @@ std::string tradeoff_markdown(const json& t) {
     const std::string label = fmt::format("{}, {}, {}, {:.2f}", c["capillary"].get<double>(), c["viscosity_contrast"].get<double>(),
                                           c["adhesion_energy"].get<double>(), c["hematocrit"].get<double>());
     for (const json& r : g["runs"]) {
-      const std::string value = r["value"].is_string() ? r["value"].get<std::string>() : fmt::format("{}", r["value"].get<double>());
+      const std::string value = r["value"].is_string() ? r["value"].get<std::string>() : fmt::format("{:.3g}", r["value"].get<double>());
       const bool finest = r["value"] == g["finest"];
       const double l2 = r["concentration_difference"].is_number() ? r["concentration_difference"].get<double>() : NAN;
       md += fmt::format("| {} | {} | {}{} | {} | {} | {} | {:.3g} |\n", label, g["knob"].get<std::string>(), value,
