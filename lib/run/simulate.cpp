@@ -98,6 +98,11 @@ double simulate(const io::CaseHeader& header, const std::vector<membrane::Vec2>&
     if (p.field_interval > 0)
       raw.append_fields(static_cast<double>(step) / p.steps_per_strain, observe::field_snapshot(suspension));
   };
+  // The final state, always (the snapshot figures and the stream function use the last one).
+  const auto final_state = [&](std::int64_t step) {
+    if (step % p.snapshot_interval != 0) snapshot(step);
+    if (p.field_interval > 0 && step % p.field_interval != 0) fields(step);
+  };
 
   profiles.add(suspension);
   record(0);
@@ -118,17 +123,14 @@ double simulate(const io::CaseHeader& header, const std::vector<membrane::Vec2>&
     if (target > 0 && step % interval == 0 && reached >= min_strain) {
       const double error = flux_ratio_relative_error(fluxes, cell_velocities);
       if (error <= target) {
-        if (step % p.snapshot_interval != 0) snapshot(step);  // the final state, always
-        if (p.field_interval > 0 && step % p.field_interval != 0) fields(step);
+        final_state(step);
         log << fmt::format("stopped at strain {:.4g}: relative error of flux_ratio {:.3g} <= {:.3g}\n",
                            reached, error, target);
         return reached;
       }
     }
   }
-  // The final state, always (the snapshot figures and the stream function use the last one).
-  if (steps % p.snapshot_interval != 0) snapshot(steps);
-  if (p.field_interval > 0 && steps % p.field_interval != 0) fields(steps);
+  final_state(steps);
   return static_cast<double>(steps) / p.steps_per_strain;
 }
 

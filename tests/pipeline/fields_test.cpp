@@ -21,15 +21,18 @@ TEST_F(Pipeline, FieldSnapshotsAreSoundAndMakeTheStreamlines) {
     write("scene" + eps + ".toml", "[cells]\nhematocrit = 0.2\n[adhesion]\nenergy = " + eps +
                                        "\n[flow]\ncapillary = 9.0\nreynolds = 1.0\n[numerics]\n"
                                        "radius_lattice = 5.0\n[run]\nstrain = 2.0\noutput_every = 0.05\n"
-                                       "snapshot_every = 1.0\nfield_every = 1.0\n");
+                                       "snapshot_every = 1.0\nfield_every = 0.75\n");
     ASSERT_EQ(run("rbc-init", "scene" + eps + ".toml -o init" + eps + ".h5").status, 0);
     const Result sim = run("rbc-simulate", "init" + eps + ".h5 -o raw" + eps + ".h5 --quiet");
     ASSERT_EQ(sim.status, 0) << sim.err;
   }
   const io::RawSeries raw = io::read_raw((dir / "raw0.0.h5").string());
-  ASSERT_EQ(raw.field_strain.size(), 3u);  // strain 0, 1, 2
+  // Strain 0, 0.75, 1.5 and the final state at 2 (not a multiple of the interval).
+  ASSERT_EQ(raw.field_strain.size(), 4u);
+  EXPECT_NEAR(raw.field_strain[1], 0.75, 1e-3);
   EXPECT_NEAR(raw.field_strain.back(), 2.0, 1e-9);
-  const observe::FieldSnapshot f = raw.fields(2);
+  EXPECT_NEAR(raw.snapshot_strain.back(), 2.0, 1e-9);
+  const observe::FieldSnapshot f = raw.fields(3);
   const auto nodes = static_cast<std::size_t>(raw.header.parameters.nx * raw.header.parameters.ny);
   ASSERT_EQ(f.velocity_x.size(), nodes);
   const double inside = std::accumulate(f.inside.begin(), f.inside.end(), 0.0) / static_cast<double>(nodes);
