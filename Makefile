@@ -118,7 +118,7 @@ $(RUNS)/%/init.h5: $(RUNS)/%/scene.toml | build
 	$(BIN)/rbc-init $< -o $@ --overwrite
 
 $(RUNS)/%/raw.h5: $(RUNS)/%/init.h5 | build
-	$(LAUNCH) $(BIN)/rbc-simulate $< -o $@ --overwrite --progress-every 30
+	$(LAUNCH) $(BIN)/rbc-simulate $< -o $@ --overwrite --resume --progress-every 30
 
 $(RUNS)/%/avg.json: $(RUNS)/%/raw.h5 | build
 	$(BIN)/rbc-average $< -o $@ --overwrite

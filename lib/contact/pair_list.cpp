@@ -23,6 +23,23 @@ bool PairList::update(std::span<const membrane::Vec2> nodes, std::size_t group) 
     rebuild = moved.x * moved.x + moved.y * moved.y > half_skin2_;
   }
   if (!rebuild) return false;
+  build(nodes, group);
+  ++builds_;
+  return true;
+}
+
+void PairList::restore(std::span<const membrane::Vec2> reference, std::size_t group,
+                       std::size_t builds) {
+  builds_ = builds;
+  if (builds == 0) {
+    pairs_.clear();
+    reference_.clear();
+    return;
+  }
+  build(reference, group);
+}
+
+void PairList::build(std::span<const membrane::Vec2> nodes, std::size_t group) {
   cells_.build(nodes, group);
   pairs_.clear();
   cells_.for_each_pair([&](std::size_t i, std::size_t j, membrane::Vec2 d) {
@@ -34,8 +51,6 @@ bool PairList::update(std::span<const membrane::Vec2> nodes, std::size_t group) 
     pairs_.push_back({static_cast<std::uint32_t>(i), static_cast<std::uint32_t>(j), image});
   });
   reference_.assign(nodes.begin(), nodes.end());
-  ++builds_;
-  return true;
 }
 
 }  // namespace rbc::contact

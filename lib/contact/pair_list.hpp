@@ -39,8 +39,15 @@ class PairList {
 
   std::size_t size() const { return pairs_.size(); }   ///< pairs within range + skin
   std::size_t builds() const { return builds_; }       ///< rebuilds so far
+  /// Positions at the last build (empty before the first).
+  std::span<const membrane::Vec2> reference() const { return reference_; }
+  /// The list as it was after `builds` builds, the last at positions `reference` (restarts:
+  /// the same pairs in the same order, so sums over them repeat bit for bit).
+  void restore(std::span<const membrane::Vec2> reference, std::size_t group, std::size_t builds);
 
  private:
+  void build(std::span<const membrane::Vec2> nodes, std::size_t group);
+
   struct Entry {
     std::uint32_t i, j;
     double shift;  ///< d.x = x_i - x_j + shift

@@ -79,6 +79,27 @@ void Fluid::step() {
 
 void Fluid::refresh_ghosts() { fill_ghosts(current_, config_); }
 
+FluidState Fluid::state() const {
+  const Stored* first = current_.data(0);
+  return {std::vector<double>(first, first + d2q9::Q * current_.size()), force_x_, force_y_,
+          velocity_x_, velocity_y_};
+}
+
+void Fluid::restore(const FluidState& s) {
+  const std::size_t fields = s.force_x.empty() ? 0 : current_.size();
+  if (s.populations.size() != d2q9::Q * current_.size() || s.force_y.size() != fields ||
+      s.velocity_x.size() != fields || s.velocity_y.size() != fields ||
+      s.force_x.size() != fields)
+    throw std::invalid_argument("fluid state of another lattice");
+  Stored* first = current_.data(0);
+  for (std::size_t k = 0; k < s.populations.size(); ++k)
+    first[k] = static_cast<Stored>(s.populations[k]);
+  force_x_ = s.force_x;
+  force_y_ = s.force_y;
+  velocity_x_ = s.velocity_x;
+  velocity_y_ = s.velocity_y;
+}
+
 double Fluid::node_force_x(int x, int y) const {
   return config_.force_x + (force_x_.empty() ? 0.0 : force_x_[node(x, y)]);
 }

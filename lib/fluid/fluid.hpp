@@ -25,6 +25,14 @@ struct Moments {
   double uy;
 };
 
+/// What a restart needs (checkpoints): the stored populations, ghosts included, and the force
+/// and velocity fields of the last step (observables between steps add half the force). The
+/// other buffer is not part of it: a step overwrites all of it before reading.
+struct FluidState {
+  std::vector<double> populations;  ///< the stored deviations of all nine, as double (exact)
+  std::vector<double> force_x, force_y, velocity_x, velocity_y;  ///< empty without a force field
+};
+
 class Fluid {
  public:
   explicit Fluid(const FluidConfig& config);  // throws std::invalid_argument on bad config
@@ -69,6 +77,10 @@ class Fluid {
   Populations& populations() { return current_; }
   /// Re-derives the ghost layer (after the populations were edited or read in).
   void refresh_ghosts();
+
+  FluidState state() const;
+  /// Continues from `s` exactly; throws std::invalid_argument if it is of another lattice.
+  void restore(const FluidState& s);
 
  private:
   double node_force_x(int x, int y) const;

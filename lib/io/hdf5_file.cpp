@@ -30,30 +30,14 @@ double read_double_attribute(const H5::H5Object& object, const std::string& name
   return value;
 }
 
-GrowingDataset::GrowingDataset(H5::Group& group, const std::string& name, hsize_t width,
-                               const H5::PredType& stored)
-    : width_(width) {
-  const hsize_t dims[2] = {0, width};
-  const hsize_t max_dims[2] = {H5S_UNLIMITED, width};
+void write_dataset(H5::Group& group, const std::string& name, const std::vector<double>& values,
+                   hsize_t width, const H5::PredType& stored) {
+  if (width == 0 || values.size() % width != 0)
+    throw std::logic_error("dataset " + name + ": values do not fill whole rows");
+  const hsize_t dims[2] = {values.size() / width, width};
   const int rank = width == 1 ? 1 : 2;
-  H5::DSetCreatPropList properties;
-  // ~4 KiB chunks at least: small enough to flush often, large enough not to bloat the file.
-  const hsize_t chunk[2] = {std::max<hsize_t>(1, 512 / width), width};
-  properties.setChunk(rank, chunk);
-  dataset_ = group.createDataSet(name, stored, H5::DataSpace(rank, dims, max_dims), properties);
-}
-
-void GrowingDataset::append(const double* row) {
-  const int rank = width_ == 1 ? 1 : 2;
-  const hsize_t size[2] = {rows_ + 1, width_};
-  dataset_.extend(size);
-  H5::DataSpace file_space = dataset_.getSpace();
-  const hsize_t offset[2] = {rows_, 0};
-  const hsize_t count[2] = {1, width_};
-  file_space.selectHyperslab(H5S_SELECT_SET, count, offset);
-  const H5::DataSpace memory_space(rank, count);
-  dataset_.write(row, H5::PredType::NATIVE_DOUBLE, memory_space, file_space);
-  ++rows_;
+  const H5::DataSet dataset = group.createDataSet(name, stored, H5::DataSpace(rank, dims));
+  if (!values.empty()) dataset.write(values.data(), H5::PredType::NATIVE_DOUBLE);
 }
 
 std::vector<double> read_dataset(const H5::Group& group, const std::string& name,

@@ -32,19 +32,6 @@ CaseHeader read_header(const H5::H5File& file, const std::string& path) {
   return h;
 }
 
-template <class Fn>
-auto guarded(const std::string& path, Fn&& fn) {
-  try {
-    return fn();
-  } catch (const H5::Exception& e) {
-    throw std::invalid_argument(path + ": HDF5 error in " + e.getFuncName() + ": " +
-                                e.getDetailMsg());
-  } catch (const std::invalid_argument& e) {
-    const std::string what = e.what();
-    throw std::invalid_argument(what.starts_with(path) ? what : path + ": " + what);
-  }
-}
-
 }  // namespace
 
 void write_init(const std::string& path, const CaseHeader& header, const Provenance& p,
@@ -52,23 +39,25 @@ void write_init(const std::string& path, const CaseHeader& header, const Provena
   const units::LatticeParameters& lp = header.parameters;
   if (nodes.size() != static_cast<std::size_t>(lp.cells * lp.nodes_per_cell))
     throw std::logic_error("initial nodes do not match the cell and node counts");
-  guarded(path, [&] {
+  with_path(path, [&] {
     H5::H5File file(path, H5F_ACC_TRUNC);
     write_header(file, "rbc2d-init", header, p);
     H5::Group cells = file.createGroup("cells");
     write_attribute(cells, "count", static_cast<double>(lp.cells));
     write_attribute(cells, "nodes_per_cell", static_cast<double>(lp.nodes_per_cell));
-    GrowingDataset data(cells, "nodes", 2);
+    std::vector<double> xy;
+    xy.reserve(2 * nodes.size());
     for (const membrane::Vec2& r : nodes) {
-      const double row[2] = {r.x, r.y};
-      data.append(row);
+      xy.push_back(r.x);
+      xy.push_back(r.y);
     }
+    write_dataset(cells, "nodes", xy, 2);
     return 0;
   });
 }
 
 std::vector<membrane::Vec2> read_initial_nodes(const std::string& path) {
-  return guarded(path, [&] {
+  return with_path(path, [&] {
     const H5::H5File file = open_ours(path, "rbc2d-init");
     const CaseHeader h = read_header(file, path);
     hsize_t width = 0;
@@ -83,136 +72,135 @@ std::vector<membrane::Vec2> read_initial_nodes(const std::string& path) {
 }
 
 CaseHeader read_init(const std::string& path) {
-  return guarded(path, [&] {
+  return with_path(path, [&] {
     const H5::H5File file = open_ours(path, "rbc2d-init");
     return read_header(file, path);
   });
 }
 
-RawWriter::RawWriter(const std::string& path, const CaseHeader& header, const Provenance& p)
-    : profile_width_(static_cast<std::size_t>(header.parameters.ny)),
-      cells_(static_cast<std::size_t>(header.parameters.cells)),
-      nodes_(cells_ * static_cast<std::size_t>(header.parameters.nodes_per_cell)),
-      field_size_(static_cast<std::size_t>(header.parameters.nx) *
-                  static_cast<std::size_t>(header.parameters.ny)) {
-  guarded(path, [&] {
-    file_ = H5::H5File(path, H5F_ACC_TRUNC);
-    write_header(file_, "rbc2d-raw", header, p);
-    series_ = file_.createGroup("series");
-    step_ = std::make_unique<GrowingDataset>(series_, "step", 1);
-    strain_ = std::make_unique<GrowingDataset>(series_, "strain", 1);
-    mean_velocity_ = std::make_unique<GrowingDataset>(series_, "mean_velocity", 1);
-    mass_ = std::make_unique<GrowingDataset>(series_, "mass", 1);
-    max_mach_ = std::make_unique<GrowingDataset>(series_, "max_mach", 1);
-    profile_ = std::make_unique<GrowingDataset>(series_, "velocity_profile", profile_width_);
-    if (cells_ > 0) {
-      const auto per_cell = [&](const char* name) {
-        return std::make_unique<GrowingDataset>(series_, name, cells_);
-      };
-      cell_x_ = per_cell("cell_x");
-      cell_y_ = per_cell("cell_y");
-      cell_vx_ = per_cell("cell_vx");
-      cell_vy_ = per_cell("cell_vy");
-      cell_angle_ = per_cell("cell_angle");
-      cell_phase_ = per_cell("cell_phase");
-      area_drift_ = std::make_unique<GrowingDataset>(series_, "area_drift", 1);
-      perimeter_drift_ = std::make_unique<GrowingDataset>(series_, "perimeter_drift", 1);
-      concentration_ =
-          std::make_unique<GrowingDataset>(series_, "concentration_profile", profile_width_);
-      clusters_ = std::make_unique<GrowingDataset>(series_, "clusters", 1);
-      aggregated_ = std::make_unique<GrowingDataset>(series_, "aggregated_fraction", 1);
-      cluster_size_ = std::make_unique<GrowingDataset>(series_, "mean_cluster_size", 1);
-      breakups_ = std::make_unique<GrowingDataset>(series_, "breakups", 1);
-      crossings_ = std::make_unique<GrowingDataset>(series_, "crossings", 1);
-      H5::Group snapshots = file_.createGroup("snapshots");
-      snapshot_strain_ = std::make_unique<GrowingDataset>(snapshots, "strain", 1);
-      snapshot_nodes_ = std::make_unique<GrowingDataset>(snapshots, "nodes", 2 * nodes_);
-    }
-    if (header.parameters.field_interval > 0) {
-      H5::Group fields = file_.createGroup("fields");
-      write_attribute(fields, "nx", static_cast<double>(header.parameters.nx));
-      write_attribute(fields, "ny", static_cast<double>(header.parameters.ny));
-      const auto field = [&](const char* name) {
-        return std::make_unique<GrowingDataset>(fields, name, field_size_, H5::PredType::NATIVE_FLOAT);
-      };
-      field_strain_ = std::make_unique<GrowingDataset>(fields, "strain", 1);
-      field_ux_ = field("velocity_x");
-      field_uy_ = field("velocity_y");
-      field_rho_ = field("density");
-      field_inside_ = field("inside");
-    }
+void RawSeries::append(const SeriesRow& row) {
+  const auto ny = static_cast<std::size_t>(header.parameters.ny);
+  const std::size_t n = cells();
+  if (row.velocity_profile.size() != ny)
+    throw std::logic_error("velocity profile has the wrong number of rows");
+  const observe::CellSample& c = row.cells;
+  if (n > 0) {
+    for (const std::vector<double>* v : {&c.x, &c.y, &c.vx, &c.vy, &c.angle, &c.phase})
+      if (v->size() != n) throw std::logic_error("cell rows have the wrong number of cells");
+    if (c.concentration_profile.size() != ny)
+      throw std::logic_error("concentration profile has the wrong number of rows");
+  }
+  const auto extend = [](std::vector<double>& into, const std::vector<double>& row_values) {
+    into.insert(into.end(), row_values.begin(), row_values.end());
+  };
+  step.push_back(row.step);
+  strain.push_back(row.strain);
+  mean_velocity.push_back(row.mean_velocity);
+  mass.push_back(row.mass);
+  max_mach.push_back(row.max_mach);
+  extend(velocity_profile, row.velocity_profile);
+  if (n == 0) return;
+  extend(cell_x, c.x);
+  extend(cell_y, c.y);
+  extend(cell_vx, c.vx);
+  extend(cell_vy, c.vy);
+  extend(cell_angle, c.angle);
+  extend(cell_phase, c.phase);
+  area_drift.push_back(c.area_drift);
+  perimeter_drift.push_back(c.perimeter_drift);
+  extend(concentration_profile, c.concentration_profile);
+  clusters.push_back(static_cast<double>(c.clusters.count));
+  aggregated_fraction.push_back(c.clusters.aggregated_fraction);
+  mean_cluster_size.push_back(c.clusters.mean_size);
+  breakups.push_back(c.breakups);
+  crossings.push_back(c.crossings);
+}
+
+void RawSeries::append_snapshot(double at, std::span<const membrane::Vec2> nodes) {
+  if (nodes.size() != cells() * static_cast<std::size_t>(header.parameters.nodes_per_cell))
+    throw std::logic_error("snapshot has the wrong number of nodes");
+  snapshot_strain.push_back(at);
+  for (const membrane::Vec2& r : nodes) {
+    snapshot_nodes.push_back(r.x);
+    snapshot_nodes.push_back(r.y);
+  }
+}
+
+void RawSeries::append_fields(double at, const observe::FieldSnapshot& f) {
+  if (header.parameters.field_interval <= 0)
+    throw std::logic_error("field snapshot in a run without field_every");
+  const auto size = static_cast<std::size_t>(header.parameters.nx) *
+                    static_cast<std::size_t>(header.parameters.ny);
+  for (const std::vector<double>* v : {&f.velocity_x, &f.velocity_y, &f.density, &f.inside})
+    if (v->size() != size) throw std::logic_error("field snapshot has the wrong size");
+  field_strain.push_back(at);
+  const auto stored = [](std::vector<double>& into, const std::vector<double>& values) {
+    for (const double v : values) into.push_back(static_cast<float>(v));
+  };
+  stored(field_velocity_x, f.velocity_x);
+  stored(field_velocity_y, f.velocity_y);
+  stored(field_density, f.density);
+  stored(field_inside, f.inside);
+}
+
+void write_run_contents(H5::H5File& file, const std::string& format, const RawSeries& s,
+                        const Provenance& p) {
+  write_header(file, format, s.header, p);
+  if (!std::isnan(s.wall_seconds)) {
+    write_attribute(file, "wall_seconds", s.wall_seconds);
+    write_attribute(file, "cpu_seconds", s.cpu_seconds);
+    write_attribute(file, "threads", s.threads);
+  }
+  const units::LatticeParameters& lp = s.header.parameters;
+  const auto ny = static_cast<hsize_t>(lp.ny);
+  H5::Group series = file.createGroup("series");
+  write_dataset(series, "step", s.step);
+  write_dataset(series, "strain", s.strain);
+  write_dataset(series, "mean_velocity", s.mean_velocity);
+  write_dataset(series, "mass", s.mass);
+  write_dataset(series, "max_mach", s.max_mach);
+  write_dataset(series, "velocity_profile", s.velocity_profile, ny);
+  if (s.cells() > 0) {
+    const auto cells = static_cast<hsize_t>(s.cells());
+    write_dataset(series, "cell_x", s.cell_x, cells);
+    write_dataset(series, "cell_y", s.cell_y, cells);
+    write_dataset(series, "cell_vx", s.cell_vx, cells);
+    write_dataset(series, "cell_vy", s.cell_vy, cells);
+    write_dataset(series, "cell_angle", s.cell_angle, cells);
+    write_dataset(series, "cell_phase", s.cell_phase, cells);
+    write_dataset(series, "area_drift", s.area_drift);
+    write_dataset(series, "perimeter_drift", s.perimeter_drift);
+    write_dataset(series, "concentration_profile", s.concentration_profile, ny);
+    write_dataset(series, "clusters", s.clusters);
+    write_dataset(series, "aggregated_fraction", s.aggregated_fraction);
+    write_dataset(series, "mean_cluster_size", s.mean_cluster_size);
+    write_dataset(series, "breakups", s.breakups);
+    write_dataset(series, "crossings", s.crossings);
+    H5::Group snapshots = file.createGroup("snapshots");
+    write_dataset(snapshots, "strain", s.snapshot_strain);
+    write_dataset(snapshots, "nodes", s.snapshot_nodes,
+                  2 * cells * static_cast<hsize_t>(lp.nodes_per_cell));
+  }
+  if (lp.field_interval > 0) {
+    H5::Group fields = file.createGroup("fields");
+    write_attribute(fields, "nx", static_cast<double>(lp.nx));
+    write_attribute(fields, "ny", static_cast<double>(lp.ny));
+    const hsize_t size = static_cast<hsize_t>(lp.nx) * ny;
+    write_dataset(fields, "strain", s.field_strain);
+    write_dataset(fields, "velocity_x", s.field_velocity_x, size, H5::PredType::NATIVE_FLOAT);
+    write_dataset(fields, "velocity_y", s.field_velocity_y, size, H5::PredType::NATIVE_FLOAT);
+    write_dataset(fields, "density", s.field_density, size, H5::PredType::NATIVE_FLOAT);
+    write_dataset(fields, "inside", s.field_inside, size, H5::PredType::NATIVE_FLOAT);
+  }
+}
+
+void write_raw(const std::string& path, const RawSeries& s, const Provenance& p) {
+  with_path(path, [&] {
+    H5::H5File file(path, H5F_ACC_TRUNC);
+    write_run_contents(file, "rbc2d-raw", s, p);
     return 0;
   });
 }
-
-void RawWriter::append(const SeriesRow& row) {
-  // Every check before the first write, so a refused row leaves the series aligned.
-  if (row.velocity_profile.size() != profile_width_)
-    throw std::logic_error("velocity profile has the wrong number of rows");
-  const observe::CellSample& c = row.cells;
-  if (cells_ > 0) {
-    for (const std::vector<double>* v : {&c.x, &c.y, &c.vx, &c.vy, &c.angle, &c.phase})
-      if (v->size() != cells_) throw std::logic_error("cell rows have the wrong number of cells");
-    if (c.concentration_profile.size() != profile_width_)
-      throw std::logic_error("concentration profile has the wrong number of rows");
-  }
-  step_->append(row.step);
-  strain_->append(row.strain);
-  mean_velocity_->append(row.mean_velocity);
-  mass_->append(row.mass);
-  max_mach_->append(row.max_mach);
-  profile_->append(row.velocity_profile.data());
-  if (cells_ > 0) {
-    cell_x_->append(c.x.data());
-    cell_y_->append(c.y.data());
-    cell_vx_->append(c.vx.data());
-    cell_vy_->append(c.vy.data());
-    cell_angle_->append(c.angle.data());
-    cell_phase_->append(c.phase.data());
-    area_drift_->append(c.area_drift);
-    perimeter_drift_->append(c.perimeter_drift);
-    concentration_->append(c.concentration_profile.data());
-    clusters_->append(static_cast<double>(c.clusters.count));
-    aggregated_->append(c.clusters.aggregated_fraction);
-    cluster_size_->append(c.clusters.mean_size);
-    breakups_->append(c.breakups);
-    crossings_->append(c.crossings);
-  }
-  file_.flush(H5F_SCOPE_GLOBAL);
-}
-
-void RawWriter::append_snapshot(double strain, std::span<const membrane::Vec2> nodes) {
-  if (nodes.size() != nodes_) throw std::logic_error("snapshot has the wrong number of nodes");
-  std::vector<double> xy(2 * nodes_);
-  for (std::size_t k = 0; k < nodes_; ++k) {
-    xy[2 * k] = nodes[k].x;
-    xy[2 * k + 1] = nodes[k].y;
-  }
-  snapshot_strain_->append(strain);
-  snapshot_nodes_->append(xy.data());
-  file_.flush(H5F_SCOPE_GLOBAL);
-}
-
-void RawWriter::append_fields(double strain, const observe::FieldSnapshot& f) {
-  if (!field_strain_) throw std::logic_error("field snapshot in a run without field_every");
-  for (const std::vector<double>* v : {&f.velocity_x, &f.velocity_y, &f.density, &f.inside})
-    if (v->size() != field_size_) throw std::logic_error("field snapshot has the wrong size");
-  field_strain_->append(strain);
-  field_ux_->append(f.velocity_x.data());
-  field_uy_->append(f.velocity_y.data());
-  field_rho_->append(f.density.data());
-  field_inside_->append(f.inside.data());
-  file_.flush(H5F_SCOPE_GLOBAL);
-}
-
-void RawWriter::write_cost(double wall_seconds, double cpu_seconds, int threads) {
-  write_attribute(file_, "wall_seconds", wall_seconds);
-  write_attribute(file_, "cpu_seconds", cpu_seconds);
-  write_attribute(file_, "threads", static_cast<double>(threads));
-  file_.flush(H5F_SCOPE_GLOBAL);
-}
-
-void RawWriter::close() { file_.close(); }
 
 observe::FieldSnapshot RawSeries::fields(std::size_t k) const {
   if (k >= field_strain.size()) throw std::out_of_range("no such field snapshot");
@@ -226,8 +214,11 @@ observe::FieldSnapshot RawSeries::fields(std::size_t k) const {
 }
 
 RawSeries read_raw(const std::string& path) {
-  return guarded(path, [&] {
-    const H5::H5File file = open_ours(path, "rbc2d-raw");
+  return with_path(path, [&] { return read_run_contents(open_ours(path, "rbc2d-raw"), path); });
+}
+
+RawSeries read_run_contents(const H5::H5File& file, const std::string& path) {
+  return with_path(path, [&] {
     RawSeries s;
     s.header = read_header(file, path);
     if (file.attrExists("wall_seconds")) {

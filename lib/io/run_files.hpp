@@ -3,7 +3,7 @@
 //   init.h5  format "rbc2d-init": scene text verbatim, derived lattice parameters, provenance,
 //            the initial cells (group "cells": "nodes", one row (x, y) per membrane node, cell
 //            after cell; attributes count and nodes_per_cell).
-//   raw.h5   format "rbc2d-raw": the same header, then chunked extendible time series in
+//   raw.h5   format "rbc2d-raw": the same header, then the time series in
 //            group "series" (one row per output interval; with cells also one column per cell
 //            in cell_x, cell_y, cell_vx, cell_vy, cell_angle, cell_phase and the rows of
 //            concentration_profile; clusters, aggregated_fraction, mean_cluster_size and
@@ -14,8 +14,10 @@
 //            snapshots in group "fields" (attributes nx, ny; strain, and velocity_x, velocity_y,
 //            density, inside: one row of nx * ny per snapshot, index y * nx + x, stored as
 //            32-bit floats: they are for pictures and stream functions, not for restarts).
+//            Written whole at the run's end; a checkpoint (io/checkpoint.hpp) holds the same
+//            up to its step, and the state to go on from.
 #include <cmath>
-#include <memory>
+#include <span>
 #include <string>
 #include <vector>
 
@@ -59,31 +61,6 @@ struct SeriesRow {
   observe::CellSample cells;  ///< empty without cells
 };
 
-class RawWriter {
- public:
-  RawWriter(const std::string& path, const CaseHeader& header, const Provenance& p);
-  void append(const SeriesRow& row);  // flushed to disk at once
-  void append_snapshot(double strain, std::span<const membrane::Vec2> nodes);
-  /// Needs parameters.field_interval > 0 (the group is made only then).
-  void append_fields(double strain, const observe::FieldSnapshot& fields);
-  /// What the run cost: root attributes wall_seconds, cpu_seconds (all threads), threads.
-  void write_cost(double wall_seconds, double cpu_seconds, int threads);
-  void close();
-
- private:
-  H5::H5File file_;
-  H5::Group series_;
-  std::unique_ptr<GrowingDataset> step_, strain_, mean_velocity_, mass_, max_mach_, profile_;
-  std::unique_ptr<GrowingDataset> cell_x_, cell_y_, cell_vx_, cell_vy_, cell_angle_, cell_phase_,
-      area_drift_, perimeter_drift_, concentration_, clusters_, aggregated_, cluster_size_,
-      breakups_, crossings_, snapshot_strain_, snapshot_nodes_;
-  std::unique_ptr<GrowingDataset> field_strain_, field_ux_, field_uy_, field_rho_, field_inside_;
-  std::size_t profile_width_;
-  std::size_t cells_;
-  std::size_t nodes_;
-  std::size_t field_size_;
-};
-
 struct RawSeries {
   CaseHeader header;
   std::vector<double> step, strain, mean_velocity, mass, max_mach;
@@ -103,8 +80,23 @@ struct RawSeries {
   std::size_t cells() const { return static_cast<std::size_t>(header.parameters.cells); }
   /// Field snapshot k (of field_strain) as written.
   observe::FieldSnapshot fields(std::size_t k) const;
+
+  // A run builds its series in memory, row by row (checked against the header: a refused row
+  // leaves the series aligned), and writes the whole file at its end or at a checkpoint.
+  void append(const SeriesRow& row);
+  void append_snapshot(double strain, std::span<const membrane::Vec2> nodes);
+  /// Needs header.parameters.field_interval > 0; the values are kept as stored (float).
+  void append_fields(double strain, const observe::FieldSnapshot& fields);
 };
 
+/// Writes a whole raw.h5 (through io::OutputFile: written aside, renamed into place).
+void write_raw(const std::string& path, const RawSeries& s, const Provenance& p);
 RawSeries read_raw(const std::string& path);
+
+// The parts raw.h5 and the checkpoint (io/checkpoint.hpp) share: the header, the series,
+// snapshots and fields, and the cost; `format` names the file kind.
+void write_run_contents(H5::H5File& file, const std::string& format, const RawSeries& s,
+                        const Provenance& p);
+RawSeries read_run_contents(const H5::H5File& file, const std::string& path);
 
 }  // namespace rbc::io

@@ -21,6 +21,9 @@ class ProfileAverage {
   void add(const suspension::Suspension& s);
   /// The means since the last take (throws std::logic_error if nothing was added).
   Profiles take();
+  /// The sums since the last take, and a restart from them (checkpoints).
+  const Profiles& sums() const { return sum_; }
+  void restore(Profiles sums) { sum_ = std::move(sums); }
 
  private:
   Profiles sum_;

@@ -5,16 +5,16 @@
 namespace rbc::run {
 
 Progress::Progress(std::ostream& out, std::int64_t total_steps, double steps_per_strain,
-                   double nodes, double every_seconds)
+                   double nodes, double every_seconds, std::int64_t first_step)
     : out_(out), total_(total_steps), steps_per_strain_(steps_per_strain), nodes_(nodes),
-      every_(every_seconds), start_(Clock::now()), last_(start_) {}
+      every_(every_seconds), first_(first_step), start_(Clock::now()), last_(start_) {}
 
 void Progress::update(std::int64_t step) {
   const auto now = Clock::now();
   if (step != total_ && std::chrono::duration<double>(now - last_).count() < every_) return;
   last_ = now;
   const double elapsed = std::chrono::duration<double>(now - start_).count();
-  const double rate = elapsed > 0 ? static_cast<double>(step) / elapsed : 0.0;
+  const double rate = elapsed > 0 ? static_cast<double>(step - first_) / elapsed : 0.0;
   const double eta = rate > 0 ? static_cast<double>(total_ - step) / rate : 0.0;
   out_ << fmt::format("step {}/{}  strain {:.3f}/{:.3f}  {:.0f} steps/s  {:.1f} MLUPS  ETA {:.0f} s\n",
                       step, total_, static_cast<double>(step) / steps_per_strain_,

@@ -9,8 +9,9 @@ namespace rbc::run {
 
 class Progress {
  public:
+  /// `first_step`: the step this session starts after (a resumed run's checkpoint).
   Progress(std::ostream& out, std::int64_t total_steps, double steps_per_strain,
-           double nodes, double every_seconds = 5.0);
+           double nodes, double every_seconds = 5.0, std::int64_t first_step = 0);
   /// Call after each step; prints when the throttle allows (and at the last step).
   void update(std::int64_t step);
 
@@ -21,6 +22,7 @@ class Progress {
   double steps_per_strain_;
   double nodes_;
   double every_;
+  std::int64_t first_;
   Clock::time_point start_;
   Clock::time_point last_;
 };

@@ -3,7 +3,9 @@
 #include <fmt/format.h>
 #include <omp.h>
 
+#include <chrono>
 #include <cmath>
+#include <ctime>
 
 #include "fluid/health.hpp"
 #include "observe/cell_sample.hpp"
@@ -17,8 +19,12 @@
 
 namespace rbc::run {
 
-double simulate(const io::CaseHeader& header, const std::vector<membrane::Vec2>& initial_nodes,
-                const SimulateOptions& options, io::RawWriter& raw, std::ostream& log) {
+io::RawSeries simulate(const io::CaseHeader& header,
+                       const std::vector<membrane::Vec2>& initial_nodes,
+                       const SimulateOptions& options, const Checkpointing& checkpoints,
+                       const io::CheckpointFile* resume, std::ostream& log) {
+  const auto wall_start = std::chrono::steady_clock::now();
+  const std::clock_t cpu_start = std::clock();
   const units::LatticeParameters& p = header.parameters;
   const double strain = options.strain.value_or(header.scene.run.strain);
   const double output_every = options.output_every.value_or(header.scene.run.output_every);
@@ -33,6 +39,26 @@ double simulate(const io::CaseHeader& header, const std::vector<membrane::Vec2>&
   const auto steps = static_cast<std::int64_t>(std::round(strain * p.steps_per_strain));
   const auto interval = std::max<std::int64_t>(
       1, static_cast<std::int64_t>(std::round(output_every * p.steps_per_strain)));
+  if (!(checkpoints.every >= 0) || (checkpoints.every > 0 && !checkpoints.save))
+    throw std::invalid_argument("checkpoint interval must be >= 0 (0: none), with somewhere to save");
+  const std::int64_t checkpoint_interval =
+      checkpoints.every > 0 ? std::max<std::int64_t>(1, static_cast<std::int64_t>(std::round(
+                                                           checkpoints.every * p.steps_per_strain)))
+                            : 0;
+  const std::string initial_digest = io::digest(initial_nodes);
+  if (resume) {
+    const io::Checkpoint& c = resume->checkpoint;
+    if (resume->series.header.scene_text != header.scene_text || c.initial_nodes != initial_digest)
+      throw std::invalid_argument("the checkpoint is of another scene or other initial cells");
+    if (c.output_interval != interval)
+      throw std::invalid_argument(fmt::format(
+          "the checkpoint was written with an output interval of {} steps, this run has {}: "
+          "resume with the same --output-every",
+          c.output_interval, interval));
+    if (c.step > steps)
+      throw std::invalid_argument(fmt::format(
+          "the checkpoint (step {}) lies past this run's end (step {})", c.step, steps));
+  }
 
   omp_set_num_threads(options.threads);
   suspension::Suspension suspension(
@@ -42,8 +68,11 @@ double simulate(const io::CaseHeader& header, const std::vector<membrane::Vec2>&
   suspension::start_flow(suspension.fluid(), header.scene, p);
   const fluid::Fluid& fluid = suspension.fluid();
   const bool with_cells = p.cells > 0;
+  const std::int64_t first_step = resume ? resume->checkpoint.step : 0;
   Progress progress(log, steps, p.steps_per_strain, static_cast<double>(p.nx) * p.ny,
-                    options.progress_every > 0 ? options.progress_every : 1e300);
+                    options.progress_every > 0 ? options.progress_every : 1e300, first_step);
+  io::RawSeries raw;
+  raw.header = header;
 
   // Profiles and the flux are means over each output interval, sampled ten times in it.
   const std::int64_t profile_every = std::max<std::int64_t>(1, interval / profile_samples);
@@ -103,12 +132,43 @@ double simulate(const io::CaseHeader& header, const std::vector<membrane::Vec2>&
     if (step % p.snapshot_interval != 0) snapshot(step);
     if (p.field_interval > 0 && step % p.field_interval != 0) fields(step);
   };
+  double wall_before = 0, cpu_before = 0;  // spent in earlier sessions of a resumed run
+  const auto spent_wall = [&] {
+    return wall_before + std::chrono::duration<double>(std::chrono::steady_clock::now() - wall_start).count();
+  };
+  const auto spent_cpu = [&] {
+    return cpu_before + static_cast<double>(std::clock() - cpu_start) / CLOCKS_PER_SEC;
+  };
+  const auto save = [&](std::int64_t step) {
+    checkpoints.save(raw, io::Checkpoint{step, interval, initial_digest, suspension.state(),
+                                         profiles.sums(), previous, fluxes, cell_velocities,
+                                         spent_wall(), spent_cpu()});
+  };
+  const auto finished = [&] {
+    raw.wall_seconds = spent_wall();
+    raw.cpu_seconds = spent_cpu();
+    raw.threads = options.threads;
+    return std::move(raw);
+  };
 
-  profiles.add(suspension);
-  record(0);
-  snapshot(0);
-  fields(0);
-  for (std::int64_t step = 1; step <= steps; ++step) {
+  if (resume) {
+    const io::Checkpoint& c = resume->checkpoint;
+    suspension.restore(c.suspension);
+    profiles.restore(c.profile_sums);
+    previous = c.previous;
+    fluxes = c.fluxes;
+    cell_velocities = c.cell_velocities;
+    raw = resume->series;
+    wall_before = c.wall_seconds;
+    cpu_before = c.cpu_seconds;
+    log << fmt::format("resuming from the checkpoint at {}\n", where(c.step));
+  } else {
+    profiles.add(suspension);
+    record(0);
+    snapshot(0);
+    fields(0);
+  }
+  for (std::int64_t step = first_step + 1; step <= steps; ++step) {
     try {
       suspension.step();
     } catch (const suspension::StepFailure& e) {
@@ -126,12 +186,17 @@ double simulate(const io::CaseHeader& header, const std::vector<membrane::Vec2>&
         final_state(step);
         log << fmt::format("stopped at strain {:.4g}: relative error of flux_ratio {:.3g} <= {:.3g}\n",
                            reached, error, target);
-        return reached;
+        return finished();
       }
     }
+    if (checkpoints.stop && *checkpoints.stop) {
+      save(step);
+      throw Interrupted(fmt::format("checkpoint written at {}", where(step)));
+    }
+    if (checkpoint_interval > 0 && step % checkpoint_interval == 0 && step < steps) save(step);
   }
   final_state(steps);
-  return static_cast<double>(steps) / p.steps_per_strain;
+  return finished();
 }
 
 }  // namespace rbc::run

@@ -1,6 +1,7 @@
 #pragma once
 // What every stage's main shares: bad input and failed runs end in one line on stderr,
-// "<stage>: <reason>", and a non-zero exit (1: bad input, 3: the run went wrong).
+// "<stage>: <reason>", and a non-zero exit (1: bad input, 3: the run went wrong, 75: stopped
+// on a signal after a checkpoint, to be resumed; 75 is EX_TEMPFAIL: try again later).
 #include <CLI/CLI.hpp>
 #include <H5Cpp.h>
 
@@ -31,6 +32,9 @@ int stage_main(const char* name, int argc, char** argv, CLI::App& app, Body&& bo
   } catch (const RunFailure& e) {
     std::cerr << name << ": run stopped at " << e.what() << "\n";
     return 3;
+  } catch (const Interrupted& e) {
+    std::cerr << name << ": interrupted: " << e.what() << "; rerun with --resume to go on\n";
+    return 75;
   } catch (const std::exception& e) {
     std::cerr << name << ": " << e.what() << "\n";
     return 1;

@@ -140,6 +140,27 @@ void Suspension::report_failure(std::size_t k) const {
       cell, node, r.y < width / 2 ? 0.0 : width, r.y));
 }
 
+SuspensionState Suspension::state() const {
+  SuspensionState s{fluid_.state(), {cells_.nodes().begin(), cells_.nodes().end()}, velocities_, {}, 0};
+  if (neighbours_) {
+    s.pair_reference.assign(neighbours_->reference().begin(), neighbours_->reference().end());
+    s.pair_builds = neighbours_->builds();
+  }
+  return s;
+}
+
+void Suspension::restore(const SuspensionState& s) {
+  const std::size_t n = cells_.nodes().size();
+  if (s.nodes.size() != n || s.node_velocities.size() != n ||
+      (s.pair_builds > 0 && s.pair_reference.size() != n) || (s.pair_builds > 0 && !neighbours_))
+    throw std::invalid_argument("suspension state of another scene (cell or node counts differ)");
+  fluid_.restore(s.fluid);
+  std::copy(s.nodes.begin(), s.nodes.end(), cells_.nodes().begin());
+  velocities_ = s.node_velocities;
+  if (neighbours_) neighbours_->restore(s.pair_reference, cells_.nodes_per_cell(), s.pair_builds);
+  mark_interior();
+}
+
 ShapeDrift Suspension::shape_drift() const {
   ShapeDrift d;
   const membrane::MembraneModel& m = coupling_.membrane;

@@ -62,6 +62,17 @@ struct ShapeDrift {
   std::size_t worst_perimeter_cell = 0;
 };
 
+/// What a step depends on that is not re-derived from the nodes (checkpoints): the fluid, the
+/// nodes and their last velocities, and the pair list's last build. Forces and stencils are
+/// recomputed at every step and the relaxation-time field is re-marked from the nodes.
+struct SuspensionState {
+  fluid::FluidState fluid;
+  std::vector<membrane::Vec2> nodes;
+  std::vector<membrane::Vec2> node_velocities;
+  std::vector<membrane::Vec2> pair_reference;  ///< empty without a pair list or before its build
+  std::size_t pair_builds = 0;
+};
+
 class Suspension {
  public:
   Suspension(const fluid::FluidConfig& fluid, Cells cells, const CouplingConfig& coupling);
@@ -75,6 +86,10 @@ class Suspension {
   std::span<const membrane::Vec2> node_velocities() const { return velocities_; }
   const CouplingConfig& coupling() const { return coupling_; }
   ShapeDrift shape_drift() const;
+
+  SuspensionState state() const;
+  /// Continues from `s` bit for bit; throws std::invalid_argument if it is of another scene.
+  void restore(const SuspensionState& s);
 
  private:
   void compute_forces();  // inside a parallel region

@@ -2,13 +2,22 @@
 // table and the report) into a temporary WORK directory, as a user would run it, then every
 // figure rbc-plot knows must be there as PDF and PNG — so the Makefile's figure list and the
 // figure registry cannot drift apart — with the ten claims and the report. A second `make`
-// must find nothing to redo.
+// must find nothing to redo. Before that, a first `make` is interrupted as Ctrl-C would (SIGINT
+// to its process group) once some runs are done: the rerun must keep those and resume the
+// interrupted ones from their checkpoints.
 #include <gtest/gtest.h>
 
+#include <signal.h>
+#include <sys/wait.h>
+#include <unistd.h>
+
+#include <chrono>
 #include <cstdlib>
 #include <filesystem>
 #include <fstream>
+#include <map>
 #include <sstream>
+#include <thread>
 
 #include "plot/figure.hpp"
 
@@ -23,6 +32,21 @@ std::string read(const fs::path& p) {
   return s.str();
 }
 
+/// Every finished run (raw.h5) under `runs` with its modification time.
+std::map<fs::path, fs::file_time_type> finished_runs(const fs::path& runs) {
+  std::map<fs::path, fs::file_time_type> out;
+  if (fs::exists(runs))
+    for (const auto& e : fs::recursive_directory_iterator(runs))
+      if (e.path().filename() == "raw.h5") out[e.path()] = e.last_write_time();
+  return out;
+}
+
+bool any_checkpoint(const fs::path& runs) {
+  for (const auto& e : fs::recursive_directory_iterator(runs))
+    if (e.path().extension() == ".checkpoint") return true;
+  return false;
+}
+
 TEST(MakeFigures, TheSmokeProfileMakesEveryFigureAndTheClaimsTable) {
   const fs::path work = fs::temp_directory_path() / "rbc_make_figures_smoke";
   fs::remove_all(work);
@@ -30,8 +54,32 @@ TEST(MakeFigures, TheSmokeProfileMakesEveryFigureAndTheClaimsTable) {
   // A clean make (not a sub-make of `make test`: its jobserver is not ours).
   const std::string make = "env -u MAKEFLAGS -u MFLAGS -u MAKELEVEL make -C '" RBC_SOURCE_DIR "' --no-print-directory PROFILE=smoke JOBS=2 SKIP_BUILD=1 WORK='" +
                            work.string() + "' BUILD='" RBC_BUILD_DIR "' ";
+  // Interrupted once a few runs are done.
+  const pid_t pid = fork();
+  if (pid == 0) {
+    setsid();  // its own process group, as a shell job
+    const std::string command = make + "validate > '" + (work / "interrupted.log").string() + "' 2>&1";
+    execl("/bin/sh", "sh", "-c", command.c_str(), static_cast<char*>(nullptr));
+    _exit(127);
+  }
+  const fs::path runs = work / "runs" / "smoke";
+  while (finished_runs(runs).size() < 4) std::this_thread::sleep_for(std::chrono::milliseconds(50));
+  kill(-pid, SIGINT);
+  int status = 0;
+  waitpid(pid, &status, 0);
+  const auto before = finished_runs(runs);
+  const bool checkpointed = any_checkpoint(runs);
+  RecordProperty("interrupted_run_checkpointed", checkpointed ? "yes" : "no");
   ASSERT_EQ(std::system((make + "validate > '" + (work / "make.log").string() + "' 2>&1").c_str()), 0)
       << read(work / "make.log");
+  const auto after = finished_runs(runs);
+  for (const auto& [raw, time] : before)
+    EXPECT_TRUE(after.contains(raw) && after.at(raw) == time) << raw << " was redone";
+  if (checkpointed) {
+    EXPECT_NE(read(work / "make.log").find("resuming from the checkpoint"), std::string::npos)
+        << "an interrupted run started afresh";
+  }
+  EXPECT_FALSE(any_checkpoint(runs)) << "a checkpoint outlived its finished run";
   for (const std::string& name : rbc::plot::figure_names())
     for (const char* ext : {".pdf", ".png"}) {
       const fs::path f = work / "figures" / (name + ext);

@@ -39,10 +39,11 @@ TEST(RunFiles, InitAndRawRoundTrip) {
 
   const std::string raw = (dir.path / "raw.h5").string();
   {
-    RawWriter w(raw, back, {"v", "cmd", "date"});
+    RawSeries w;
+    w.header = back;
     for (int r = 0; r < 3; ++r)
       w.append({double(r), 0.1 * r, 1e-3 * r, 14400.0, 0.01, std::vector<double>(60, r), {}});
-    w.close();
+    write_raw(raw, w, {"v", "cmd", "date"});
   }
   const RawSeries s = read_raw(raw);
   ASSERT_EQ(s.rows(), 3u);
@@ -68,14 +69,15 @@ TEST(RunFiles, CellsRoundTrip) {
 
   const std::string raw = (dir.path / "raw.h5").string();
   {
-    RawWriter w(raw, h, {"v", "c", "d"});
+    RawSeries w;
+    w.header = h;
     observe::CellSample c{{1.0}, {2.0}, {3.0}, {4.0}, {5.0}, {6.0}, 1e-4, 2e-3,
                           std::vector<double>(60, 0.25), {{0}, 1, 0.0, 1.0}, 0.0, 3.0};
     w.append({0.0, 0.0, 1e-3, 14400.0, 0.01, std::vector<double>(60, 1.0), c});
     w.append_snapshot(0.0, nodes);
     EXPECT_THROW(w.append({0.0, 0.0, 1e-3, 14400.0, 0.01, std::vector<double>(60, 1.0), {}}),
                  std::logic_error);  // a row without its cells
-    w.close();
+    write_raw(raw, w, {"v", "c", "d"});
   }
   const RawSeries s = read_raw(raw);
   ASSERT_EQ(s.rows(), 1u);

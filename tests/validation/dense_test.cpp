@@ -15,7 +15,6 @@
 
 #include <algorithm>
 #include <cmath>
-#include <filesystem>
 #include <sstream>
 
 #include "io/run_files.hpp"
@@ -50,19 +49,11 @@ TEST_P(DenseSuspension, RunsOneHundredStrainUnitsWithoutBreachOrCrossing) {
   ASSERT_EQ(p.cells, 10);
   const std::vector<membrane::Vec2> nodes = suspension::initial_cells(header.scene, p);
 
-  const std::string path = (std::filesystem::temp_directory_path() /
-                            fmt::format("rbc_dense_{}_{}.h5", c.eps_bar, c.lambda))
-                               .string();
-  {
-    io::RawWriter raw(path, header, io::Provenance{});
-    std::ostringstream log;
-    run::SimulateOptions options;
-    options.progress_every = 0;
-    ASSERT_NO_THROW(run::simulate(header, nodes, options, raw, log)) << log.str();
-    raw.close();
-  }
-  const io::RawSeries series = io::read_raw(path);
-  std::filesystem::remove(path);
+  std::ostringstream log;
+  run::SimulateOptions options;
+  options.progress_every = 0;
+  io::RawSeries series;
+  ASSERT_NO_THROW(series = run::simulate(header, nodes, options, {}, nullptr, log)) << log.str();
 
   ASSERT_NEAR(series.strain.back(), 100.0, 1e-9);
   const std::size_t n = static_cast<std::size_t>(p.nodes_per_cell), cells = series.cells();
