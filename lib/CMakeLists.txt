@@ -26,6 +26,7 @@ add_library(rbc
   io/json_file.cpp
   io/output_file.cpp
   io/provenance.cpp
+  io/xdmf.cpp
   io/run_files.cpp
   membrane/cell_geometry.cpp
   membrane/cell_shape.cpp

@@ -2,14 +2,17 @@
 // raw.h5.checkpoint (written aside and renamed) every --checkpoint-every strain units and on
 // SIGTERM, SIGUSR1 or SIGINT (a batch system's time limit, Ctrl-C), after which the run exits
 // with status 75; `--resume` goes on from it, giving the raw.h5 of a run that never stopped.
+// Beside raw.h5 goes raw.xdmf, which opens the fields and membranes in ParaView (io/xdmf.hpp).
 #include <csignal>
 #include <filesystem>
+#include <fstream>
 #include <iostream>
 #include <optional>
 
 #include "io/checkpoint.hpp"
 #include "io/output_file.hpp"
 #include "io/run_files.hpp"
+#include "io/xdmf.hpp"
 #include "run/simulate.hpp"
 #include "run/stage.hpp"
 
@@ -55,6 +58,7 @@ int main(int argc, char** argv) {
     const std::vector<rbc::membrane::Vec2> nodes = rbc::io::read_initial_nodes(init);
     if (quiet) options.progress_every = 0;
     rbc::io::OutputFile output(out, overwrite);
+    rbc::io::OutputFile sidecar(fs::path(out).replace_extension(".xdmf").string(), overwrite);
     const std::string checkpoint = out + ".checkpoint";
     std::optional<rbc::io::CheckpointFile> resumed;
     if (fs::exists(checkpoint)) {
@@ -82,7 +86,10 @@ int main(int argc, char** argv) {
     const rbc::io::RawSeries series = rbc::run::simulate(
         header, nodes, options, checkpoints, resumed ? &*resumed : nullptr, std::cerr);
     rbc::io::write_raw(output.partial(), series, provenance);
+    if (!(std::ofstream(sidecar.partial()) << rbc::io::xdmf_text(series, fs::path(out).filename().string())))
+      throw std::runtime_error(sidecar.partial() + ": cannot write");
     output.commit();
+    sidecar.commit();
     fs::remove(checkpoint);
   });
 }

@@ -40,6 +40,16 @@ void write_dataset(H5::Group& group, const std::string& name, const std::vector<
   if (!values.empty()) dataset.write(values.data(), H5::PredType::NATIVE_DOUBLE);
 }
 
+void write_dataset(H5::Group& group, const std::string& name, const std::vector<int>& values,
+                   hsize_t width) {
+  if (width == 0 || values.size() % width != 0)
+    throw std::logic_error("dataset " + name + ": values do not fill whole rows");
+  const hsize_t dims[2] = {values.size() / width, width};
+  const H5::DataSet dataset = group.createDataSet(name, H5::PredType::NATIVE_INT32,
+                                                  H5::DataSpace(width == 1 ? 1 : 2, dims));
+  if (!values.empty()) dataset.write(values.data(), H5::PredType::NATIVE_INT);
+}
+
 std::vector<double> read_dataset(const H5::Group& group, const std::string& name,
                                  hsize_t* width) {
   if (!group.nameExists(name)) throw std::invalid_argument("missing dataset " + name);

@@ -18,6 +18,9 @@ double read_double_attribute(const H5::H5Object& object, const std::string& name
 /// `stored` (e.g. NATIVE_FLOAT for pictures of fields, converted by HDF5 on write).
 void write_dataset(H5::Group& group, const std::string& name, const std::vector<double>& values,
                    hsize_t width = 1, const H5::PredType& stored = H5::PredType::NATIVE_DOUBLE);
+/// The same for 32-bit integers (e.g. connectivity for ParaView).
+void write_dataset(H5::Group& group, const std::string& name, const std::vector<int>& values,
+                   hsize_t width);
 
 /// Reads a whole 1D dataset, or a 2D one row-major with its row width in `width`.
 std::vector<double> read_dataset(const H5::Group& group, const std::string& name,

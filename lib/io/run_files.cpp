@@ -32,6 +32,30 @@ CaseHeader read_header(const H5::H5File& file, const std::string& path) {
   return h;
 }
 
+/// Snapshot nodes with each cell shifted by whole channel lengths, its centroid in [0, L).
+std::vector<double> in_channel(const RawSeries& s) {
+  std::vector<double> xy = s.snapshot_nodes;
+  const auto n = static_cast<std::size_t>(s.header.parameters.nodes_per_cell);
+  const double length = s.header.parameters.nx;
+  for (std::size_t first = 0; first < xy.size(); first += 2 * n) {
+    double centroid = 0;
+    for (std::size_t k = 0; k < n; ++k) centroid += xy[first + 2 * k] / static_cast<double>(n);
+    const double shift = -length * std::floor(centroid / length);
+    for (std::size_t k = 0; k < n; ++k) xy[first + 2 * k] += shift;
+  }
+  return xy;
+}
+
+/// Each cell's nodes in order and its first again: a closed polyline.
+std::vector<int> loops(std::size_t cells, std::size_t per_cell) {
+  std::vector<int> out;
+  for (std::size_t c = 0; c < cells; ++c) {
+    for (std::size_t k = 0; k < per_cell; ++k) out.push_back(static_cast<int>(c * per_cell + k));
+    out.push_back(static_cast<int>(c * per_cell));
+  }
+  return out;
+}
+
 }  // namespace
 
 void write_init(const std::string& path, const CaseHeader& header, const Provenance& p,
@@ -180,6 +204,11 @@ void write_run_contents(H5::H5File& file, const std::string& format, const RawSe
     write_dataset(snapshots, "strain", s.snapshot_strain);
     write_dataset(snapshots, "nodes", s.snapshot_nodes,
                   2 * cells * static_cast<hsize_t>(lp.nodes_per_cell));
+    // For ParaView (io/xdmf.hpp): the membranes moved into the channel, and closed loops.
+    write_dataset(snapshots, "nodes_in_channel", in_channel(s),
+                  2 * cells * static_cast<hsize_t>(lp.nodes_per_cell), H5::PredType::NATIVE_FLOAT);
+    write_dataset(snapshots, "loops", loops(s.cells(), static_cast<std::size_t>(lp.nodes_per_cell)),
+                  static_cast<hsize_t>(lp.nodes_per_cell) + 1);
   }
   if (lp.field_interval > 0) {
     H5::Group fields = file.createGroup("fields");

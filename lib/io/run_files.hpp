@@ -10,7 +10,9 @@
 //            breakups since the previous row; crossings: net centroid crossings of x = 0 since
 //            the start; velocity and concentration profiles are means over the interval
 //            (observe/profile_average.hpp)), and membrane snapshots in group "snapshots" (strain, and
-//            nodes: one row of all (x, y) per snapshot). With run.field_every > 0, field
+//            nodes: one row of all (x, y) per snapshot; for ParaView also nodes_in_channel,
+//            the same as floats with each cell moved into the channel, and loops, each cell's
+//            node indices and its first again). With run.field_every > 0, field
 //            snapshots in group "fields" (attributes nx, ny; strain, and velocity_x, velocity_y,
 //            density, inside: one row of nx * ny per snapshot, index y * nx + x, stored as
 //            32-bit floats: they are for pictures and stream functions, not for restarts).
