@@ -15,7 +15,7 @@ int main(int argc, char** argv) {
   app.add_option("-o,--output", out, "avg.json to write")->required();
   app.add_option("--steady-from", options.steady_from,
                  "start of the steady state in strain units (default: detected by MSER-5)")
-      ->check(CLI::NonNegativeNumber);
+      ->check(rbc::run::finite_non_negative);
   app.add_flag("--overwrite", overwrite, "replace an existing output");
   return rbc::run::stage_main("rbc-average", argc, argv, app, [&] {
     const nlohmann::json avg = rbc::run::average(rbc::io::read_raw(raw), options);

@@ -47,7 +47,7 @@ int main(int argc, char** argv) {
   app.add_option("--checkpoint-every", checkpoints.every,
                  "strain units between checkpoints in <output>.checkpoint (0: only on a signal)")
       ->capture_default_str()
-      ->check(CLI::NonNegativeNumber);
+      ->check(rbc::run::finite_non_negative);
   app.add_flag("--resume", resume,
                "go on from <output>.checkpoint if it is of this case (else start afresh)");
   app.add_flag("--quiet", quiet, "no progress lines");

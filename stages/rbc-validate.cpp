@@ -26,14 +26,19 @@ int main(int argc, char** argv) {
   app.add_option("-o,--output", out, "Markdown table to write")->required();
   app.add_flag("--overwrite", overwrite, "replace an existing output");
   return rbc::run::stage_main("rbc-validate", argc, argv, app, [&] {
-    // An option not given is an empty fit: its claims come out "not resolved".
-    const auto fit = [](const std::string& path) {
-      return path.empty() ? nlohmann::json(nullptr) : rbc::io::read_json_file(path);
+    // An option not given is an empty fit: its claims come out "not resolved". A file given
+    // must be the rbc-fit output its option names.
+    const auto fit = [](const std::string& path, const std::string& kind) {
+      if (path.empty()) return nlohmann::json(nullptr);
+      nlohmann::json j = rbc::io::read_json_file(path);
+      if (!j.is_object() || !j.contains("fit") || j["fit"] != kind)
+        throw std::invalid_argument(path + ": not an rbc-fit output of kind " + kind);
+      return j;
     };
-    rbc::claims::Evidence e{fit(flux_fit),
-                            fit(adhesion_fit),
-                            fit(viscosity_fit),
-                            fit(lambda10_fit),
+    rbc::claims::Evidence e{fit(flux_fit, "optimal_hematocrit"),
+                            fit(adhesion_fit, "optimal_adhesion"),
+                            fit(viscosity_fit, "minimal_viscosity"),
+                            fit(lambda10_fit, "optimal_hematocrit"),
                             rbc::run::read_averages(flux_runs),
                             rbc::run::read_averages(lambda10_runs),
                             rbc::run::read_averages(dense_runs),

@@ -5,13 +5,27 @@
 #include <CLI/CLI.hpp>
 #include <H5Cpp.h>
 
+#include <cmath>
 #include <exception>
+#include <string>
 #include <iostream>
 #include <stdexcept>
 
 #include "run/simulate.hpp"
 
 namespace rbc::run {
+
+/// CLI check for a finite number >= 0 (CLI::NonNegativeNumber lets NaN through).
+inline const CLI::Validator finite_non_negative(
+    [](std::string& text) {
+      try {
+        const double v = std::stod(text);
+        return std::isfinite(v) && v >= 0 ? std::string() : "must be a finite number >= 0, not " + text;
+      } catch (const std::exception&) {
+        return "must be a finite number >= 0, not " + text;
+      }
+    },
+    "FLOAT>=0");
 
 template <class Body>
 int stage_main(const char* name, int argc, char** argv, CLI::App& app, Body&& body) {

@@ -1,4 +1,6 @@
 // Bad input: a one-line reason, a non-zero exit, before any work, and nothing overwritten.
+#include <H5Cpp.h>
+
 #include <cmath>
 
 #include <nlohmann/json.hpp>
@@ -60,6 +62,109 @@ TEST_F(Pipeline, RbcFitFitsTheTableAndRefusesWrongInputs) {
   expect_one_line_refusal(run("rbc-fit", "optimum avg.json -o a.json"), "kind");
   EXPECT_FALSE(fs::exists(dir / "h.json"));
   EXPECT_FALSE(fs::exists(dir / "a.json"));
+}
+
+// Every stage against every kind of bad input (issue 8): malformed TOML, unknown keys,
+// out-of-range and NaN values, truncated and foreign HDF5 files, JSON that is broken or lacks
+// fields. Each gets a one-line reason and a non-zero exit, is not killed by a signal (nor,
+// in the sanitizer build, reported by a sanitizer: its report is more than one line), and
+// leaves an existing output it was told to overwrite as it was.
+TEST_F(Pipeline, EveryStageRefusesEveryKindOfBadInput) {
+  // Good inputs to spoil.
+  write("ok.toml", "[cells]\nhematocrit = 0.1\n[run]\nstrain = 0.5\noutput_every = 0.01\n"
+                   "snapshot_every = 0.1\n[numerics]\nradius_lattice = 4.0\n");
+  ASSERT_EQ(run("rbc-init", "ok.toml -o init.h5").status, 0);
+  ASSERT_EQ(run("rbc-simulate", "init.h5 -o raw.h5 --quiet").status, 0);
+  ASSERT_EQ(run("rbc-average", "raw.h5 -o avg.json").status, 0);
+  const auto truncate = [&](const std::string& from, const std::string& to) {
+    const std::string bytes = read(from);
+    write(to, bytes.substr(0, bytes.size() / 2));
+  };
+  truncate("raw.h5", "truncated_raw.h5");
+  truncate("init.h5", "truncated_init.h5");
+  {  // HDF5, but not ours
+    H5::H5File foreign((dir / "foreign.h5").string(), H5F_ACC_TRUNC);
+    const hsize_t n = 3;
+    foreign.createDataSet("data", H5::PredType::NATIVE_DOUBLE, H5::DataSpace(1, &n));
+  }
+  write("malformed.toml", "[flow\ncapillary = = 2\n");
+  write("unknown.toml", "[cells]\nhematokrit = 0.2\n");
+  write("range.toml", "[cells]\nhematocrit = 0.9\n");
+  write("negative.toml", "[flow]\ncapillary = -1.0\n");
+  write("nan.toml", "[cells]\nhematocrit = nan\n");
+  write("inf.toml", "[adhesion]\nenergy = inf\n");
+  write("study_unknown.toml", "[study]\nname = \"x\"\ndescription = \"x\"\nfigure = \"y\"\n"
+                              "[sweep]\n\"cells.hematocrit\" = [0.1]\n");
+  write("study_nan.toml", "[study]\nname = \"x\"\ndescription = \"x\"\n"
+                          "[sweep]\n\"cells.hematocrit\" = [nan]\n");
+  write("broken.json", "{\"case\": {\"hematocrit\": 0.1,");
+  nlohmann::json lacking = nlohmann::json::parse(read("avg.json"));
+  lacking.erase("flux_ratio");
+  write("lacking.json", lacking.dump());
+  write("empty.json", "{}");
+  write("profile.toml", "[numerics]\nradius_lattice = 6.0\n");
+
+  struct Case {
+    std::string stage, args, output;  ///< output: an existing file the stage is told to replace
+  };
+  const std::vector<Case> cases{
+      {"rbc-init", "malformed.toml -o out.h5", "out.h5"},
+      {"rbc-init", "unknown.toml -o out.h5", "out.h5"},
+      {"rbc-init", "range.toml -o out.h5", "out.h5"},
+      {"rbc-init", "negative.toml -o out.h5", "out.h5"},
+      {"rbc-init", "nan.toml -o out.h5", "out.h5"},
+      {"rbc-init", "inf.toml -o out.h5", "out.h5"},
+      {"rbc-init", "raw.h5 -o out.h5", "out.h5"},
+      {"rbc-study", "malformed.toml --profile profile.toml --runs runs", ""},
+      {"rbc-study", "study_unknown.toml --profile profile.toml --runs runs", ""},
+      {"rbc-study", "study_nan.toml --profile profile.toml --runs runs", ""},
+      {"rbc-study", "study_nan.toml --profile malformed.toml --runs runs", ""},
+      {"rbc-study", "study_nan.toml --profile unknown.toml --runs runs", ""},
+      {"rbc-simulate", "truncated_init.h5 -o out.h5", "out.h5"},
+      {"rbc-simulate", "foreign.h5 -o out.h5", "out.h5"},
+      {"rbc-simulate", "raw.h5 -o out.h5", "out.h5"},
+      {"rbc-simulate", "malformed.toml -o out.h5", "out.h5"},
+      {"rbc-simulate", "init.h5 -o out.h5 --strain nan", "out.h5"},
+      {"rbc-simulate", "init.h5 -o out.h5 --strain -1", "out.h5"},
+      {"rbc-simulate", "init.h5 -o out.h5 --target-error 2", "out.h5"},
+      {"rbc-simulate", "init.h5 -o out.h5 --checkpoint-every nan", "out.h5"},
+      {"rbc-average", "truncated_raw.h5 -o out.json", "out.json"},
+      {"rbc-average", "foreign.h5 -o out.json", "out.json"},
+      {"rbc-average", "init.h5 -o out.json", "out.json"},
+      {"rbc-average", "raw.h5 -o out.json --steady-from nan", "out.json"},
+      {"rbc-average", "raw.h5 -o out.json --steady-from 1e9", "out.json"},
+      {"rbc-fit", "hematocrit broken.json -o out.json", "out.json"},
+      {"rbc-fit", "hematocrit lacking.json -o out.json", "out.json"},
+      {"rbc-fit", "viscosity empty.json -o out.json", "out.json"},
+      {"rbc-fit", "adhesion broken.json -o out.json", "out.json"},
+      {"rbc-fit", "table1 malformed.toml -o out.json", "out.json"},
+      {"rbc-fit", "table1 unknown.toml -o out.json", "out.json"},
+      {"rbc-fit", "tradeoff lacking.json -o out.json", "out.json"},
+      {"rbc-plot", "poiseuille broken.json -o out.pdf", "out.pdf"},
+      {"rbc-plot", "poiseuille lacking.json -o out.pdf", "out.pdf"},
+      {"rbc-plot", "flux-hematocrit lacking.json -o out.pdf", "out.pdf"},
+      {"rbc-plot", "snapshots-lambda1 truncated_raw.h5 -o out.pdf", "out.pdf"},
+      {"rbc-plot", "single-cell foreign.h5 -o out.pdf", "out.pdf"},
+      {"rbc-validate", "--flux-fit broken.json -o out.md", "out.md"},
+      {"rbc-validate", "--flux-fit lacking.json -o out.md", "out.md"},
+      {"rbc-validate", "--flux-runs lacking.json -o out.md", "out.md"},
+      {"rbc-report", "poiseuille --runs broken.json -o out.html", "out.html"},
+      {"rbc-report", "poiseuille --table1 lacking.json -o out.html", "out.html"},
+  };
+  for (const Case& c : cases) {
+    SCOPED_TRACE(c.stage + " " + c.args);
+    if (!c.output.empty()) write(c.output, "precious");
+    const std::string args = c.args + (c.output.empty() ? "" : " --overwrite");
+    const Result r = run(c.stage, args + (c.stage == "rbc-plot" ? " --script '" + source("figures/poiseuille.gp") + "'" : ""));
+    EXPECT_GT(r.status, 0) << r.err;  // a refusal, not a crash (-1: killed by a signal)
+    EXPECT_EQ(std::count(r.err.begin(), r.err.end(), '\n'), 1) << r.err;
+    EXPECT_TRUE(r.err.starts_with(c.stage + ":")) << r.err;
+    if (!c.output.empty()) {
+      EXPECT_EQ(read(c.output), "precious");
+    }
+    EXPECT_FALSE(fs::exists(dir / "runs")) << "rbc-study wrote cases from a bad study";
+    EXPECT_FALSE(fs::exists(dir / "out.png"));
+  }
 }
 
 TEST_F(Pipeline, RbcReportShowsEveryFigureAndTheClaimsTable) {
