@@ -12,6 +12,8 @@
 #                       the report figures/index.html (every figure, caption, claims table)
 #   make bench          run the benchmarks (build/bin/rbc-bench)
 #   make tradeoff       the speed-accuracy table: figures/tradeoff.md (hours at quick)
+#   make submit         the runs of `make validate` as a SLURM job array, then one job for the
+#                       fits, figures and claims (SBATCH_OPTIONS: account, time, partition)
 #   make fits           the fits that need no runs (the seed's Table 1); a study's fits are
 #                       fits/PROFILE/STUDY-{hematocrit,adhesion,viscosity}.json
 # Knobs: PROFILE=smoke|quick|paper, JOBS (parallel runs), LAUNCH (prefix for each simulation,
@@ -46,7 +48,7 @@ PACKAGES := cmake g++ make libeigen3-dev libhdf5-dev libgsl-dev gnuplot-nox libc
             libtomlplusplus-dev nlohmann-json3-dev libfmt-dev libgtest-dev libgmock-dev \
             libbenchmark-dev
 
-.PHONY: all build deps test test-sanitize test-float tradeoff figures fits validate bench clean clean-runs $(FIGURES:%=figure-%)
+.PHONY: all build deps test test-sanitize test-float tradeoff figures fits validate submit bench clean clean-runs $(FIGURES:%=figure-%)
 .DELETE_ON_ERROR:
 # Keep every run file: init.h5 and raw.h5 are intermediate to Make but are results to us.
 .SECONDARY:
@@ -103,7 +105,7 @@ figures: $(FIGURES:%=figure-%)
 
 # The studies' case lists; rebuilt (with their scene files) when a study or the profile
 # changes. Only read when a goal needs runs, so `make test` does not expand studies.
-ifneq ($(filter figures figure-% validate fits/% tradeoff,$(MAKECMDGOALS)),)
+ifneq ($(filter figures figure-% validate fits/% tradeoff submit,$(MAKECMDGOALS)),)
 include $(STUDIES:%=$(RUNS)/%.mk)
 endif
 
@@ -182,6 +184,7 @@ $(FIG_DIR)/validation.md: $(FITS_DIR)/flux-hematocrit-hematocrit.json $(FITS_DIR
                        $(FITS_DIR)/flux-hematocrit-viscosity.json $(FITS_DIR)/flux-hematocrit-lambda10-hematocrit.json \
                        $(flux-hematocrit_CASES:%=%/avg.json) $(flux-hematocrit-lambda10_CASES:%=%/avg.json) \
                        $(snapshots-dense_CASES:%=%/avg.json) $(viscosity-capillary_CASES:%=%/avg.json) | build
+	@mkdir -p $(FIG_DIR)
 	$(BIN)/rbc-validate --profile $(PROFILE) -o $@ --overwrite \
 	  --flux-fit $(FITS_DIR)/flux-hematocrit-hematocrit.json --adhesion-fit $(FITS_DIR)/flux-hematocrit-adhesion.json \
 	  --viscosity-fit $(FITS_DIR)/flux-hematocrit-viscosity.json --lambda10-fit $(FITS_DIR)/flux-hematocrit-lambda10-hematocrit.json \
@@ -194,6 +197,26 @@ tradeoff: $(FIG_DIR)/tradeoff.md
 $(FIG_DIR)/tradeoff.md: $(tradeoff_CASES:%=%/avg.json) | build
 	@mkdir -p $(FITS_DIR) $(FIG_DIR)
 	$(BIN)/rbc-fit tradeoff $(filter %.json,$^) -o $(FITS_DIR)/tradeoff.json --table $@ --overwrite
+
+# The profile's runs on SLURM: one job array, a task per case (make of its avg.json: init, run,
+# averages; one CPU each), then one job, once the whole array has ended, that makes the fits,
+# the figures and the claims (make validate). A task reaching its time limit gets SIGTERM two
+# minutes before, so its run checkpoints; `make submit` again resumes it, and finished cases
+# are found done. tests/slurm/slurm_test.sh runs the smoke profile this way.
+SBATCH_OPTIONS ?=
+# (sbatch hands the jobs this make's environment: its jobserver is not theirs.)
+SUBMIT_MAKE = env -u MAKEFLAGS -u MFLAGS -u MAKELEVEL $(MAKE) -C $(CURDIR) --no-print-directory PROFILE=$(PROFILE) WORK=$(abspath $(WORK)) \
+              BUILD=$(abspath $(BUILD)) SKIP_BUILD=1 JOBS=1
+submit: | build
+	@printf '%s\n' $(ALL_RUNS:%=%/avg.json) > $(RUNS)/submit.list
+	@n=$$(wc -l < $(RUNS)/submit.list); \
+	array=$$(sbatch --parsable $(SBATCH_OPTIONS) --array=1-$$n --job-name=rbc2d-$(PROFILE) \
+	  --ntasks=1 --cpus-per-task=1 --signal=B:TERM@120 --output=$(abspath $(RUNS))/slurm-%A_%a.log \
+	  --wrap="exec $(SUBMIT_MAKE) \$$(sed -n \$${SLURM_ARRAY_TASK_ID}p $(abspath $(RUNS))/submit.list)") && \
+	final=$$(sbatch --parsable $(SBATCH_OPTIONS) --dependency=afterany:$$array \
+	  --job-name=rbc2d-$(PROFILE)-figures --ntasks=1 --cpus-per-task=1 \
+	  --output=$(abspath $(RUNS))/slurm-figures-%j.log --wrap="exec $(SUBMIT_MAKE) validate") && \
+	echo "submitted $$n runs (job array $$array) and the figures after them (job $$final); logs in $(RUNS)"
 
 clean-runs:
 	rm -rf $(RUNS)

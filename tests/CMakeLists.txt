@@ -59,6 +59,14 @@ if(NOT RBC_SANITIZE)
   add_dependencies(pipeline_make_figures rbc-study rbc-init rbc-simulate rbc-average rbc-fit
                    rbc-plot rbc-validate rbc-report)
 endif()
+# The smoke profile through a one-node SLURM cluster started by the test (issue 8): needs root,
+# slurm-wlm and munge (.ci/run installs them), else skipped. Minutes: the release build only.
+if(NOT RBC_SANITIZE)
+  add_test(NAME slurm_smoke_profile
+           COMMAND ${CMAKE_SOURCE_DIR}/tests/slurm/slurm_test.sh ${CMAKE_SOURCE_DIR} ${CMAKE_BINARY_DIR})
+  set_tests_properties(slurm_smoke_profile PROPERTIES LABELS slurm SKIP_RETURN_CODE 77 COST 300
+                       TIMEOUT 1800)
+endif()
 # Eigen's AVX-512 complex kernels trip GCC 12's (maybe-)uninitialized warnings inside the
 # intrinsics headers (seen with -O2 -fsanitize=address).
 set_source_files_properties(validation/shear_wave_test.cpp PROPERTIES COMPILE_OPTIONS
