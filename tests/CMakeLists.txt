@@ -71,3 +71,5 @@ endif()
 # intrinsics headers (seen with -O2 -fsanitize=address).
 set_source_files_properties(validation/shear_wave_test.cpp PROPERTIES COMPILE_OPTIONS
                             "-Wno-maybe-uninitialized;-Wno-uninitialized")
+# So does libstdc++ 12's std::regex (std::function inside its automaton) under the sanitizers.
+set_source_files_properties(pipeline/xdmf_test.cpp PROPERTIES COMPILE_OPTIONS "-Wno-maybe-uninitialized")
