@@ -1,6 +1,7 @@
 #!/bin/bash
 # A one-node SLURM cluster on localhost for the slurm test: munged, slurmctld and slurmd, all
-# state under DIR, on ports of their own (so a real cluster's daemons are not disturbed).
+# state under DIR, on two free ports of their own (neither a real cluster's daemons nor a
+# leftover test cluster are disturbed).
 #   tests/slurm/cluster.sh start DIR   prints the export line for SLURM_CONF
 #   tests/slurm/cluster.sh stop DIR
 # Needs root and Debian's slurm-wlm and munge (`.ci/run` installs them).
@@ -9,9 +10,16 @@ action=$1
 dir=$(realpath -m "$2")
 conf=$dir/slurm.conf
 
-stop() {
+stop() {  # and wait (10 s at most) until they are gone
+  pids=()
   for pidfile in "$dir"/slurmd.pid "$dir"/slurmctld.pid "$dir"/munge/munged.pid; do
-    [ -f "$pidfile" ] && kill "$(cat "$pidfile")" 2>/dev/null || true
+    [ -f "$pidfile" ] && pids+=("$(cat "$pidfile")")
+  done
+  [ ${#pids[@]} -gt 0 ] || return 0
+  kill "${pids[@]}" 2> /dev/null || true
+  for _ in $(seq 50); do
+    kill -0 "${pids[@]}" 2> /dev/null || return 0
+    sleep 0.2
   done
   return 0
 }
@@ -23,6 +31,9 @@ start)
   host=$(hostname -s)
   cpus=$(nproc)
   memory=$(awk '/MemTotal/ {print int($2 / 1024 * 0.9)}' /proc/meminfo)
+  listening() { (: > /dev/tcp/127.0.0.1/"$1") 2> /dev/null; }
+  port=$((20000 + ($$ % 5000) * 2))
+  while listening "$port" || listening $((port + 1)); do port=$((port + 2)); done
   # munge: its own socket and key, so the system's munged (if any) is left alone.
   chown munge:munge "$dir"/munge
   if [ -f /etc/munge/munge.key ]; then
@@ -37,8 +48,8 @@ start)
   cat > "$conf" <<CONF
 ClusterName=rbc2dtest
 SlurmctldHost=$host
-SlurmctldPort=16817
-SlurmdPort=16818
+SlurmctldPort=$port
+SlurmdPort=$((port + 1))
 SlurmUser=root
 AuthType=auth/munge
 AuthInfo=socket=$dir/munge/socket

@@ -15,9 +15,12 @@ done
 
 tmp=$(mktemp -d /tmp/rbc_slurm.XXXXXX)
 chmod 755 "$tmp"  # munged runs as user munge
-cleanup() {
+passed=0
+cleanup() {  # the daemons go in any case; the files stay when the test failed
   scancel --user=root > /dev/null 2>&1 || true
   "$src"/tests/slurm/cluster.sh stop "$tmp/cluster"
+  [ "$passed" = 1 ] && rm -rf "$tmp"
+  return 0
 }
 trap cleanup EXIT
 conf=$("$src"/tests/slurm/cluster.sh start "$tmp/cluster")
@@ -46,4 +49,4 @@ done
 "${make[@]}" WORK="$tmp/submit" -q validate || { echo "make validate after the jobs would redo work"; exit 1; }
 ran=$(ls "$tmp"/submit/runs/smoke/slurm-*_*.log | wc -l)
 echo "slurm test: $ran runs as array tasks, then the figures job; all figures made"
-rm -rf "$tmp"
+passed=1
