@@ -86,7 +86,8 @@ FluidState Fluid::state() const {
 }
 
 void Fluid::restore(const FluidState& s) {
-  const std::size_t fields = s.force_x.empty() ? 0 : current_.size();
+  // Force fields exist in both or in neither (a coupled fluid allocates them at construction).
+  const std::size_t fields = force_x_.empty() ? 0 : current_.size();
   if (s.populations.size() != d2q9::Q * current_.size() || s.force_y.size() != fields ||
       s.velocity_x.size() != fields || s.velocity_y.size() != fields ||
       s.force_x.size() != fields)

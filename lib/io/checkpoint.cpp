@@ -10,16 +10,6 @@
 namespace rbc::io {
 namespace {
 
-std::vector<double> flat(std::span<const membrane::Vec2> points) {
-  std::vector<double> xy;
-  xy.reserve(2 * points.size());
-  for (const membrane::Vec2& r : points) {
-    xy.push_back(r.x);
-    xy.push_back(r.y);
-  }
-  return xy;
-}
-
 std::vector<membrane::Vec2> points(const H5::Group& group, const std::string& name) {
   hsize_t width = 0;
   const std::vector<double> xy = read_dataset(group, name, &width);
@@ -88,9 +78,9 @@ void write_checkpoint(const std::string& path, const RawSeries& series, const Ch
     write_dataset(state, "force_y", f.force_y);
     write_dataset(state, "velocity_x", f.velocity_x);
     write_dataset(state, "velocity_y", f.velocity_y);
-    write_dataset(state, "nodes", flat(c.suspension.nodes), 2);
-    write_dataset(state, "node_velocities", flat(c.suspension.node_velocities), 2);
-    write_dataset(state, "pair_reference", flat(c.suspension.pair_reference), 2);
+    write_dataset(state, "nodes", interleaved(c.suspension.nodes), 2);
+    write_dataset(state, "node_velocities", interleaved(c.suspension.node_velocities), 2);
+    write_dataset(state, "pair_reference", interleaved(c.suspension.pair_reference), 2);
     write_attribute(state, "pair_builds", static_cast<double>(c.suspension.pair_builds));
     write_attribute(state, "profile_samples", static_cast<double>(c.profile_sums.samples));
     write_dataset(state, "profile_velocity", c.profile_sums.velocity);

@@ -58,6 +58,16 @@ std::vector<int> loops(std::size_t cells, std::size_t per_cell) {
 
 }  // namespace
 
+std::vector<double> interleaved(std::span<const membrane::Vec2> points) {
+  std::vector<double> xy;
+  xy.reserve(2 * points.size());
+  for (const membrane::Vec2& r : points) {
+    xy.push_back(r.x);
+    xy.push_back(r.y);
+  }
+  return xy;
+}
+
 void write_init(const std::string& path, const CaseHeader& header, const Provenance& p,
                 const std::vector<membrane::Vec2>& nodes) {
   const units::LatticeParameters& lp = header.parameters;
@@ -69,13 +79,7 @@ void write_init(const std::string& path, const CaseHeader& header, const Provena
     H5::Group cells = file.createGroup("cells");
     write_attribute(cells, "count", static_cast<double>(lp.cells));
     write_attribute(cells, "nodes_per_cell", static_cast<double>(lp.nodes_per_cell));
-    std::vector<double> xy;
-    xy.reserve(2 * nodes.size());
-    for (const membrane::Vec2& r : nodes) {
-      xy.push_back(r.x);
-      xy.push_back(r.y);
-    }
-    write_dataset(cells, "nodes", xy, 2);
+    write_dataset(cells, "nodes", interleaved(nodes), 2);
     return 0;
   });
 }
@@ -144,10 +148,8 @@ void RawSeries::append_snapshot(double at, std::span<const membrane::Vec2> nodes
   if (nodes.size() != cells() * static_cast<std::size_t>(header.parameters.nodes_per_cell))
     throw std::logic_error("snapshot has the wrong number of nodes");
   snapshot_strain.push_back(at);
-  for (const membrane::Vec2& r : nodes) {
-    snapshot_nodes.push_back(r.x);
-    snapshot_nodes.push_back(r.y);
-  }
+  const std::vector<double> xy = interleaved(nodes);
+  snapshot_nodes.insert(snapshot_nodes.end(), xy.begin(), xy.end());
 }
 
 void RawSeries::append_fields(double at, const observe::FieldSnapshot& f) {

@@ -44,6 +44,9 @@ struct CaseHeader {
   units::LatticeParameters parameters;
 };
 
+/// Points as the run files store them: x0 y0 x1 y1 ...
+std::vector<double> interleaved(std::span<const membrane::Vec2> points);
+
 /// `nodes` holds parameters.cells x parameters.nodes_per_cell membrane nodes.
 void write_init(const std::string& path, const CaseHeader& header, const Provenance& p,
                 const std::vector<membrane::Vec2>& nodes);
