@@ -38,6 +38,11 @@ target_compile_options(rbc_warnings INTERFACE
   $<$<CXX_COMPILER_ID:GNU>:-Wno-restrict>)
 
 add_library(rbc_options INTERFACE)
+# No errno from the math library and no trapping floating-point exceptions (nothing here reads
+# errno or enables traps): with errno, every std::sqrt carries a branch to a library call for
+# negative arguments, and with traps std::floor does not vectorise, so neither did the loops of
+# stencil weights and edge lengths. Results are unchanged: sqrt and floor are exact either way.
+target_compile_options(rbc_options INTERFACE -fno-math-errno -fno-trapping-math)
 if(RBC_NATIVE)
   target_compile_options(rbc_options INTERFACE -march=native)
 endif()

@@ -113,10 +113,8 @@ void ibm_stencil_and_spread(benchmark::State& state) {
   std::vector<double> fx(static_cast<std::size_t>((s.p.nx + 2) * (s.p.ny + 2))), fy(fx);
   std::vector<ibm::Stencil> stencils(s.nodes.size());
   for (auto _ : state) {
-    for (std::size_t k = 0; k < s.nodes.size(); ++k) {
-      stencils[k] = ibm::make_stencil(ibm::Kernel::peskin4, s.nodes[k], lattice);
-      ibm::spread(stencils[k], {1e-6, 2e-6}, {fx.data(), fy.data()});
-    }
+    ibm::make_stencils(ibm::Kernel::peskin4, s.nodes, lattice, stencils);
+    for (const ibm::Stencil& st : stencils) ibm::spread(st, {1e-6, 2e-6}, {fx.data(), fy.data(), lattice});
     benchmark::DoNotOptimize(fx.data());
   }
   state.counters["ns_per_node"] = benchmark::Counter(
@@ -128,12 +126,12 @@ void ibm_interpolate(benchmark::State& state) {
   const Setup s = dense(1.0);
   const ibm::LatticeShape lattice{s.p.nx, s.p.ny};
   std::vector<double> ux(static_cast<std::size_t>((s.p.nx + 2) * (s.p.ny + 2)), 1e-3), uy(ux);
-  std::vector<ibm::Stencil> stencils;
-  for (const auto& r : s.nodes) stencils.push_back(ibm::make_stencil(ibm::Kernel::peskin4, r, lattice));
+  std::vector<ibm::Stencil> stencils(s.nodes.size());
+  ibm::make_stencils(ibm::Kernel::peskin4, s.nodes, lattice, stencils);
   std::vector<membrane::Vec2> nodes = s.nodes;
   for (auto _ : state) {
     for (std::size_t k = 0; k < nodes.size(); ++k)
-      nodes[k] += 1e-12 * ibm::interpolate(stencils[k], {ux.data(), uy.data()});
+      nodes[k] += 1e-12 * ibm::interpolate(stencils[k], {ux.data(), uy.data(), lattice});
     benchmark::DoNotOptimize(nodes.data());
   }
   state.counters["ns_per_node"] = benchmark::Counter(

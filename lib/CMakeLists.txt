@@ -21,6 +21,7 @@ add_library(rbc
   fluid/poiseuille.cpp
   fluid/populations.cpp
   ibm/kernel.cpp
+  ibm/stencil.cpp
   io/checkpoint.cpp
   io/hdf5_file.cpp
   io/json_file.cpp

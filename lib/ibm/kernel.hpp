@@ -39,13 +39,14 @@ inline double weight(Kernel k, double r) {
 
 /// The four Peskin 4-point weights of a point a fraction t in [0, 1) of the way from node j to
 /// node j + 1, for nodes j - 1, j, j + 1, j + 2. All four share one square root:
-/// phi(t), phi(1 - t), phi(1 + t) and phi(2 - t) all contain sqrt(1 + 4t - 4t^2).
-inline void peskin4_weights(double t, double* w) {
-  const double q = std::sqrt(1.0 + 4.0 * t - 4.0 * t * t);
+/// phi(t), phi(1 - t), phi(1 + t) and phi(2 - t) all contain q = sqrt(1 + 4t - 4t^2).
+inline double peskin4_root(double t) { return std::sqrt(1.0 + 4.0 * t - 4.0 * t * t); }
+inline void peskin4_weights(double t, double q, double* w) {
   w[0] = 0.125 * (3.0 - 2.0 * t - q);
   w[1] = 0.125 * (3.0 - 2.0 * t + q);
   w[2] = 0.125 * (1.0 + 2.0 * t + q);
   w[3] = 0.125 * (1.0 + 2.0 * t - q);
 }
+inline void peskin4_weights(double t, double* w) { peskin4_weights(t, peskin4_root(t), w); }
 
 }  // namespace rbc::ibm

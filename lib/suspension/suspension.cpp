@@ -14,6 +14,12 @@ namespace rbc::suspension {
 
 using membrane::Vec2;
 
+namespace {
+// The guards of a node's move (NaN fails both): at most max_node_step, and between the walls.
+bool too_fast(Vec2 v) { return !(v.x * v.x + v.y * v.y <= max_node_step * max_node_step); }
+bool outside(Vec2 r, double width) { return !(r.y > 0.0 && r.y < width); }
+}  // namespace
+
 Suspension::Suspension(const fluid::FluidConfig& fluid, Cells cells, const CouplingConfig& coupling)
     : fluid_(fluid),
       cells_(std::move(cells)),
@@ -66,10 +72,8 @@ void Suspension::step() {
     return;
   }
   const std::span<Vec2> nodes = cells_.nodes();
-  const auto count = static_cast<std::ptrdiff_t>(nodes.size());
   const std::span<double> fx = fluid_.force_x();
   const std::span<double> fy = fluid_.force_y();
-  const auto stride = static_cast<std::size_t>(lattice_.nx + 2);
 
   // Steps 1-2. Forces and stencils are independent per cell and node. Spreading is split by
   // bands of rows, the same bands the fluid kernel gives each thread: every thread visits all
@@ -78,62 +82,65 @@ void Suspension::step() {
 #pragma omp parallel
   {
     compute_forces();
-#pragma omp for schedule(static)
-    for (std::ptrdiff_t k = 0; k < count; ++k) {
-      const auto node = static_cast<std::size_t>(k);
-      stencils_[node] = ibm::make_stencil(coupling_.kernel, nodes[node], lattice_);
-    }
     const int t = omp_get_thread_num(), threads = omp_get_num_threads();
-    const std::size_t first = static_cast<std::size_t>(lattice_.ny * t / threads + 1) * stride;
-    const std::size_t end = static_cast<std::size_t>(lattice_.ny * (t + 1) / threads + 1) * stride;
-    std::fill(fx.begin() + static_cast<std::ptrdiff_t>(first), fx.begin() + static_cast<std::ptrdiff_t>(end), 0.0);
-    std::fill(fy.begin() + static_cast<std::ptrdiff_t>(first), fy.begin() + static_cast<std::ptrdiff_t>(end), 0.0);
-    for (std::size_t k = 0; k < nodes.size(); ++k) {
-      const ibm::Stencil& st = stencils_[k];
-      if (st.row[0] >= end || st.row[static_cast<std::size_t>(st.width - 1)] < first) continue;
-      if (st.row[0] >= first && st.row[static_cast<std::size_t>(st.width - 1)] < end) {
-        ibm::spread(st, forces_[k], {fx.data(), fy.data()});
-      } else {  // straddles a band edge: the rows of this band only (even adding zero to a
-                // neighbour's row would race with it)
-        ibm::spread_rows_within(st, forces_[k], {fx.data(), fy.data()}, first, end);
-      }
-    }
+    const auto share = [&](int i) {
+      return nodes.size() * static_cast<std::size_t>(i) / static_cast<std::size_t>(threads);
+    };
+    const std::size_t lo = share(t), hi = share(t + 1);
+    ibm::make_stencils(coupling_.kernel, nodes.subspan(lo, hi - lo), lattice_,
+                       std::span(stencils_).subspan(lo, hi - lo));
+    const int row_begin = lattice_.ny * t / threads, row_end = lattice_.ny * (t + 1) / threads;
+    const auto first = static_cast<std::ptrdiff_t>(lattice_.index(-1, row_begin));
+    const auto end = static_cast<std::ptrdiff_t>(lattice_.index(-1, row_end));
+    std::fill(fx.begin() + first, fx.begin() + end, 0.0);
+    std::fill(fy.begin() + first, fy.begin() + end, 0.0);
+#pragma omp barrier
+    ibm::spread(stencils_, forces_, {fx.data(), fy.data(), lattice_}, row_begin, row_end);
   }
 
   fluid_.step();  // step 3
 
-  // Step 4. Guards are collected per node and reported after the loop (no throw inside a
-  // parallel region); the first offending node in storage order is named.
-  const ibm::ConstFieldRef u{fluid_.velocity_x().data(), fluid_.velocity_y().data()};
+  // Step 4. The guards are checked after the loop (no throw inside a parallel region).
+  const ibm::ConstFieldRef u{fluid_.velocity_x().data(), fluid_.velocity_y().data(), lattice_};
   const double width = fluid_.ny();
-  std::ptrdiff_t first_bad = count;
-#pragma omp parallel for schedule(static) reduction(min : first_bad)
-  for (std::ptrdiff_t k = 0; k < count; ++k) {
-    const auto node = static_cast<std::size_t>(k);
-    const Vec2 v = ibm::interpolate(stencils_[node], u);
-    velocities_[node] = v;
-    nodes[node] += v;
-    const bool too_fast = !(membrane::norm(v) <= max_node_step);
-    const bool crossed = walls_ && !(nodes[node].y > 0.0 && nodes[node].y < width);
-    if ((too_fast || crossed) && k < first_bad) first_bad = k;
+  const bool walls = walls_.has_value();
+  bool failed = false;
+#pragma omp parallel reduction(|| : failed)
+  {
+    const int t = omp_get_thread_num(), threads = omp_get_num_threads();
+    const auto share = [&](int i) {
+      return nodes.size() * static_cast<std::size_t>(i) / static_cast<std::size_t>(threads);
+    };
+    const std::size_t lo = share(t), hi = share(t + 1);
+    const std::span<Vec2> v = std::span(velocities_).subspan(lo, hi - lo);
+    ibm::interpolate(std::span(stencils_).subspan(lo, hi - lo), u, v);
+    for (std::size_t k = 0; k < v.size(); ++k) {
+      Vec2& r = nodes[lo + k];
+      r += v[k];
+      failed = failed | too_fast(v[k]) | (walls & outside(r, width));
+    }
   }
-  if (first_bad < count) report_failure(static_cast<std::size_t>(first_bad));
+  if (failed) report_failure();
 
   mark_interior();  // step 5
 }
 
-void Suspension::report_failure(std::size_t k) const {
+void Suspension::report_failure() const {
+  // The first offending node in storage order.
+  std::size_t k = 0;
+  const double width = fluid_.ny();
+  while (k + 1 < velocities_.size() && !too_fast(velocities_[k]) &&
+         !(walls_ && outside(cells_.nodes()[k], width)))
+    ++k;
   const Vec2 r = cells_.nodes()[k];
   const Vec2 v = velocities_[k];
   const std::size_t cell = k / cells_.nodes_per_cell(), node = k % cells_.nodes_per_cell();
-  const double moved = membrane::norm(v);
-  if (!(moved <= max_node_step))
+  if (too_fast(v))
     throw StepFailure(fmt::format(
         "cell {} node {} moved {:.3g} lattice units in one step (limit {}) near ({:.4g}, "
         "{:.4g}): forces too strong for the fluid to follow (raise the resolution, or lower "
         "flow.reynolds: stiff membranes and strong adhesion need smaller lattice time steps)",
-        cell, node, moved, max_node_step, r.x, r.y));
-  const double width = fluid_.ny();
+        cell, node, membrane::norm(v), max_node_step, r.x, r.y));
   throw StepFailure(fmt::format(
       "cell {} node {} crossed the wall y = {} (now at y = {:.4g}): wall repulsion too weak for "
       "this flow",

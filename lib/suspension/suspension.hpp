@@ -94,7 +94,7 @@ class Suspension {
  private:
   void compute_forces();  // inside a parallel region
   void mark_interior();
-  [[noreturn]] void report_failure(std::size_t node) const;
+  [[noreturn]] void report_failure() const;  // names the first node that failed a guard
 
   fluid::Fluid fluid_;
   Cells cells_;

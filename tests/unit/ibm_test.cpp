@@ -32,8 +32,8 @@ std::vector<Vec2> random_points(unsigned seed, int n, double y_lo, double y_hi) 
 struct Field {
   std::vector<double> x, y;
   Field() : x(static_cast<std::size_t>((lattice.nx + 2) * (lattice.ny + 2)), 0.0), y(x) {}
-  FieldRef ref() { return {x.data(), y.data()}; }
-  ConstFieldRef cref() const { return {x.data(), y.data()}; }
+  FieldRef ref() { return {x.data(), y.data(), lattice}; }
+  ConstFieldRef cref() const { return {x.data(), y.data(), lattice}; }
 };
 
 TEST(Kernel, OneDimensionalMomentsAndSupport) {
@@ -137,18 +137,71 @@ TEST(Stencil, SpreadingAndInterpolationAreAdjoint) {
   }
 }
 
+// Spreading next to the walls and across the periodic edge writes fluid nodes only (the ghost
+// layer stays zero) and keeps every weight whose node is in the fluid; interpolation reads
+// the same nodes (a field that is 1 in the fluid and NaN in the ghosts interpolates to the
+// sum of the kept weights).
 TEST(Stencil, NeverReachesPastTheWallsOrOutsideTheColumns) {
   for (const Kernel k : kernels)
-    for (const Vec2 p : {Vec2{0.1, 0.05}, Vec2{23.9, 19.95}, Vec2{12.0, 1.2}, Vec2{-0.3, 10.0}}) {
+    for (const Vec2 p : {Vec2{0.1, 0.05}, Vec2{23.9, 19.95}, Vec2{12.0, 1.2}, Vec2{-0.3, 10.0},
+                         Vec2{24.0 * 417 + 0.2, 10.0}, Vec2{-24.0 * 3 - 1.9, 18.7}}) {
       const Stencil s = make_stencil(k, p, lattice);
       EXPECT_EQ(s.width, width(k));
-      for (std::size_t e = 0; e < static_cast<std::size_t>(s.width); ++e) {
-        const auto row = static_cast<int>(s.row[e]) / (lattice.nx + 2) - 1;
-        const auto column = static_cast<int>(s.column[e]) - 1;
-        EXPECT_GE(row, 0);
-        EXPECT_LT(row, lattice.ny);
-        EXPECT_GE(column, 0);
-        EXPECT_LT(column, lattice.nx);
+      Field f, ones;
+      spread(s, {1.0, 0.0}, f.ref());
+      double kept = 0.0;
+      for (std::size_t b = 0; b < 4; ++b)
+        if (const int j = s.row + static_cast<int>(b); j >= 0 && j < lattice.ny)
+          for (std::size_t a = 0; a < 4; ++a) kept += s.wx[a] * s.wy[b];
+      double spread_total = 0.0;
+      for (int y = -1; y <= lattice.ny; ++y)
+        for (int x = -1; x <= lattice.nx; ++x) {
+          const double v = f.x[lattice.index(x, y)];
+          const bool fluid = x >= 0 && x < lattice.nx && y >= 0 && y < lattice.ny;
+          if (!fluid) {
+            EXPECT_EQ(v, 0.0) << "ghost (" << x << ", " << y << ") written";
+          }
+          spread_total += v;
+          ones.x[lattice.index(x, y)] = fluid ? 1.0 : std::nan("");
+        }
+      EXPECT_NEAR(spread_total, kept, 1e-14) << to_string(k) << " at " << p.x << ", " << p.y;
+      EXPECT_NEAR(interpolate(s, ones.cref()).x, kept, 1e-14) << to_string(k);
+      if (p.y > 3.0 && p.y < lattice.ny - 3.0) {
+        EXPECT_NEAR(kept, 1.0, 1e-14);
+      }
+    }
+}
+
+// The bulk builder (vectorised over blocks of nodes) gives make_stencil's stencils: the same
+// nodes bit for bit and the same weights to round-off, for points anywhere along the unwrapped
+// channel, on columns that are multiples of nx, and beside the walls.
+TEST(Stencil, BulkBuilderMatchesOneNodeAtATime) {
+  std::vector<Vec2> points = random_points(17, 150, 0.05, lattice.ny - 0.05);
+  for (std::size_t m = 0; m < points.size(); ++m)
+    points[m].x += lattice.nx * (static_cast<double>(m % 7) * 613.0 - 2000.0);
+  for (const double x : {0.0, 1.5, 25.5, 24.0 * 1000 + 1.5, -24.0 * 5 + 1.5, -0.5})
+    points.push_back({x, 10.0});
+  // First columns at multiples of nx, where x0/nx rounds below the integer for nx = 49 (x0 > 0)
+  // and nx = 75 (x0 < -19000).
+  for (int m = -300; m <= 300; ++m) {
+    points.push_back({49.0 * m + 1.5, 10.0});
+    points.push_back({75.0 * (m - 300) + 1.5, 10.0});
+  }
+  for (const LatticeShape shape : {lattice, LatticeShape{49, 20}, LatticeShape{75, 20}})
+    for (const Kernel k : kernels) {
+      std::vector<Stencil> bulk(points.size());
+      make_stencils(k, points, shape, bulk);
+      for (std::size_t m = 0; m < points.size(); ++m) {
+        const Stencil one = make_stencil(k, points[m], shape);
+        ASSERT_EQ(bulk[m].column, one.column) << shape.nx << " " << points[m].x;
+        EXPECT_EQ(bulk[m].row, one.row) << m;
+        EXPECT_EQ(bulk[m].width, one.width);
+        EXPECT_EQ(bulk[m].simple, one.simple) << m;
+        EXPECT_EQ(bulk[m].first, one.first) << m;
+        for (std::size_t a = 0; a < 4; ++a) {
+          EXPECT_NEAR(bulk[m].wx[a], one.wx[a], 1e-15) << m;
+          EXPECT_NEAR(bulk[m].wy[a], one.wy[a], 1e-15) << m;
+        }
       }
     }
 }

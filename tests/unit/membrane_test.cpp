@@ -75,6 +75,24 @@ TEST(MembraneForces, InternalForcesCarryNoNetForceOrTorque) {
   EXPECT_LT(std::abs(torque), 1e-12 * scale * n * 30.0);
 }
 
+// Unwrapped x grows along the channel (a cell advects ~10^4 lattice units in a long run): the
+// forces must not lose digits with the distance travelled.
+TEST(MembraneForces, DoNotDependOnHowFarTheCellHasTravelled) {
+  const std::vector<Vec2> r = perturbed_cell(3);
+  std::vector<Vec2> far = r;
+  for (Vec2& p : far) p.x += 2.0e4;
+  const MembraneModel m = model(0.3, 2.0, 0.05);
+  std::vector<Vec2> f(r.size()), g(r.size());
+  add_membrane_forces(m, r, f);
+  add_membrane_forces(m, far, g);
+  double worst = 0.0, scale = 0.0;
+  for (std::size_t i = 0; i < r.size(); ++i) {
+    worst = std::max(worst, norm(f[i] - g[i]));
+    scale = std::max(scale, norm(f[i]));
+  }
+  EXPECT_LT(worst, 1e-10 * scale);
+}
+
 TEST(MembraneForces, RestShapeOfStretchingAndAreaIsForceFree) {
   const std::vector<Vec2> r = ellipse(5.0, 5.0, 40);  // regular polygon
   const MembraneModel m{1.0, 1.0, 0.0, perimeter(r) / 40.0, area(r)};
