@@ -74,9 +74,18 @@ void coupled_step_dense_adhesion(benchmark::State& state) {
                              suspension::coupling_config(scene, p));
   suspension::start_flow(sus.fluid(), scene, p);
   for (int k = 0; k < 2000; ++k) sus.step();
+  const suspension::StepTimes before = sus.step_times();
   for (auto _ : state) sus.step();
   count(state, static_cast<double>(p.nx) * p.ny);
   state.counters["membrane_nodes"] = static_cast<double>(sus.cells().nodes().size());
+  // The step's parts (suspension::StepTimes), microseconds per step.
+  const suspension::StepTimes& after = sus.step_times();
+  const double us = 1e6 / static_cast<double>(after.steps - before.steps);
+  state.counters["forces_us"] = (after.forces - before.forces) * us;
+  state.counters["stencils_us"] = (after.stencils - before.stencils) * us;
+  state.counters["spreading_us"] = (after.spreading - before.spreading) * us;
+  state.counters["fluid_us"] = (after.fluid - before.fluid) * us;
+  state.counters["interpolation_us"] = (after.interpolation - before.interpolation) * us;
 }
 
 void fluid_step_forced(benchmark::State& state, double lambda) {

@@ -145,6 +145,14 @@ io::RawSeries simulate(const io::CaseHeader& header,
                                          spent_wall(), spent_cpu()});
   };
   const auto finished = [&] {
+    if (const suspension::StepTimes& t = suspension.step_times(); t.steps > 0) {
+      const double us = 1e6 / static_cast<double>(t.steps);
+      log << fmt::format(
+          "time per step: forces {:.1f} us, stencils {:.1f}, spreading {:.1f}, fluid {:.1f}, "
+          "interpolation {:.1f}, interior {:.1f} (mean of {} steps)\n",
+          t.forces * us, t.stencils * us, t.spreading * us, t.fluid * us, t.interpolation * us,
+          t.interior * us, t.steps);
+    }
     raw.wall_seconds = spent_wall();
     raw.cpu_seconds = spent_cpu();
     raw.threads = options.threads;

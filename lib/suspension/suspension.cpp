@@ -5,7 +5,9 @@
 #include <omp.h>
 
 #include <algorithm>
+#include <chrono>
 #include <cmath>
+#include <utility>
 
 #include "contact/adhesion.hpp"
 #include "membrane/cell_geometry.hpp"
@@ -18,6 +20,17 @@ namespace {
 // The guards of a node's move (NaN fails both): at most max_node_step, and between the walls.
 bool too_fast(Vec2 v) { return !(v.x * v.x + v.y * v.y <= max_node_step * max_node_step); }
 bool outside(Vec2 r, double width) { return !(r.y > 0.0 && r.y < width); }
+
+// This thread's contiguous part [first, second) of n items: the same split at every step.
+std::pair<std::size_t, std::size_t> thread_share(std::size_t n) {
+  const auto t = static_cast<std::size_t>(omp_get_thread_num());
+  const auto threads = static_cast<std::size_t>(omp_get_num_threads());
+  return {n * t / threads, n * (t + 1) / threads};
+}
+
+double now() {
+  return std::chrono::duration<double>(std::chrono::steady_clock::now().time_since_epoch()).count();
+}
 }  // namespace
 
 Suspension::Suspension(const fluid::FluidConfig& fluid, Cells cells, const CouplingConfig& coupling)
@@ -79,26 +92,34 @@ void Suspension::step() {
   // bands of rows, the same bands the fluid kernel gives each thread: every thread visits all
   // nodes in storage order but adds only into its own rows, so each field entry is summed in
   // the same order at any thread count (bitwise reproducible) and without races.
+  double clock = now();
+  const auto lap = [&clock](double& part) {
+    const double t = now();
+    part += t - clock;
+    clock = t;
+  };
 #pragma omp parallel
   {
-    compute_forces();
-    const int t = omp_get_thread_num(), threads = omp_get_num_threads();
-    const auto share = [&](int i) {
-      return nodes.size() * static_cast<std::size_t>(i) / static_cast<std::size_t>(threads);
-    };
-    const std::size_t lo = share(t), hi = share(t + 1);
+    compute_forces();  // ends with a barrier
+    const bool master = omp_get_thread_num() == 0;
+    if (master) lap(times_.forces);
+    const auto [lo, hi] = thread_share(nodes.size());
     ibm::make_stencils(coupling_.kernel, nodes.subspan(lo, hi - lo), lattice_,
                        std::span(stencils_).subspan(lo, hi - lo));
+    const int t = omp_get_thread_num(), threads = omp_get_num_threads();
     const int row_begin = lattice_.ny * t / threads, row_end = lattice_.ny * (t + 1) / threads;
     const auto first = static_cast<std::ptrdiff_t>(lattice_.index(-1, row_begin));
     const auto end = static_cast<std::ptrdiff_t>(lattice_.index(-1, row_end));
     std::fill(fx.begin() + first, fx.begin() + end, 0.0);
     std::fill(fy.begin() + first, fy.begin() + end, 0.0);
 #pragma omp barrier
+    if (master) lap(times_.stencils);
     ibm::spread(stencils_, forces_, {fx.data(), fy.data(), lattice_}, row_begin, row_end);
   }
+  lap(times_.spreading);
 
   fluid_.step();  // step 3
+  lap(times_.fluid);
 
   // Step 4. The guards are checked after the loop (no throw inside a parallel region).
   const ibm::ConstFieldRef u{fluid_.velocity_x().data(), fluid_.velocity_y().data(), lattice_};
@@ -107,11 +128,7 @@ void Suspension::step() {
   bool failed = false;
 #pragma omp parallel reduction(|| : failed)
   {
-    const int t = omp_get_thread_num(), threads = omp_get_num_threads();
-    const auto share = [&](int i) {
-      return nodes.size() * static_cast<std::size_t>(i) / static_cast<std::size_t>(threads);
-    };
-    const std::size_t lo = share(t), hi = share(t + 1);
+    const auto [lo, hi] = thread_share(nodes.size());
     const std::span<Vec2> v = std::span(velocities_).subspan(lo, hi - lo);
     ibm::interpolate(std::span(stencils_).subspan(lo, hi - lo), u, v);
     for (std::size_t k = 0; k < v.size(); ++k) {
@@ -121,8 +138,11 @@ void Suspension::step() {
     }
   }
   if (failed) report_failure();
+  lap(times_.interpolation);
 
   mark_interior();  // step 5
+  lap(times_.interior);
+  ++times_.steps;
 }
 
 void Suspension::report_failure() const {

@@ -62,6 +62,19 @@ struct ShapeDrift {
   std::size_t worst_perimeter_cell = 0;
 };
 
+/// Where the coupled steps' wall time went since construction (or restore), in seconds, as
+/// thread 0 saw it between the step's barriers. A diagnostic, not state: seven clock reads a
+/// step (~0.1 % of a step at R0 = 8).
+struct StepTimes {
+  double forces = 0;         ///< membrane, wall and pair forces (pair list updates included)
+  double stencils = 0;       ///< kernel stencils of all nodes, clearing the force field
+  double spreading = 0;
+  double fluid = 0;          ///< the lattice Boltzmann step
+  double interpolation = 0;  ///< node velocities, moves and their guards
+  double interior = 0;       ///< inside/outside fill of the relaxation time (lambda != 1)
+  std::size_t steps = 0;
+};
+
 /// What a step depends on that is not re-derived from the nodes (checkpoints): the fluid, the
 /// nodes and their last velocities, and the pair list's last build. Forces and stencils are
 /// recomputed at every step and the relaxation-time field is re-marked from the nodes.
@@ -87,6 +100,8 @@ class Suspension {
   const CouplingConfig& coupling() const { return coupling_; }
   ShapeDrift shape_drift() const;
 
+  const StepTimes& step_times() const { return times_; }
+
   SuspensionState state() const;
   /// Continues from `s` bit for bit; throws std::invalid_argument if it is of another scene.
   void restore(const SuspensionState& s);
@@ -106,6 +121,7 @@ class Suspension {
   std::vector<membrane::Vec2> forces_;
   std::vector<membrane::Vec2> velocities_;
   std::vector<ibm::Stencil> stencils_;
+  StepTimes times_;
 };
 
 }  // namespace rbc::suspension

@@ -4,6 +4,7 @@
 #include <gtest/gtest.h>
 #include <omp.h>
 
+#include <chrono>
 #include <string>
 
 #include "membrane/cell_shape.hpp"
@@ -60,6 +61,29 @@ TEST(CoupledStep, ThreadCountDoesNotChangeTheResultBitForBit) {
       ASSERT_EQ(one[k], three[k]) << "lambda " << lambda << " node " << k;
     }
     EXPECT_NE(one, c.nodes);  // the cells did move
+  }
+}
+
+// The step's time breakdown adds up: every part non-negative, the parts together within the
+// wall time around the steps (nothing between the laps is left out).
+TEST(CoupledStep, StepTimesAccountForTheStepsWallTime) {
+  for (const double lambda : {1.0, 10.0}) {
+    Suspension s = Small(lambda).make();
+    const auto start = std::chrono::steady_clock::now();
+    for (int i = 0; i < 50; ++i) s.step();
+    const double wall = std::chrono::duration<double>(std::chrono::steady_clock::now() - start).count();
+    const StepTimes& t = s.step_times();
+    EXPECT_EQ(t.steps, 50u);
+    const double parts[] = {t.forces, t.stencils, t.spreading, t.fluid, t.interpolation, t.interior};
+    double sum = 0.0;
+    for (const double part : parts) {
+      EXPECT_GE(part, 0.0);
+      sum += part;
+    }
+    EXPECT_GT(t.fluid, 0.0);
+    EXPECT_GT(t.forces, 0.0);
+    EXPECT_LE(sum, wall);
+    EXPECT_GT(sum, 0.9 * wall) << "the parts miss time spent in the step";
   }
 }
 
