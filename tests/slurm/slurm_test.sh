@@ -1,9 +1,11 @@
 #!/bin/bash
 # The smoke profile through SLURM (issue 8), on a one-node cluster started here
 # (tests/slurm/cluster.sh): first `make figure-poiseuille LAUNCH="srun -n1 -c1 --exclusive"`
-# inside an allocation (salloc), then `make submit`: the job array of every run, the figures
-# job after it. Passes when the figures, the claims table and the report appear and a further
-# `make validate` finds nothing to do. Exit 77 (skipped) without root, slurm-wlm or munge.
+# inside an allocation (salloc), then `make submit` of two figures (SUBMIT_FIGURES; one needs
+# fits, the other field snapshots): the job array of their runs, the figures job after it.
+# Passes when the figures appear and a further make of them finds nothing to do. (The whole
+# smoke profile, claims and report, runs without SLURM in the MakeFigures pipeline test: here it
+# would only repeat those minutes.) Exit 77 (skipped) without root, slurm-wlm or munge.
 #   tests/slurm/slurm_test.sh SOURCE_DIR BUILD_DIR
 set -euo pipefail
 src=$(realpath "$1")
@@ -36,17 +38,19 @@ test -s "$tmp/alloc/figures/poiseuille.pdf" || { echo "no poiseuille figure from
 grep -q "srun -n1 -c1 --exclusive .*rbc-simulate" "$tmp/alloc.log" || { echo "simulations did not go through srun"; exit 1; }
 
 # 2. make submit, then wait for the array and the figures job.
-"${make[@]}" WORK="$tmp/submit" submit | tee "$tmp/submit.log"
+figures=(flux-hematocrit-lambda10 streamlines)
+"${make[@]}" WORK="$tmp/submit" SUBMIT_FIGURES="${figures[*]}" submit | tee "$tmp/submit.log"
 for _ in $(seq 1200); do
   [ -z "$(squeue -h -o %i)" ] && break
   sleep 1
 done
 [ -z "$(squeue -h -o %i)" ] || { echo "jobs still queued after 20 minutes"; squeue; exit 1; }
 figures_log=$(ls "$tmp"/submit/runs/smoke/slurm-figures-*.log)
-for f in validation.md index.html flux-hematocrit.pdf streamlines.png; do
-  test -s "$tmp/submit/figures/$f" || { echo "missing $f"; tail -c 2000 "$figures_log"; exit 1; }
+for f in "${figures[@]}"; do
+  test -s "$tmp/submit/figures/$f.pdf" || { echo "missing $f.pdf"; tail -c 2000 "$figures_log"; exit 1; }
 done
-"${make[@]}" WORK="$tmp/submit" -q validate || { echo "make validate after the jobs would redo work"; exit 1; }
+"${make[@]}" WORK="$tmp/submit" -q "${figures[@]/#/figure-}" ||
+  { echo "make of the figures after the jobs would redo work"; exit 1; }
 ran=$(ls "$tmp"/submit/runs/smoke/slurm-*_*.log | wc -l)
-echo "slurm test: $ran runs as array tasks, then the figures job; all figures made"
+echo "slurm test: $ran runs as array tasks, then the figures job; ${figures[*]} made"
 passed=1
