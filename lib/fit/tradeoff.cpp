@@ -3,6 +3,7 @@
 #include <fmt/format.h>
 
 #include <algorithm>
+#include <cstdint>
 #include <cmath>
 #include <map>
 #include <stdexcept>
@@ -65,6 +66,29 @@ json relative_change(const json& x, const json& reference) {
           {"stderr", std::hypot(x["stderr"].get<double>(), reference["stderr"].get<double>()) / std::abs(r)}};
 }
 
+// Replicas: the runs at the centre that differ only in the placement seed. Their spread is
+// the run-to-run variation of one realisation (the arrangement of a few cells), the floor below
+// which a knob's change is not resolved by single runs.
+json replica_spread(const std::vector<const json*>& runs, const char* observable) {
+  std::vector<double> x, stderrs;
+  for (const json* r : runs)
+    if ((*r)[observable].is_object()) {
+      x.push_back((*r)[observable]["mean"].get<double>());
+      stderrs.push_back((*r)[observable]["stderr"].get<double>());
+    }
+  if (x.size() < 2) return nullptr;
+  double mean = 0, typical_stderr = 0;
+  for (std::size_t k = 0; k < x.size(); ++k) {
+    mean += x[k] / static_cast<double>(x.size());
+    typical_stderr += stderrs[k] / static_cast<double>(x.size());
+  }
+  double var = 0;
+  for (const double v : x) var += (v - mean) * (v - mean) / static_cast<double>(x.size() - 1);
+  return {{"mean", mean},
+          {"relative_sd", std::sqrt(var) / std::abs(mean)},
+          {"relative_stderr", typical_stderr / std::abs(mean)}};
+}
+
 }  // namespace
 
 json tradeoff(const std::vector<json>& averages) {
@@ -77,7 +101,7 @@ json tradeoff(const std::vector<json>& averages) {
            a["case"]["adhesion_energy"].get<double>(), std::round(a["hematocrit"].get<double>() / 0.02)}]
         .push_back(&a);
   }
-  json groups = json::array();
+  json groups = json::array(), replica_groups = json::array();
   for (const auto& [key, runs] : cases) {
     // The centre: each knob's most frequent value (every knob's series passes through it).
     std::map<std::string, json> centre;
@@ -96,10 +120,29 @@ json tradeoff(const std::vector<json>& averages) {
           centre[k.key] = nv.second;
         }
     }
+    // Knob series at the centre's seed (the most frequent one); the other seeds are replicas.
+    std::map<std::int64_t, std::vector<const json*>> by_seed;
+    for (const json* r : runs) by_seed[knob_value(*r, "seed").get<std::int64_t>()].push_back(r);
+    std::int64_t centre_seed = by_seed.begin()->first;
+    for (const auto& [seed, list] : by_seed)
+      if (list.size() > by_seed[centre_seed].size()) centre_seed = seed;
+    std::vector<const json*> replicas;
+    for (const json* r : runs) {
+      bool central = true;
+      for (const Knob& k : knobs()) central = central && knob_value(*r, k.key) == centre[k.key];
+      if (central) replicas.push_back(r);
+    }
+    const json case_json = {{"capillary", key[0]}, {"viscosity_contrast", key[1]}, {"adhesion_energy", key[2]},
+                            {"hematocrit", (*runs.front())["hematocrit"]}};
+    if (replicas.size() > 1)
+      replica_groups.push_back({{"case", case_json},
+                                {"seeds", replicas.size()},
+                                {"flux_ratio", replica_spread(replicas, "flux_ratio")},
+                                {"normalized_viscosity", replica_spread(replicas, "normalized_viscosity")}});
     for (const Knob& k : knobs()) {
       std::vector<const json*> series;
       for (const json* r : runs) {
-        bool others_central = true;
+        bool others_central = knob_value(*r, "seed").get<std::int64_t>() == centre_seed;
         for (const Knob& other : knobs())
           if (std::string(other.key) != k.key) others_central = others_central && knob_value(*r, other.key) == centre[other.key];
         if (others_central) series.push_back(r);
@@ -121,8 +164,7 @@ json tradeoff(const std::vector<json>& averages) {
                         {"cpu_seconds_per_strain", (*r)["cost"]["cpu_seconds"].get<double>() / strain},
                         {"strain", strain}});
       }
-      groups.push_back({{"case", {{"capillary", key[0]}, {"viscosity_contrast", key[1]}, {"adhesion_energy", key[2]},
-                                  {"hematocrit", finest["hematocrit"]}}},
+      groups.push_back({{"case", case_json},
                         {"knob", k.key},
                         {"centre", centre},
                         {"finest", knob_value(finest, k.key)},
@@ -132,7 +174,8 @@ json tradeoff(const std::vector<json>& averages) {
   if (groups.empty()) throw std::invalid_argument("tradeoff: no knob is varied around a common centre");
   return {{"fit", "tradeoff"},
           {"model", "one knob at a time around the centre; changes relative to the knob's finest value"},
-          {"groups", groups}};
+          {"groups", groups},
+          {"replicas", replica_groups}};
 }
 
 std::string tradeoff_markdown(const json& t) {
@@ -157,6 +200,21 @@ std::string tradeoff_markdown(const json& t) {
                         finest || !std::isfinite(l2) ? "—" : fmt::format("{:.1f} %", 100 * l2),
                         r["cpu_seconds_per_strain"].get<double>());
     }
+  }
+  if (!t.contains("replicas") || t["replicas"].empty()) return md;
+  const auto spread = [](const json& e) {
+    return e.is_object() ? fmt::format("{:.4g} | {:.2f} % | {:.2f} %", e["mean"].get<double>(), 100 * e["relative_sd"].get<double>(),
+                                       100 * e["relative_stderr"].get<double>())
+                         : std::string("n/a | n/a | n/a");
+  };
+  md += "\nReplicas at the centre (placement seeds): the spread of single runs\n\n"
+        "| case (Ca, λ, ε̄, φ) | seeds | Qc/Q0 | run-to-run sd | mean stderr | [η] | run-to-run sd | mean stderr |\n"
+        "|---|---|---|---|---|---|---|---|\n";
+  for (const json& g : t["replicas"]) {
+    const json& c = g["case"];
+    md += fmt::format("| {}, {}, {}, {:.2f} | {} | {} | {} |\n", c["capillary"].get<double>(), c["viscosity_contrast"].get<double>(),
+                      c["adhesion_energy"].get<double>(), c["hematocrit"].get<double>(), g["seeds"].get<std::size_t>(),
+                      spread(g["flux_ratio"]), spread(g["normalized_viscosity"]));
   }
   return md;
 }

@@ -121,7 +121,8 @@ json average(const io::RawSeries& raw, const AverageOptions& options) {
                  {"length", p.nx},
                  {"collision", scene.numerics.collision},
                  {"kernel", scene.numerics.kernel},
-                 {"tau_out", p.tau_out}};
+                 {"tau_out", p.tau_out},
+                 {"seed", scene.cells.seed}};
   avg["hematocrit"] = p.hematocrit;
   avg["cells"] = p.cells;
   avg["flow"] = scene.flow.kind;

@@ -1,7 +1,11 @@
 // The speed-accuracy table on synthetic runs with known answers: the centre is found, each
 // knob's series is compared with its finest value, errors combine, and profiles on different
-// grids are compared by interpolation.
+// grids are compared by interpolation; replicas (other seeds at the centre) give the spread
+// of single runs and stay out of the knobs' series.
 #include <gtest/gtest.h>
+
+#include <cmath>
+#include <cstdint>
 
 #include "fit/tradeoff.hpp"
 
@@ -10,7 +14,8 @@ namespace {
 
 using nlohmann::json;
 
-json run(double radius, double reynolds, double flux, double cpu, double profile_scale = 1.0) {
+json run(double radius, double reynolds, double flux, double cpu, double profile_scale = 1.0,
+         std::int64_t seed = 1, double viscosity = 2.0) {
   const double width = 7.5 * radius, length = 4 * width;
   json y = json::array(), phi = json::array();
   const int n = static_cast<int>(width);
@@ -21,11 +26,11 @@ json run(double radius, double reynolds, double flux, double cpu, double profile
   }
   return {{"case", {{"capillary", 25.0}, {"viscosity_contrast", 1.0}, {"adhesion_energy", 0.0},
                     {"radius_lattice", radius}, {"reynolds", reynolds}, {"width", width}, {"length", length},
-                    {"kernel", "peskin4"}, {"collision", "trt"}, {"tau_out", 1.0}}},
+                    {"kernel", "peskin4"}, {"collision", "trt"}, {"tau_out", 1.0}, {"seed", seed}}},
           {"hematocrit", 0.3},
           {"strain", 50.0},
           {"flux_ratio", {{"mean", flux}, {"stderr", 0.001}}},
-          {"normalized_viscosity", {{"mean", 2.0}, {"stderr", 0.01}}},
+          {"normalized_viscosity", {{"mean", viscosity}, {"stderr", 0.01}}},
           {"concentration_profile", {{"y", y}, {"phi", phi}}},
           {"cost", {{"cpu_seconds", cpu}, {"wall_seconds", cpu}}}};
 }
@@ -56,6 +61,27 @@ TEST(Tradeoff, EachKnobAgainstItsFinestValueAroundTheCentre) {
   uncosted[0]["cost"] = nullptr;
   EXPECT_THROW(tradeoff(uncosted), std::invalid_argument);
   EXPECT_THROW(tradeoff({run(8, 1, 0.2, 1)}), std::invalid_argument);  // nothing varied
+}
+
+TEST(Tradeoff, ReplicasAtTheCentreGiveTheRunToRunSpreadAndStayOutOfTheSeries) {
+  // Seeds 1-3 at the centre (Qc/Q0 0.20, 0.22, 0.24; [eta] 2, 2, 2.3) and an R0 series at seed 1.
+  const std::vector<json> runs{run(5, 1, 0.19, 10),           run(8, 1, 0.20, 100), run(15, 1, 0.21, 1000),
+                               run(8, 1, 0.22, 100, 1, 2),    run(8, 1, 0.24, 100, 1, 3, 2.3),
+                               run(15, 1, 0.30, 1000, 1, 2)};  // another seed's R0 = 15: no finest
+  const json t = tradeoff(runs);
+  ASSERT_EQ(t["groups"].size(), 1u);
+  const json& r0 = t["groups"][0];
+  ASSERT_EQ(r0["runs"].size(), 3u);  // seed 1 only
+  EXPECT_NEAR(r0["runs"][0]["flux_ratio_change"]["mean"].get<double>(), 0.19 / 0.21 - 1, 1e-12);
+  ASSERT_EQ(t["replicas"].size(), 1u);
+  const json& rep = t["replicas"][0];
+  EXPECT_EQ(rep["seeds"], 3u);
+  EXPECT_NEAR(rep["flux_ratio"]["mean"].get<double>(), 0.22, 1e-12);
+  EXPECT_NEAR(rep["flux_ratio"]["relative_sd"].get<double>(), 0.02 / 0.22, 1e-12);  // sd of 0.20, 0.22, 0.24
+  EXPECT_NEAR(rep["flux_ratio"]["relative_stderr"].get<double>(), 0.001 / 0.22, 1e-12);
+  EXPECT_NEAR(rep["normalized_viscosity"]["mean"].get<double>(), 2.1, 1e-12);
+  EXPECT_NEAR(rep["normalized_viscosity"]["relative_sd"].get<double>(), std::sqrt(0.03) / 2.1, 1e-12);
+  EXPECT_NE(tradeoff_markdown(t).find("run-to-run sd"), std::string::npos);
 }
 
 }  // namespace
