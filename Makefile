@@ -12,6 +12,7 @@
 #                       the report figures/index.html (every figure, caption, claims table)
 #   make bench          run the benchmarks (build/bin/rbc-bench)
 #   make tradeoff       the speed-accuracy table: figures/tradeoff.md (hours at quick)
+#   make extremes       the study's extremes at R0 = 8 and 10: figures/extremes.md (~0.5 h at quick)
 #   make submit         the runs of `make validate` as a SLURM job array, then one job for the
 #                       fits, figures and claims (SBATCH_OPTIONS: account, time, partition)
 #   make fits           the fits that need no runs (the seed's Table 1); a study's fits are
@@ -34,9 +35,9 @@ FITS_DIR := $(WORK)/fits/$(PROFILE)
 FIG_DIR := $(WORK)/figures
 PROFILE_FILE := study/profiles/$(PROFILE).toml
 # Every study but table1 (which has no runs); a figure's runs are those of its study. The
-# tradeoff study is not a figure's: `make tradeoff` runs it.
+# tradeoff and extremes studies are not a figure's: `make tradeoff` and `make extremes` run them.
 STUDIES := $(filter-out table1,$(basename $(notdir $(wildcard study/*.toml))))
-FIGURE_STUDIES := $(filter-out tradeoff,$(STUDIES))
+FIGURE_STUDIES := $(filter-out tradeoff extremes,$(STUDIES))
 # The seed's figures 1-15 in its order, then the two validation figures.
 FIGURES := snapshots-lambda1 snapshots-lambda10 flux-hematocrit-lambda10 flux-hematocrit \
            flux-adhesion snapshots-ca0.9 snapshots-ca9 streamlines concentration-dense \
@@ -48,7 +49,7 @@ PACKAGES := cmake g++ make libeigen3-dev libhdf5-dev libgsl-dev gnuplot-nox libc
             libtomlplusplus-dev nlohmann-json3-dev libfmt-dev libgtest-dev libgmock-dev \
             libbenchmark-dev
 
-.PHONY: all build deps test test-sanitize test-float tradeoff figures fits validate submit bench clean clean-runs $(FIGURES:%=figure-%)
+.PHONY: all build deps test test-sanitize test-float tradeoff extremes figures fits validate submit bench clean clean-runs $(FIGURES:%=figure-%)
 .DELETE_ON_ERROR:
 # Keep every run file: init.h5 and raw.h5 are intermediate to Make but are results to us.
 .SECONDARY:
@@ -105,7 +106,7 @@ figures: $(FIGURES:%=figure-%)
 
 # The studies' case lists; rebuilt (with their scene files) when a study or the profile
 # changes. Only read when a goal needs runs, so `make test` does not expand studies.
-ifneq ($(filter figures figure-% validate fits/% tradeoff submit,$(MAKECMDGOALS)),)
+ifneq ($(filter figures figure-% validate fits/% tradeoff extremes submit,$(MAKECMDGOALS)),)
 include $(STUDIES:%=$(RUNS)/%.mk)
 endif
 
@@ -197,6 +198,11 @@ tradeoff: $(FIG_DIR)/tradeoff.md
 $(FIG_DIR)/tradeoff.md: $(tradeoff_CASES:%=%/avg.json) | build
 	@mkdir -p $(FITS_DIR) $(FIG_DIR)
 	$(BIN)/rbc-fit tradeoff $(filter %.json,$^) -o $(FITS_DIR)/tradeoff.json --table $@ --overwrite
+# The study's extremes, each at R0 = 8 against R0 = 10, with their stability (same table).
+extremes: $(FIG_DIR)/extremes.md
+$(FIG_DIR)/extremes.md: $(extremes_CASES:%=%/avg.json) | build
+	@mkdir -p $(FITS_DIR) $(FIG_DIR)
+	$(BIN)/rbc-fit tradeoff $(filter %.json,$^) -o $(FITS_DIR)/extremes.json --table $@ --overwrite
 
 # The profile's runs on SLURM: one job array, a task per case (make of its avg.json: init, run,
 # averages; one CPU each), then one job, once the whole array has ended, that makes the fits,

@@ -162,6 +162,7 @@ json tradeoff(const std::vector<json>& averages) {
                         {"viscosity_change", relative_change((*r)["normalized_viscosity"], finest["normalized_viscosity"])},
                         {"concentration_difference", profile_difference((*r)["concentration_profile"], finest["concentration_profile"])},
                         {"cpu_seconds_per_strain", (*r)["cost"]["cpu_seconds"].get<double>() / strain},
+                        {"quality", r->contains("quality") ? (*r)["quality"] : json(nullptr)},
                         {"strain", strain}});
       }
       groups.push_back({{"case", case_json},
@@ -184,8 +185,15 @@ std::string tradeoff_markdown(const json& t) {
                          : std::string("n/a");
   };
   std::string md =
-      "| case (Ca, λ, ε̄, φ) | knob | value | Qc/Q0 − finest | [η] − finest | concentration profile L2 | CPU s per strain unit |\n"
-      "|---|---|---|---|---|---|---|\n";
+      "| case (Ca, λ, ε̄, φ) | knob | value | Qc/Q0 − finest | [η] − finest | concentration profile L2 | CPU s per strain unit "
+      "| largest area / perimeter drift, Mach |\n"
+      "|---|---|---|---|---|---|---|---|\n";
+  // Stability: how far the worst cell's area and perimeter strayed, and the largest Mach number.
+  const auto stability = [](const json& q) {
+    if (!q.is_object() || !q.contains("area_drift")) return std::string("—");
+    return fmt::format("{:.1e} / {:.1e}, {:.3f}", q["area_drift"].get<double>(), q["perimeter_drift"].get<double>(),
+                       q["max_mach"].get<double>());
+  };
   for (const json& g : t["groups"]) {
     const json& c = g["case"];
     const std::string label = fmt::format("{}, {}, {}, {:.2f}", c["capillary"].get<double>(), c["viscosity_contrast"].get<double>(),
@@ -194,11 +202,11 @@ std::string tradeoff_markdown(const json& t) {
       const std::string value = r["value"].is_string() ? r["value"].get<std::string>() : fmt::format("{:.3g}", r["value"].get<double>());
       const bool finest = r["value"] == g["finest"];
       const double l2 = r["concentration_difference"].is_number() ? r["concentration_difference"].get<double>() : NAN;
-      md += fmt::format("| {} | {} | {}{} | {} | {} | {} | {:.3g} |\n", label, g["knob"].get<std::string>(), value,
+      md += fmt::format("| {} | {} | {}{} | {} | {} | {} | {:.3g} | {} |\n", label, g["knob"].get<std::string>(), value,
                         finest ? " (finest)" : "", finest ? "—" : pct(r["flux_ratio_change"]),
                         finest ? "—" : pct(r["viscosity_change"]),
                         finest || !std::isfinite(l2) ? "—" : fmt::format("{:.1f} %", 100 * l2),
-                        r["cpu_seconds_per_strain"].get<double>());
+                        r["cpu_seconds_per_strain"].get<double>(), stability(r["quality"]));
     }
   }
   if (!t.contains("replicas") || t["replicas"].empty()) return md;

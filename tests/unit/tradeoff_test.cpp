@@ -56,6 +56,10 @@ TEST(Tradeoff, EachKnobAgainstItsFinestValueAroundTheCentre) {
   EXPECT_NEAR(coarse["concentration_difference"].get<double>(), 1 - 1 / 1.1, 1e-3);
   EXPECT_NEAR(re["runs"][0]["flux_ratio_change"]["mean"].get<double>(), 0.20 / 0.205 - 1, 1e-12);
   EXPECT_NE(tradeoff_markdown(t).find("(finest)"), std::string::npos);
+  // Stability columns come from a run's quality (absent here: a dash).
+  std::vector<json> with_quality = runs;
+  with_quality[0]["quality"] = {{"area_drift", 0.0123}, {"perimeter_drift", 0.0456}, {"max_mach", 0.0789}};
+  EXPECT_NE(tradeoff_markdown(tradeoff(with_quality)).find("1.2e-02 / 4.6e-02, 0.079"), std::string::npos);
 
   std::vector<json> uncosted = runs;
   uncosted[0]["cost"] = nullptr;
