@@ -50,7 +50,10 @@ if(RBC_FLOAT)
   target_compile_definitions(rbc_options INTERFACE RBC_FLOAT_POPULATIONS)
 endif()
 if(RBC_SANITIZE)
-  target_compile_options(rbc_options INTERFACE -fsanitize=address,undefined -fno-omit-frame-pointer
+  # -O1 -g1 (line tables: enough for symbolised reports) after the build type's -O2 -g: the
+  # instrumented compile of the JSON- and template-heavy files takes half the time (measured
+  # 43 -> 20 s for lib/fit/tradeoff.cpp), and -O1 is what AddressSanitizer recommends.
+  target_compile_options(rbc_options INTERFACE -O1 -g1 -fsanitize=address,undefined -fno-omit-frame-pointer
     -fno-sanitize-recover=undefined)
   target_link_options(rbc_options INTERFACE -fsanitize=address,undefined)
 endif()
