@@ -1,6 +1,19 @@
-# The rbc2d library: one concept per folder (DESIGN.md sec. 4), one target.
+# The rbc2d library: one concept per folder (DESIGN.md sec. 4).
 # Layers, each using only those after it: plot, claims, fit, run, io, observe, suspension, ibm,
 # contact, fluid, membrane, analysis, study, units, lattice.
+# The fluid (with the header-only lattice) is a target of its own, which the rest links: it uses
+# nothing else, and the single-precision build (make test-float) compiles only it.
+add_library(rbc_fluid
+  fluid/boundaries.cpp
+  fluid/collide_stream.cpp
+  fluid/fluid.cpp
+  fluid/health.cpp
+  fluid/poiseuille.cpp
+  fluid/populations.cpp
+)
+target_include_directories(rbc_fluid PUBLIC ${CMAKE_CURRENT_SOURCE_DIR})
+target_link_libraries(rbc_fluid PUBLIC OpenMP::OpenMP_CXX rbc_options PRIVATE rbc_warnings)
+
 add_library(rbc
   analysis/block_average.cpp
   analysis/steady_state.cpp
@@ -14,12 +27,6 @@ add_library(rbc
   fit/polynomial_fit.cpp
   fit/table_one.cpp
   fit/tradeoff.cpp
-  fluid/boundaries.cpp
-  fluid/collide_stream.cpp
-  fluid/fluid.cpp
-  fluid/health.cpp
-  fluid/poiseuille.cpp
-  fluid/populations.cpp
   ibm/kernel.cpp
   ibm/stencil.cpp
   io/checkpoint.cpp
@@ -64,7 +71,7 @@ add_dependencies(rbc rbc_version)
 target_include_directories(rbc PUBLIC ${CMAKE_CURRENT_SOURCE_DIR} ${CMAKE_BINARY_DIR}/generated)
 target_include_directories(rbc SYSTEM PUBLIC ${HDF5_INCLUDE_DIRS} ${GSL_INCLUDE_DIRS})
 target_link_libraries(rbc
-  PUBLIC OpenMP::OpenMP_CXX rbc_options ${HDF5_LIBRARIES} Eigen3::Eigen GSL::gsl fmt::fmt
+  PUBLIC rbc_fluid OpenMP::OpenMP_CXX rbc_options ${HDF5_LIBRARIES} Eigen3::Eigen GSL::gsl fmt::fmt
          nlohmann_json::nlohmann_json tomlplusplus::tomlplusplus CLI11::CLI11
   PRIVATE rbc_warnings)
 target_compile_definitions(rbc PUBLIC ${HDF5_DEFINITIONS})

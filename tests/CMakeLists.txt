@@ -5,10 +5,15 @@ include(GoogleTest)
 
 # One OpenMP thread per test unless a test asks for more: ctest -j runs tests side by side, and
 # oversubscribed cores make OpenMP barriers (several per coupled step) crawl.
-# ${name}_COST (seconds, optional) lets ctest -j start long tests first on a fresh build.
+# ${name}_COST (seconds, optional) lets ctest -j start long tests first on a fresh build;
+# ${name}_LIB (optional) links a part of the library instead of all of it.
 function(rbc_test name label)
   add_executable(${name} ${ARGN})
-  target_link_libraries(${name} PRIVATE rbc rbc_warnings GTest::gtest_main)
+  set(lib rbc)
+  if(DEFINED ${name}_LIB)
+    set(lib ${${name}_LIB})
+  endif()
+  target_link_libraries(${name} PRIVATE ${lib} rbc_warnings GTest::gtest_main)
   set(cost 1)
   if(DEFINED ${name}_COST)
     set(cost ${${name}_COST})
@@ -20,6 +25,7 @@ set(validation_dense_COST 100)
 set(validation_single_cell_COST 30)
 
 rbc_test(unit_lattice unit unit/lattice_test.cpp)
+set(unit_fluid_LIB rbc_fluid)  # the single-precision build's test: compiles the fluid only
 rbc_test(unit_fluid unit unit/populations_test.cpp)
 rbc_test(unit_units unit unit/units_test.cpp unit/scene_test.cpp)
 rbc_test(unit_analysis unit unit/analysis_test.cpp unit/average_test.cpp)
