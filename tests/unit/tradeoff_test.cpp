@@ -61,6 +61,10 @@ TEST(Tradeoff, EachKnobAgainstItsFinestValueAroundTheCentre) {
   with_quality[0]["quality"] = {{"area_drift", 0.0123}, {"perimeter_drift", 0.0456}, {"max_mach", 0.0789}};
   EXPECT_NE(tradeoff_markdown(tradeoff(with_quality)).find("1.2e-02 / 4.6e-02, 0.079"), std::string::npos);
 
+  std::vector<json> unseeded = runs;  // written before avg.json recorded the seed: seed 1
+  for (json& r : unseeded) r["case"].erase("seed");
+  EXPECT_EQ(tradeoff(unseeded)["groups"], t["groups"]);
+
   std::vector<json> uncosted = runs;
   uncosted[0]["cost"] = nullptr;
   EXPECT_THROW(tradeoff(uncosted), std::invalid_argument);
