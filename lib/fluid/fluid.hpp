@@ -57,6 +57,8 @@ class Fluid {
   /// velocity fields below).
   std::span<double> force_x();
   std::span<double> force_y();
+  /// Whether the force field exists (the kernel then reads it at every node, and costs more).
+  bool has_force_field() const { return !force_x_.empty(); }
   /// Velocity (sum f_i c_i + F/2)/rho of every node at the start of the last step(), the one
   /// its collision used; written only while a force field exists (else empty).
   std::span<const double> velocity_x() const { return velocity_x_; }
@@ -64,6 +66,8 @@ class Fluid {
   /// Per-node relaxation time (viscosity contrast); allocated on first use, filled with tau.
   std::span<double> tau();
   void drop_tau_field();
+  /// Whether the per-node relaxation time exists (else the kernel uses the uniform tau).
+  bool has_tau_field() const { return !tau_.empty(); }
   /// Index of node (x, y) in the per-node fields.
   std::size_t node(int x, int y) const { return current_.index(x, y); }
 

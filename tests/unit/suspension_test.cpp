@@ -87,6 +87,45 @@ TEST(CoupledStep, StepTimesAccountForTheStepsWallTime) {
   }
 }
 
+// Work a scene does not need is not done (issue 7): no cells, the plain fluid step (no force
+// field, no coupled steps counted); lambda = 1, no relaxation-time field and no inside/outside
+// fill; one cell, no pair list (never built); no adhesion, the pairs' range is the contact
+// core's sigma, not the adhesion cut-off.
+TEST(CoupledStep, WorkASceneDoesNotNeedIsNotDone) {
+  Small two(1.0);
+  {
+    Suspension s(channel_config(two.scene, two.p), Cells(two.p.nodes_per_cell, {}), coupling_config(two.scene, two.p));
+    s.step();
+    EXPECT_FALSE(s.fluid().has_force_field());
+    EXPECT_EQ(s.step_times().steps, 0u);
+  }
+  {
+    Suspension s = two.make();
+    s.step();
+    EXPECT_TRUE(s.fluid().has_force_field());
+    EXPECT_FALSE(s.fluid().has_tau_field());
+    EXPECT_GT(s.state().pair_builds, 0u);
+    EXPECT_EQ(s.coupling().pairs.range(), s.coupling().pairs.sigma);  // eps_bar = 0: contact only
+  }
+  {
+    const std::vector<membrane::Vec2> first(two.nodes.begin(), two.nodes.begin() + two.p.nodes_per_cell);
+    Suspension s(channel_config(two.scene, two.p), Cells(two.p.nodes_per_cell, first), coupling_config(two.scene, two.p));
+    s.step();
+    EXPECT_EQ(s.state().pair_builds, 0u);
+  }
+  {
+    Small adhesive(1.0);
+    adhesive.scene.adhesion.energy = 36.81;
+    adhesive.p = units::derive(adhesive.scene);
+    Suspension s = adhesive.make();
+    EXPECT_EQ(s.coupling().pairs.range(), s.coupling().pairs.cutoff);
+  }
+  Suspension contrast = Small(10.0).make();
+  contrast.step();
+  EXPECT_TRUE(contrast.fluid().has_tau_field());
+  EXPECT_GT(contrast.step_times().interior, 0.0);
+}
+
 TEST(CoupledStep, SpreadForceEqualsTheNodeForces) {
   const Small c(1.0);
   Suspension s = c.make();
