@@ -11,8 +11,8 @@
 #   make validate       the seed's claims checked against the runs (figures/validation.md) and
 #                       the report figures/index.html (every figure, caption, claims table)
 #   make bench          run the benchmarks (build/bin/rbc-bench)
-#   make tradeoff       the speed-accuracy table: figures/tradeoff.md (hours at quick)
-#   make extremes       the study's extremes at R0 = 8 and 10: figures/extremes.md (~0.5 h at quick)
+#   make tradeoff       the speed-accuracy table and figure: figures/tradeoff.md, .pdf (hours at quick)
+#   make extremes       the study's extremes at R0 = 8, 10, 15: figures/extremes.md (~1.5 CPU h at quick)
 #   make submit         the runs of `make validate` as a SLURM job array, then one job for the
 #                       fits, figures and claims (SBATCH_OPTIONS: account, time, partition)
 #   make fits           the fits that need no runs (the seed's Table 1); a study's fits are
@@ -194,11 +194,14 @@ $(FIG_DIR)/validation.md: $(FITS_DIR)/flux-hematocrit-hematocrit.json $(FITS_DIR
 
 # The speed-accuracy table (issue 7): each numerical knob against its finest value, with its
 # cost (lib/fit/tradeoff.hpp); docs/accuracy.md discusses it.
-tradeoff: $(FIG_DIR)/tradeoff.md
+tradeoff: $(FIG_DIR)/tradeoff.md $(FIG_DIR)/tradeoff.pdf
 $(FIG_DIR)/tradeoff.md: $(tradeoff_CASES:%=%/avg.json) | build
 	@mkdir -p $(FITS_DIR) $(FIG_DIR)
 	$(BIN)/rbc-fit tradeoff $(filter %.json,$^) -o $(FITS_DIR)/tradeoff.json --table $@ --overwrite
-# The study's extremes, each at R0 = 8 against R0 = 10, with their stability (same table).
+# (rbc-fit writes the table and the fit together: the figure reads the fit.)
+$(FIG_DIR)/tradeoff.pdf: $(FIG_DIR)/tradeoff.md figures/tradeoff.gp | build
+	$(BIN)/rbc-plot tradeoff $(FITS_DIR)/tradeoff.json --script figures/tradeoff.gp -o $@ --overwrite
+# The study's extremes, each at R0 = 8 and 10 against R0 = 15, with their stability (same table).
 extremes: $(FIG_DIR)/extremes.md
 $(FIG_DIR)/extremes.md: $(extremes_CASES:%=%/avg.json) | build
 	@mkdir -p $(FITS_DIR) $(FIG_DIR)

@@ -55,6 +55,7 @@ add_library(rbc
   plot/single_cell_figure.cpp
   plot/snapshots_figure.cpp
   plot/streamlines_figure.cpp
+  plot/tradeoff_figure.cpp
   run/average.cpp
   run/progress.cpp
   run/simulate.cpp

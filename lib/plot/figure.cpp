@@ -11,6 +11,7 @@ std::map<std::string, std::string> concentration_figure(const Inputs&, const std
 std::map<std::string, std::string> flux_adhesion_figure(const Inputs&, const std::string&);
 std::map<std::string, std::string> streamlines_figure(const Inputs&, const std::string&);
 std::map<std::string, std::string> schematic_figure(const Inputs&, const std::string&);
+std::map<std::string, std::string> tradeoff_figure(const Inputs&, const std::string&);
 
 namespace {
 FigureMaker curves(CurvesSpec spec) {
@@ -51,6 +52,8 @@ const std::map<std::string, FigureMaker>& registry() {
       {"viscosity-capillary",
        curves({"viscosity-capillary", "capillary", "relative_viscosity", "viscosity_contrast", "adhesion_energy"})},
       {"concentration-dense", &concentration_figure},
+      // Issue 7's speed-accuracy trade (make tradeoff), from rbc-fit tradeoff.
+      {"tradeoff", &tradeoff_figure},
   };
   return makers;
 }
@@ -79,6 +82,7 @@ std::string figure_caption(const std::string& name) {
       {"velocity-hematocrit", "Seed Fig. 11: mean cell velocity against hematocrit, four Ca panels."},
       {"viscosity-hematocrit", "Seed Fig. 12: normalized viscosity [eta] against hematocrit, four Ca panels."},
       {"viscosity-adhesion", "Seed Fig. 13: normalized viscosity [eta] against adhesion energy (log axis) at phi = 0.46, one curve per Ca, with the fitted minimum."},
+      {"tradeoff", "The speed-accuracy trade (make tradeoff): each knob value's change of Qc/Q0 (left) and [eta] (right) against its knob's finest run, against the CPU seconds per strain unit; lines: the run-to-run spread of single runs (other placement seeds)."},
       {"concentration-dense", "Seed Fig. 9: time-averaged concentration across the channel at phi = 0.46, Ca = 25, four adhesion energies (bands: one standard error)."},
   };
   const auto it = captions.find(name);

@@ -82,6 +82,7 @@ TEST(MakeFigures, TheSmokeProfileMakesEveryFigureAndTheClaimsTable) {
   EXPECT_FALSE(any_checkpoint(runs)) << "a checkpoint outlived its finished run";
   for (const std::string& name : rbc::plot::figure_names())
     for (const char* ext : {".pdf", ".png"}) {
+      if (name == "tradeoff") continue;  // made by `make tradeoff`, not by validate (unit_fit tests it)
       const fs::path f = work / "figures" / (name + ext);
       EXPECT_TRUE(fs::exists(f) && fs::file_size(f) > 1000) << f;
     }

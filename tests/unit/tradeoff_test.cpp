@@ -6,8 +6,12 @@
 
 #include <cmath>
 #include <cstdint>
+#include <filesystem>
+#include <fstream>
+#include <sstream>
 
 #include "fit/tradeoff.hpp"
+#include "plot/figure.hpp"
 
 namespace rbc::fit {
 namespace {
@@ -90,6 +94,37 @@ TEST(Tradeoff, ReplicasAtTheCentreGiveTheRunToRunSpreadAndStayOutOfTheSeries) {
   EXPECT_NEAR(rep["normalized_viscosity"]["mean"].get<double>(), 2.1, 1e-12);
   EXPECT_NEAR(rep["normalized_viscosity"]["relative_sd"].get<double>(), std::sqrt(0.03) / 2.1, 1e-12);
   EXPECT_NE(tradeoff_markdown(t).find("run-to-run sd"), std::string::npos);
+}
+
+// The figure's tables: one row per non-finest run (|change| in %, its label), the replicas'
+// spread per case; anything but one tradeoff fit is refused.
+TEST(Tradeoff, FigureTablesHoldEveryChangeAndTheReplicaSpread) {
+  const std::vector<json> runs{run(5, 1, 0.19, 10), run(8, 1, 0.20, 100), run(15, 1, 0.21, 1000),
+                               run(8, 1, 0.22, 100, 1, 2), run(8, 1, 0.24, 100, 1, 3)};
+  const auto dir = std::filesystem::temp_directory_path() / "rbc_tradeoff_figure";
+  std::filesystem::create_directories(dir);
+  const plot::FigureMaker make = plot::figure_maker("tradeoff");
+  ASSERT_TRUE(make);
+  const auto vars = make({{tradeoff(runs)}, {"t.json"}, {}}, dir.string());
+  EXPECT_EQ(vars.at("cases"), "1");
+  std::ifstream table(dir / "tradeoff.dat"), replicas(dir / "tradeoff-replicas.dat");
+  std::string line, rows;
+  while (std::getline(table, line))
+    if (!line.empty() && line[0] != '#') rows += line + "\n";
+  std::istringstream first(rows);
+  double cpu = 0, dq = 0;
+  std::string rest;
+  first >> cpu >> dq >> rest >> rest >> rest >> rest;
+  EXPECT_DOUBLE_EQ(cpu, 10.0 / 50.0);                   // R0 = 5 ...
+  EXPECT_NEAR(dq, 100 * (1 - 0.19 / 0.21), 1e-4);         // ... 9.5 % below R0 = 15
+  EXPECT_EQ(rest, "R0=5");
+  EXPECT_NE(rows.find("R0=8"), std::string::npos);
+  EXPECT_EQ(rows.find("R0=15"), std::string::npos);  // the finest is the reference, not a point
+  double flux_sd = 0;
+  replicas >> flux_sd;
+  EXPECT_NEAR(flux_sd, 100 * 0.02 / 0.22, 1e-4);
+  EXPECT_THROW(make({{runs[0]}, {"avg.json"}, {}}, dir.string()), std::invalid_argument);
+  std::filesystem::remove_all(dir);
 }
 
 }  // namespace
