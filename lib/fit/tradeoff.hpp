@@ -7,14 +7,18 @@
 //   length          largest (L/W)         kernel    peskin4
 //   collision       trt                   tau_out   smallest (tau_in = 1/2 + lambda (tau_out - 1/2))
 // giving the relative change of Qc/Q0 and [eta] (with combined standard errors), the relative
-// L2 difference of the concentration profiles, and the CPU seconds per strain unit.
+// L2 difference of the concentration profiles, the CPU seconds per strain unit and the run's
+// stability (quality). Runs at the centre with other placement seeds are replicas: their
+// spread (sample sd of Qc/Q0 and [eta]) is the run-to-run variation of single runs; the knobs'
+// series stay at the centre's seed.
 #include <nlohmann/json.hpp>
 #include <string>
 #include <vector>
 
 namespace rbc::fit {
 
-/// {"fit": "tradeoff", "groups": [{"case", "knob", "centre", "finest", "runs": [...]}]}.
+/// {"fit": "tradeoff", "groups": [{"case", "knob", "centre", "finest", "runs": [...]}],
+///  "replicas": [{"case", "seeds", "flux_ratio", "normalized_viscosity"}]}.
 nlohmann::json tradeoff(const std::vector<nlohmann::json>& averages);
 
 /// The groups as a Markdown table (figures/tradeoff.md, docs/accuracy.md).
