@@ -216,13 +216,16 @@ $(FIG_DIR)/extremes.md: $(extremes_CASES:%=%/avg.json) | build
 # figures of the smoke profile this way.
 SBATCH_OPTIONS ?=
 SUBMIT_FIGURES ?=
+# Checked while the Makefile is read, before any study is expanded.
+ifneq ($(filter-out $(FIGURES),$(SUBMIT_FIGURES)),)
+$(error SUBMIT_FIGURES: no figure $(filter-out $(FIGURES),$(SUBMIT_FIGURES)) (figures: $(FIGURES)))
+endif
 SUBMIT_RUNS = $(if $(SUBMIT_FIGURES),$(sort $(foreach f,$(SUBMIT_FIGURES),$($(f)_CASES))),$(ALL_RUNS))
 SUBMIT_GOAL = $(if $(SUBMIT_FIGURES),$(SUBMIT_FIGURES:%=figure-%),validate)
 # (sbatch hands the jobs this make's environment: its jobserver is not theirs.)
 SUBMIT_MAKE = env -u MAKEFLAGS -u MFLAGS -u MAKELEVEL $(MAKE) -C $(CURDIR) --no-print-directory PROFILE=$(PROFILE) WORK=$(abspath $(WORK)) \
               BUILD=$(abspath $(BUILD)) SKIP_BUILD=1 JOBS=1
 submit: | build
-	@$(if $(filter-out $(FIGURES),$(SUBMIT_FIGURES)),echo "SUBMIT_FIGURES: no figure $(filter-out $(FIGURES),$(SUBMIT_FIGURES)) (figures: $(FIGURES))" >&2; exit 2)
 	@printf '%s\n' $(SUBMIT_RUNS:%=%/avg.json) > $(RUNS)/submit.list
 	@n=$$(wc -l < $(RUNS)/submit.list); \
 	array=$$(sbatch --parsable $(SBATCH_OPTIONS) --array=1-$$n --job-name=rbc2d-$(PROFILE) \

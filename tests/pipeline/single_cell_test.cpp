@@ -70,7 +70,7 @@ TEST_F(Pipeline, OneCellInTheChannel) {
 }
 
 TEST_F(Pipeline, ADenseSuspensionRunsAndAnImpossibleOneIsRefused) {
-  write("dense.toml", "[cells]\nhematocrit = 0.4\n[adhesion]\nenergy = 36.81\n[flow]\n"
+  write("dense.toml", "[cells]\nhematocrit = 0.4\nseed = 3\n[adhesion]\nenergy = 36.81\n[flow]\n"
                       "reynolds = 2.0\n[numerics]\nradius_lattice = 5.0\n[run]\nstrain = 0.2\n"
                       "output_every = 0.01\nsnapshot_every = 0.1\n");
   ASSERT_EQ(run("rbc-init", "dense.toml -o init.h5").status, 0);
@@ -80,6 +80,7 @@ TEST_F(Pipeline, ADenseSuspensionRunsAndAnImpossibleOneIsRefused) {
   const auto avg = nlohmann::json::parse(read("avg.json"));
   EXPECT_GT(avg["cells"].get<int>(), 10);
   EXPECT_NEAR(avg["hematocrit"].get<double>(), 0.4, 0.01);
+  EXPECT_EQ(avg["case"]["seed"].get<int>(), 3);  // replicas are told apart by it (rbc-fit tradeoff)
   EXPECT_LT(avg["quality"]["area_drift"].get<double>(), 1e-2);
   const auto& agg = avg["aggregation"];
   EXPECT_GE(agg["clusters"]["mean"].get<double>(), 1.0);
