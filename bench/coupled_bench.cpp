@@ -59,24 +59,35 @@ void coupled_step(benchmark::State& state, double lambda, bool contact) {
 }
 
 // The issue-4 case: phi = 0.46 (33 cells, random placement by rbc-init), R0 = 8, 240 x 60,
-// Ca = 25, eps_bar = 36.81 (adhesion range 2.5 sigma), lambda = 1, after 2000 steps so that the
-// pair list is in its steady rebuild rhythm.
+// Ca = 25, eps_bar = 36.81 (adhesion range 2.5 sigma), lambda = 1.
+struct DenseAdhesion {
+  units::Scene scene;
+  units::LatticeParameters p;
+  DenseAdhesion() {
+    scene.cells.hematocrit = 0.46;
+    scene.flow.capillary = 25.0;
+    scene.flow.reynolds = 1.0;
+    scene.adhesion.energy = 36.81;
+    p = units::derive(scene);
+  }
+  // After 2000 steps: cells in contact, the pair list in its steady rebuild rhythm.
+  suspension::Suspension run_in() const {
+    suspension::Suspension sus(suspension::channel_config(scene, p),
+                               suspension::Cells(p.nodes_per_cell, suspension::initial_cells(scene, p)),
+                               suspension::coupling_config(scene, p));
+    suspension::start_flow(sus.fluid(), scene, p);
+    for (int k = 0; k < 2000; ++k) sus.step();
+    return sus;
+  }
+};
+
 void coupled_step_dense_adhesion(benchmark::State& state) {
   omp_set_num_threads(static_cast<int>(state.range(0)));
-  units::Scene scene;
-  scene.cells.hematocrit = 0.46;
-  scene.flow.capillary = 25.0;
-  scene.flow.reynolds = 1.0;
-  scene.adhesion.energy = 36.81;
-  const units::LatticeParameters p = units::derive(scene);
-  suspension::Suspension sus(suspension::channel_config(scene, p),
-                             suspension::Cells(p.nodes_per_cell, suspension::initial_cells(scene, p)),
-                             suspension::coupling_config(scene, p));
-  suspension::start_flow(sus.fluid(), scene, p);
-  for (int k = 0; k < 2000; ++k) sus.step();
+  const DenseAdhesion d;
+  suspension::Suspension sus = d.run_in();
   const suspension::StepTimes before = sus.step_times();
   for (auto _ : state) sus.step();
-  count(state, static_cast<double>(p.nx) * p.ny);
+  count(state, static_cast<double>(d.p.nx) * d.p.ny);
   state.counters["membrane_nodes"] = static_cast<double>(sus.cells().nodes().size());
   // The step's parts (suspension::StepTimes), microseconds per step.
   const suspension::StepTimes& after = sus.step_times();
@@ -86,6 +97,28 @@ void coupled_step_dense_adhesion(benchmark::State& state) {
   state.counters["spreading_us"] = (after.spreading - before.spreading) * us;
   state.counters["fluid_us"] = (after.fluid - before.fluid) * us;
   state.counters["interpolation_us"] = (after.interpolation - before.interpolation) * us;
+}
+
+// The pair forces of that dense state alone (the Verlet list's check and the forces over its
+// ~4600 pairs), per listed pair.
+void pair_forces_dense(benchmark::State& state) {
+  const DenseAdhesion d;
+  const suspension::Suspension sus = d.run_in();
+  const std::span<const membrane::Vec2> nodes = sus.cells().nodes();
+  const contact::PairPotential& u = sus.coupling().pairs;
+  contact::PairList pairs(d.p.nx, d.p.ny, u.range(), suspension::pair_list_skin);
+  const auto group = static_cast<std::size_t>(d.p.nodes_per_cell);
+  pairs.update(nodes, group);
+  std::vector<membrane::Vec2> f(nodes.size());
+  for (auto _ : state) {
+    pairs.update(nodes, group);
+    contact::add_pair_forces(u, pairs, nodes, f);
+    benchmark::DoNotOptimize(f.data());
+  }
+  state.counters["pairs"] = static_cast<double>(pairs.size());
+  state.counters["ns_per_pair"] = benchmark::Counter(
+      static_cast<double>(pairs.size()) * static_cast<double>(state.iterations()),
+      benchmark::Counter::kIsRate | benchmark::Counter::kInvert);
 }
 
 void fluid_step_forced(benchmark::State& state, double lambda) {
@@ -218,3 +251,4 @@ BENCHMARK(ibm_interpolate)->MinTime(0.3);
 BENCHMARK(ibm_interior)->MinTime(0.3);
 BENCHMARK_CAPTURE(pair_forces, cell_list, true)->Arg(10)->Arg(30)->Arg(100)->ArgName("cells")->MinTime(0.3);
 BENCHMARK_CAPTURE(pair_forces, verlet, false)->Arg(10)->Arg(30)->Arg(100)->ArgName("cells")->MinTime(0.3);
+BENCHMARK(pair_forces_dense)->MinTime(0.3);

@@ -16,6 +16,7 @@ target_link_libraries(rbc_fluid PUBLIC OpenMP::OpenMP_CXX rbc_options PRIVATE rb
 
 add_library(rbc
   analysis/block_average.cpp
+  analysis/replicas.cpp
   analysis/steady_state.cpp
   claims/claims.cpp
   contact/adhesion.cpp

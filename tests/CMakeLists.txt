@@ -28,7 +28,7 @@ rbc_test(unit_lattice unit unit/lattice_test.cpp)
 set(unit_fluid_LIB rbc_fluid)  # the single-precision build's test: compiles the fluid only
 rbc_test(unit_fluid unit unit/populations_test.cpp)
 rbc_test(unit_units unit unit/units_test.cpp unit/scene_test.cpp)
-rbc_test(unit_analysis unit unit/analysis_test.cpp unit/average_test.cpp)
+rbc_test(unit_analysis unit unit/analysis_test.cpp unit/average_test.cpp unit/replicas_test.cpp)
 rbc_test(unit_io unit unit/io_test.cpp)
 rbc_test(unit_study unit unit/study_test.cpp)
 rbc_test(unit_membrane unit unit/membrane_test.cpp)

@@ -6,6 +6,8 @@
 #include <cmath>
 #include <map>
 
+#include "analysis/replicas.hpp"
+
 namespace rbc::claims {
 namespace {
 
@@ -342,7 +344,11 @@ Verdict claim10(const Evidence& e) {
 
 }  // namespace
 
-std::vector<Verdict> check_claims(const Evidence& e) {
+std::vector<Verdict> check_claims(const Evidence& runs) {
+  // Replicas (runs differing only in the placement seed) count as one point each.
+  Evidence e = runs;
+  for (std::vector<json>* r : {&e.flux_runs, &e.lambda10_runs, &e.dense_runs, &e.capillary_runs})
+    *r = analysis::pool_replicas(*r);
   return {claim1(e), claim2(e), claim3(e), claim4(e), claim5(e),
           claim6(e), claim7(e), claim8(e), claim9(e), claim10(e)};
 }

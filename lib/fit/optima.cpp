@@ -7,6 +7,7 @@
 #include <map>
 #include <stdexcept>
 
+#include "analysis/replicas.hpp"
 #include "fit/extremum.hpp"
 #include "fit/polynomial_fit.hpp"
 
@@ -71,7 +72,8 @@ const json& field(const json& j, const char* name, const std::string& where) {
 
 }  // namespace
 
-json optimal_hematocrit(const std::vector<json>& averages) {
+json optimal_hematocrit(const std::vector<json>& runs) {
+  const std::vector<json> averages = analysis::pool_replicas(runs);
   std::map<std::string, std::pair<json, std::vector<Point>>> groups;
   for (std::size_t i = 0; i < averages.size(); ++i) {
     const json& a = averages[i];
@@ -117,7 +119,8 @@ json optimal_adhesion(const json& hematocrit_fit) {
   return out;
 }
 
-json minimal_viscosity(const std::vector<json>& averages) {
+json minimal_viscosity(const std::vector<json>& runs) {
+  const std::vector<json> averages = analysis::pool_replicas(runs);
   std::map<std::string, std::pair<json, std::vector<Point>>> groups;
   for (std::size_t i = 0; i < averages.size(); ++i) {
     const json& a = averages[i];

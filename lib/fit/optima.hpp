@@ -16,7 +16,8 @@
 // The eps_bar fits group over the channel Reynolds number too: Re is a numerical parameter
 // (DESIGN.md sec. 2), lowered where strong adhesion stiffens the membrane (study/flux-hematocrit).
 // A curve whose extreme lies at an end of its range is reported with "shape" "rising" or
-// "falling" and a null optimum.
+// "falling" and a null optimum. Runs that differ only in the placement seed are pooled into one
+// point first (analysis/replicas.hpp); each group's data then lists the pooled points.
 #include <nlohmann/json.hpp>
 #include <vector>
 

@@ -9,6 +9,7 @@
 #include <map>
 #include <stdexcept>
 
+#include "analysis/replicas.hpp"
 #include "plot/curves_figure.hpp"
 #include "run/average.hpp"
 
@@ -58,6 +59,7 @@ std::map<std::string, std::string> curves_figure(const CurvesSpec& spec, const I
   // panel value -> curve value -> points (x, y, err)
   std::map<double, std::map<double, std::vector<std::array<double, 3>>>> panels;
   const json* fit = nullptr;
+  std::vector<json> runs;
   for (std::size_t i = 0; i < in.data.size(); ++i) {
     const json& d = in.data[i];
     if (d.contains("fit")) {
@@ -68,6 +70,10 @@ std::map<std::string, std::string> curves_figure(const CurvesSpec& spec, const I
       continue;
     }
     run::check_average(d, in.origins[i]);
+    runs.push_back(d);
+  }
+  // One point per parameter set: replicas (other placement seeds) pooled, as in the fits.
+  for (const json& d : analysis::pool_replicas(runs)) {
     const json& y = d[spec.y];
     if (y.is_null()) continue;  // e.g. the cell-free case has no flux ratio
     panels[case_value(d, spec.panel)][case_value(d, spec.curve)].push_back(

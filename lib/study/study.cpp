@@ -97,6 +97,7 @@ Study select_cases(const toml::table& study, const std::string& study_path, cons
   if (parse_file(other.string())["study"]["cases_of"])
     fail(study_path + ": cases_of must name a study with its own sweep, and " + of + " has cases_of itself");
   Study source = expand(other.string(), profile_path);
+  const bool replicated = study["study"]["replicated"].value_or(false);
   const toml::table* select = study["select"].as_table();
   if (study.contains("select") && !select) fail(study_path + ": select must be a table");
   Study out;
@@ -113,7 +114,7 @@ Study select_cases(const toml::table& study, const std::string& study_path, cons
         if (!known) fail(study_path + ": select key " + k + " is not a scene key (section.key)");
         keep = keep && matches(keys, k, *values);
       }
-    if (keep) out.cases.push_back(std::move(c));
+    if (keep && (replicated || c.replica == 0)) out.cases.push_back(std::move(c));
   }
   if (out.cases.empty()) fail(study_path + ": select matches no case of " + of);
   return out;
@@ -149,7 +150,20 @@ std::string case_name(const units::Scene& s, const units::Scene& reference) {
 
 Study expand(const std::string& study_path, const std::string& profile_path) {
   const toml::table study = parse_file(study_path);
-  const toml::table profile = parse_file(profile_path);
+  toml::table profile = parse_file(profile_path);
+  // [replicas] is the profile's only section that is not scene keys.
+  int seeds = 1;
+  if (profile.contains("replicas")) {
+    const toml::table* r = profile["replicas"].as_table();
+    if (!r) fail(profile_path + ": replicas must be a table");
+    for (auto&& [key, node] : *r)
+      if (key.str() != "seeds") fail(profile_path + ": unknown key replicas." + std::string(key.str()));
+    const auto n = (*r)["seeds"].value<std::int64_t>();
+    if (!n || *n < 1 || *n > 100 || !(*r)["seeds"].is_integer())
+      fail(profile_path + ": replicas.seeds must be an integer from 1 to 100");
+    seeds = static_cast<int>(*n);
+    profile.erase("replicas");
+  }
   Study out;
   for (auto&& [key, node] : study) {
     const std::string k(key.str());
@@ -161,9 +175,10 @@ Study expand(const std::string& study_path, const std::string& profile_path) {
   if (const auto* meta = study["study"].as_table()) {
     for (auto&& [key, node] : *meta) {
       const std::string k(key.str());
-      if (k != "name" && k != "description" && k != "cases_of")
+      if (k != "name" && k != "description" && k != "cases_of" && k != "replicated")
         fail(study_path + ": unknown key study." + k);
-      if (!node.is_string()) fail(study_path + ": study." + k + " must be a string");
+      if (k == "replicated" ? !node.is_boolean() : !node.is_string())
+        fail(study_path + ": study." + k + (k == "replicated" ? " must be true or false" : " must be a string"));
     }
     out.name = (*meta)["name"].value_or(std::string());
     out.description = (*meta)["description"].value_or(std::string());
@@ -177,6 +192,7 @@ Study expand(const std::string& study_path, const std::string& profile_path) {
     return selected;
   }
   if (study.contains("select")) fail(study_path + ": [select] needs study.cases_of");
+  if (!study["study"]["replicated"].value_or(false)) seeds = 1;
 
   toml::table defaults = toml::parse(units::to_toml(units::Scene{}));
   toml::table reference_table = defaults;
@@ -219,13 +235,18 @@ Study expand(const std::string& study_path, const std::string& profile_path) {
         section->insert_or_assign(key.substr(dot + 1), *axes[a].second[at[a]]);
       }
       const std::string origin = study_path + " (case " + std::to_string(out.cases.size() + 1) + ")";
-      Case c;
-      c.scene = units::parse_scene(text_of(point), origin);
-      if (c.scene.cells.count && c.scene.cells.hematocrit > 0)
+      const units::Scene scene = units::parse_scene(text_of(point), origin);
+      if (scene.cells.count && scene.cells.hematocrit > 0)
         fail(origin + ": give cells.hematocrit or cells.count, not both");
-      c.scene_text = units::to_toml(c.scene);
-      c.name = case_name(c.scene, reference);
-      if (names.insert(c.name).second) out.cases.push_back(std::move(c));
+      for (int r = 0; r < seeds; ++r) {
+        Case c;
+        c.scene = scene;
+        c.scene.cells.seed += r;
+        c.replica = r;
+        c.scene_text = units::to_toml(c.scene);
+        c.name = case_name(c.scene, reference);
+        if (names.insert(c.name).second) out.cases.push_back(std::move(c));
+      }
       std::size_t a = 0;
       while (a < axes.size() && ++at[a] == axes[a].second.size()) at[a++] = 0;
       if (a == axes.size()) break;

@@ -17,6 +17,15 @@
 // The other study is study/<cases_of>.toml beside this file, expanded under the same profile;
 // its cases keep their directories (a directory is named by the parameters), so no run is
 // repeated.
+// Replicas: a study whose points are averages read as functions of the parameters (fits,
+// curves) says `replicated = true` in [study]; the profile's
+//     [replicas]  seeds = N          (default 1)
+// then runs each of its points N times, with placement seeds s, s + 1, ..., s + N - 1 (s: the
+// point's cells.seed, 1 by default). One run is one realisation of the cells' arrangement,
+// and the spread of the realisations is 10-15x the block-averaging error of one run
+// (docs/accuracy.md); the fits and figures pool the replicas (run/replicas.hpp). A study that
+// is not replicated, or takes cases_of one without being replicated itself, gets each point's
+// first seed only (a snapshot shows one realisation).
 #include <string>
 #include <vector>
 
@@ -28,6 +37,7 @@ struct Case {
   std::string name;        ///< directory name, derived from the parameters (see case_name)
   units::Scene scene;
   std::string scene_text;  ///< canonical TOML (units::to_toml)
+  int replica = 0;         ///< 0 for the point's own seed, k for seed + k
 };
 
 struct Study {

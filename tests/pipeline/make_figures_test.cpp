@@ -4,7 +4,8 @@
 // figure registry cannot drift apart — with the ten claims and the report. A second `make`
 // must find nothing to redo. Before that, a first `make` is interrupted as Ctrl-C would (SIGINT
 // to its process group) once some runs are done: the rerun must keep those and resume the
-// interrupted ones from their checkpoints.
+// interrupted ones from their checkpoints. The smoke profile runs two placement seeds per point
+// of the replicated studies, and the fits must pool them.
 #include <gtest/gtest.h>
 
 #include <signal.h>
@@ -18,6 +19,8 @@
 #include <map>
 #include <sstream>
 #include <thread>
+
+#include <nlohmann/json.hpp>
 
 #include "plot/figure.hpp"
 
@@ -89,6 +92,18 @@ TEST(MakeFigures, TheSmokeProfileMakesEveryFigureAndTheClaimsTable) {
   const std::string claims = read(work / "figures" / "validation.md");
   for (int claim = 1; claim <= 10; ++claim)
     EXPECT_NE(claims.find("| " + std::to_string(claim) + " |"), std::string::npos) << "claim " << claim;
+  // Replicas (smoke: replicas.seeds = 2): the flux study ran each point twice, and its fit
+  // pooled the two into one point per hematocrit.
+  EXPECT_TRUE(fs::exists(runs / "ca25_lam1_eps0_phi0.3_seed2_reynolds1" / "avg.json"));
+  const nlohmann::json fit = nlohmann::json::parse(read(work / "fits" / "smoke" / "flux-hematocrit-hematocrit.json"));
+  bool found = false;
+  for (const auto& g : fit["groups"]) {
+    EXPECT_FALSE(g["case"].contains("seed")) << g["case"];
+    if (g["case"]["capillary"] != 25.0 || g["case"]["adhesion_energy"] != 0.0) continue;
+    found = true;
+    EXPECT_EQ(g["data"].size(), 5u) << "not one point per hematocrit";
+  }
+  EXPECT_TRUE(found);
   const std::string html = read(work / "figures" / "index.html");
   EXPECT_NE(html.find("Cost of profile smoke"), std::string::npos);
   EXPECT_NE(html.find("Table 1"), std::string::npos);

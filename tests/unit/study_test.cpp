@@ -151,6 +151,50 @@ cases_of = "all"
   EXPECT_EQ(expand(every, profile).cases.size(), all.cases.size());
 }
 
+// Replicas: the profile's seeds per point for a replicated study, each a case (and directory)
+// of its own; studies that are not replicated, and cases_of selections that are not, get the
+// first seed only.
+TEST(Study, ReplicatedStudiesRunEachPointWithThePlacementSeedsOfTheProfile) {
+  Files f;
+  f.write("fits.toml", R"([study]
+name = "fits"
+replicated = true
+[sweep]
+"cells.hematocrit" = [0.1, 0.2]
+)");
+  f.write("plain.toml", "[study]\nname = \"plain\"\n[sweep]\n\"cells.hematocrit\" = [0.1, 0.2]\n");
+  const auto profile = f.write("p.toml", "[run]\nstrain = 2.0\n[replicas]\nseeds = 3\n");
+  const Study s = expand((f.dir / "fits.toml").string(), profile);
+  ASSERT_EQ(s.cases.size(), 6u);
+  std::set<std::string> names;
+  for (const Case& c : s.cases) {
+    names.insert(c.name);
+    EXPECT_EQ(c.scene.cells.seed, 1 + c.replica);
+    EXPECT_DOUBLE_EQ(c.scene.run.strain, 2.0);
+  }
+  EXPECT_EQ(names.size(), 6u);
+  EXPECT_TRUE(names.contains("ca25_lam1_eps0_phi0.1"));  // the first seed keeps its name
+  EXPECT_TRUE(names.contains("ca25_lam1_eps0_phi0.1_seed2"));
+  EXPECT_TRUE(names.contains("ca25_lam1_eps0_phi0.2_seed3"));
+
+  EXPECT_EQ(expand((f.dir / "plain.toml").string(), profile).cases.size(), 2u);
+  const auto one = f.write("one.toml", "[study]\nname = \"one\"\ncases_of = \"fits\"\n");
+  const Study firsts = expand(one, profile);
+  ASSERT_EQ(firsts.cases.size(), 2u);
+  for (const Case& c : firsts.cases) EXPECT_EQ(c.scene.cells.seed, 1);
+  const auto all = f.write("all.toml", "[study]\nname = \"all\"\ncases_of = \"fits\"\nreplicated = true\n");
+  EXPECT_EQ(expand(all, profile).cases.size(), 6u);
+  // Without [replicas] one seed.
+  EXPECT_EQ(expand((f.dir / "fits.toml").string(), f.write("q.toml", "")).cases.size(), 2u);
+
+  for (const char* bad : {"[replicas]\nseeds = 0\n", "[replicas]\nseeds = 2.5\n",
+                          "[replicas]\ncount = 2\n", "replicas = 3\n"})
+    EXPECT_THROW(expand((f.dir / "fits.toml").string(), f.write("bad.toml", bad)), std::invalid_argument)
+        << bad;
+  EXPECT_THROW(expand(f.write("b.toml", "[study]\nname = \"b\"\nreplicated = \"yes\"\n"), profile),
+               std::invalid_argument);
+}
+
 TEST(Study, BadSelectionsAreRefused) {
   Files f;
   f.write("all.toml", "[study]\nname = \"all\"\n[sweep]\n\"cells.hematocrit\" = [0.1, 0.2]\n");

@@ -1,0 +1,156 @@
+#include "analysis/replicas.hpp"
+
+#include <algorithm>
+#include <cmath>
+#include <map>
+#include <string>
+
+namespace rbc::analysis {
+namespace {
+
+using nlohmann::json;
+using Runs = std::vector<const json*>;
+
+enum class Rule { mean, sum, worst };
+
+// Mean and pooled standard error of one estimate over the replicas (header).
+std::pair<double, double> pooled(const std::vector<double>& means, const std::vector<double>& errors,
+                                 double& spread) {
+  const auto n = static_cast<double>(means.size());
+  double mean = 0, within = 0;
+  for (std::size_t k = 0; k < means.size(); ++k) {
+    mean += means[k] / n;
+    within += errors[k] * errors[k] / n;
+  }
+  double between = 0;
+  for (const double m : means) between += (m - mean) * (m - mean) / (n - 1);
+  spread = std::sqrt(between);
+  return {mean, std::sqrt(std::max(between, within) / n)};
+}
+
+bool is_estimate(const json& j) {
+  return j.is_object() && j.contains("mean") && j.contains("stderr") && j["mean"].is_number() &&
+         j["stderr"].is_number();
+}
+
+bool numbers(const json& j) {
+  return j.is_array() && std::all_of(j.begin(), j.end(), [](const json& v) { return v.is_number(); });
+}
+
+json pool(const Runs& runs, Rule rule, const std::string& key);
+
+// An object whose "stderr" is an array: the profile values beside it ("y" is the coordinate).
+bool is_profile(const json& j) { return j.is_object() && j.contains("stderr") && numbers(j["stderr"]); }
+
+json pool_profile(const Runs& runs) {
+  json out = *runs.front();
+  const std::size_t size = out["stderr"].size();
+  for (const json* r : runs)
+    if ((*r)["stderr"].size() != size) return pool(runs, Rule::mean, "");  // not alike: plain means
+  for (auto& [name, values] : out.items()) {
+    if (name == "y" || name == "stderr" || !numbers(values) || values.size() != size) continue;
+    for (std::size_t i = 0; i < size; ++i) {
+      std::vector<double> m, e;
+      for (const json* r : runs) {
+        m.push_back((*r)[name][i].get<double>());
+        e.push_back((*r)["stderr"][i].get<double>());
+      }
+      double spread = 0;
+      const auto [mean, err] = pooled(m, e, spread);
+      out[name][i] = mean;
+      out["stderr"][i] = err;
+    }
+  }
+  return out;
+}
+
+json pool(const Runs& runs, Rule rule, const std::string& key) {
+  const json& first = *runs.front();
+  for (const json* r : runs)
+    if (r->is_null() || r->type() != first.type()) return nullptr;  // not measured in every run
+  if (is_estimate(first) && rule == Rule::mean) {
+    std::vector<double> m, e;
+    for (const json* r : runs) {
+      m.push_back((*r)["mean"].get<double>());
+      e.push_back((*r)["stderr"].get<double>());
+    }
+    double spread = 0;
+    const auto [mean, err] = pooled(m, e, spread);
+    return {{"mean", mean}, {"stderr", err}, {"replica_sd", spread}};
+  }
+  if (is_profile(first) && rule == Rule::mean) return pool_profile(runs);
+  if (first.is_object()) {
+    json out = json::object();
+    for (const auto& [name, value] : first.items()) {
+      Runs parts;
+      for (const json* r : runs) parts.push_back(r->contains(name) ? &(*r)[name] : nullptr);
+      if (std::find(parts.begin(), parts.end(), nullptr) != parts.end()) continue;
+      Rule inner = name == "cost" ? Rule::sum : name == "quality" ? Rule::worst : rule;
+      if (name == "threads") inner = Rule::mean;  // of each run, not summed with the seconds
+      out[name] = pool(parts, inner, name);
+    }
+    return out;
+  }
+  if (first.is_boolean()) {
+    bool all = true;
+    for (const json* r : runs) all = all && r->get<bool>();
+    return all;
+  }
+  if (first.is_number() && !first.is_number_integer()) {
+    double v = rule == Rule::worst ? first.get<double>() : 0.0;
+    bool equal = true;
+    for (const json* r : runs) {
+      const double x = r->get<double>();
+      equal = equal && x == first.get<double>();
+      if (rule == Rule::worst) v = std::max(v, x);
+      else v += rule == Rule::sum ? x : x / static_cast<double>(runs.size());
+    }
+    return equal && rule != Rule::sum ? first : json(v);
+  }
+  if (first.is_number_integer()) {
+    // Counts: summed for cost, the fewest blocks for quality, otherwise kept if alike.
+    long long v = first.get<long long>();
+    long long total = 0;
+    bool equal = true;
+    for (const json* r : runs) {
+      const long long x = r->get<long long>();
+      equal = equal && x == first.get<long long>();
+      total += x;
+      if (rule == Rule::worst) v = key.ends_with("blocks") ? std::min(v, x) : std::max(v, x);
+    }
+    if (rule == Rule::sum) return total;
+    if (rule == Rule::worst || equal) return v;
+    return static_cast<double>(total) / static_cast<double>(runs.size());
+  }
+  return first;  // strings and other arrays: as in the first run
+}
+
+}  // namespace
+
+std::vector<json> pool_replicas(const std::vector<json>& averages) {
+  std::vector<std::string> order;
+  std::map<std::string, Runs> points;
+  for (const json& a : averages) {
+    json point = a.contains("case") ? a["case"] : json::object();
+    point.erase("seed");
+    // The cell count fixes the achieved hematocrit; both, as files from before either exist.
+    for (const char* k : {"hematocrit", "cells"}) point[std::string("@") + k] = a.contains(k) ? a[k] : json();
+    const std::string key = point.dump();
+    if (!points.contains(key)) order.push_back(key);
+    points[key].push_back(&a);
+  }
+  std::vector<json> out;
+  for (const std::string& key : order) {
+    const Runs& runs = points[key];
+    json seeds = json::array();
+    for (const json* r : runs)
+      seeds.push_back(r->contains("case") ? (*r)["case"].value("seed", std::int64_t{1}) : 1);
+    json p = runs.size() == 1 ? *runs.front() : pool(runs, Rule::mean, "");
+    if (p.contains("case")) p["case"].erase("seed");
+    p["seeds"] = seeds;
+    out.push_back(std::move(p));
+  }
+  return out;
+}
+
+}  // namespace rbc::analysis

@@ -1,0 +1,28 @@
+#pragma once
+// Pooling replicas: the avg.json files of runs that differ only in the placement seed
+// (study/study.hpp, "replicated") become one record per point, read by the fits, the curves
+// and the claims in place of single runs.
+//
+// One run is one realisation of the cells' arrangement; its block-averaging error (stderr in
+// avg.json) covers the fluctuations about that arrangement but not the arrangement itself,
+// whose run-to-run spread was measured 10-15x larger (docs/accuracy.md). For N replicas with
+// means m_k and block errors s_k an estimate pools to
+//     mean = (1/N) sum m_k,
+//     stderr = sqrt(max(S^2, (1/N) sum s_k^2) / N),  S^2 = sum (m_k - mean)^2 / (N - 1),
+// i.e. the standard error of the mean of N independent runs from their own spread S, never
+// below what their block errors alone give (with 2-3 replicas S itself is uncertain, and may
+// come out small by chance). S is kept as "replica_sd". Profiles (concentration, velocity)
+// pool point by point alike. Other numbers: "cost" sums over the replicas, "quality" keeps the
+// worst (largest drift, fewest blocks, trusted only if all are), the rest their mean (equal
+// values stay as they are).
+#include <nlohmann/json.hpp>
+#include <vector>
+
+namespace rbc::analysis {
+
+/// One record per point (case without its seed, hematocrit and cell count), in the order of each point's
+/// first run; "seeds" lists the placement seeds pooled (case.seed is removed: the point is all
+/// of them). A point with one run keeps its values, errors included.
+std::vector<nlohmann::json> pool_replicas(const std::vector<nlohmann::json>& averages);
+
+}  // namespace rbc::analysis

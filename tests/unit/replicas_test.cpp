@@ -1,0 +1,105 @@
+// Pooling replicas (analysis/replicas.hpp): runs that differ only in the placement seed become
+// one point whose error is the standard error of their mean from their own spread, never
+// below the block errors; everything else of the record pooled by its rule.
+#include <gtest/gtest.h>
+
+#include <cmath>
+#include <random>
+
+#include "analysis/replicas.hpp"
+#include "fit/optima.hpp"
+
+namespace rbc::analysis {
+namespace {
+
+using nlohmann::json;
+
+json run(std::int64_t seed, double phi, int cells, double q, double q_err) {
+  return {{"case", {{"capillary", 25.0}, {"adhesion_energy", 36.81}, {"seed", seed}}},
+          {"hematocrit", phi},
+          {"cells", cells},
+          {"flux_ratio", {{"mean", q}, {"stderr", q_err}}},
+          {"cell_velocity", nullptr},
+          {"steady_from", 10.0 + static_cast<double>(seed)},
+          {"concentration_profile", {{"y", {0.25, 0.75}}, {"phi", {0.1 * q, 0.2}}, {"stderr", {q_err, 0.0}}}},
+          {"cost", {{"cpu_seconds", 60.0}, {"threads", 1.0}}},
+          {"quality", {{"area_drift", 1e-4 * static_cast<double>(seed)}, {"flux_error_blocks", 20 - seed},
+                       {"flux_error_trusted", seed != 3}}}};
+}
+
+TEST(Replicas, PooledErrorIsTheSpreadOfTheMeanNeverBelowTheBlockErrors) {
+  // Three seeds at phi = 0.3 spread by 0.01 (block errors 0.001), one run at phi = 0.4.
+  const std::vector<json> runs{run(1, 0.3, 14, 0.20, 0.001), run(2, 0.3, 14, 0.21, 0.001),
+                               run(3, 0.3, 14, 0.19, 0.001), run(1, 0.4, 18, 0.25, 0.002)};
+  const std::vector<json> points = pool_replicas(runs);
+  ASSERT_EQ(points.size(), 2u);
+  const json& p = points[0];
+  EXPECT_EQ(p["seeds"], json({1, 2, 3}));
+  EXPECT_FALSE(p["case"].contains("seed"));
+  EXPECT_EQ(p["case"]["capillary"], 25.0);
+  EXPECT_EQ(p["hematocrit"], 0.3);
+  EXPECT_EQ(p["cells"], 14);
+  EXPECT_NEAR(p["flux_ratio"]["mean"].get<double>(), 0.20, 1e-15);
+  EXPECT_NEAR(p["flux_ratio"]["replica_sd"].get<double>(), 0.01, 1e-15);
+  EXPECT_NEAR(p["flux_ratio"]["stderr"].get<double>(), 0.01 / std::sqrt(3.0), 1e-15);
+  EXPECT_TRUE(p["cell_velocity"].is_null());
+  EXPECT_DOUBLE_EQ(p["steady_from"].get<double>(), 12.0);
+  // The profile point by point: the varying entry like the scalar, the constant one stays.
+  EXPECT_NEAR(p["concentration_profile"]["phi"][0].get<double>(), 0.02, 1e-15);
+  EXPECT_NEAR(p["concentration_profile"]["stderr"][0].get<double>(), 0.001 / std::sqrt(3.0), 1e-15);
+  EXPECT_EQ(p["concentration_profile"]["phi"][1], 0.2);
+  EXPECT_EQ(p["concentration_profile"]["y"], json({0.25, 0.75}));
+  EXPECT_DOUBLE_EQ(p["cost"]["cpu_seconds"].get<double>(), 180.0);  // all three runs
+  EXPECT_DOUBLE_EQ(p["cost"]["threads"].get<double>(), 1.0);
+  EXPECT_DOUBLE_EQ(p["quality"]["area_drift"].get<double>(), 3e-4);  // the worst
+  EXPECT_EQ(p["quality"]["flux_error_blocks"], 17);
+  EXPECT_EQ(p["quality"]["flux_error_trusted"], false);
+
+  // A point with one run keeps its values and block error.
+  const json& single = points[1];
+  EXPECT_EQ(single["seeds"], json({1}));
+  EXPECT_FALSE(single["case"].contains("seed"));
+  EXPECT_EQ(single["flux_ratio"], runs[3]["flux_ratio"]);
+
+  // Replicas closer together than their block errors: the block errors bound the pooled one.
+  const std::vector<json> tight = pool_replicas({run(1, 0.3, 14, 0.2000, 0.004), run(2, 0.3, 14, 0.2001, 0.004)});
+  ASSERT_EQ(tight.size(), 1u);
+  EXPECT_NEAR(tight[0]["flux_ratio"]["stderr"].get<double>(), 0.004 / std::sqrt(2.0), 1e-15);
+}
+
+// The claim behind the rule: for replicas drawn with a realisation spread far above their block
+// errors, the pooled error covers the true mean about as often as a standard error should;
+// the block errors alone would cover it far less often.
+TEST(Replicas, PooledErrorCoversTheTrueMean) {
+  std::mt19937_64 rng(11);
+  std::normal_distribution<double> realisation(0.0, 0.01);
+  const int draws = 2000, seeds = 4;
+  int pooled_1s = 0, block_1s = 0;
+  for (int d = 0; d < draws; ++d) {
+    std::vector<json> runs;
+    for (int s = 1; s <= seeds; ++s) runs.push_back(run(s, 0.3, 14, 0.2 + realisation(rng), 0.001));
+    const json q = pool_replicas(runs)[0]["flux_ratio"];
+    const double miss = std::abs(q["mean"].get<double>() - 0.2);
+    pooled_1s += miss < q["stderr"].get<double>();
+    block_1s += miss < 0.001 / std::sqrt(double(seeds));
+  }
+  // Student's t with 3 degrees of freedom: P(|t| < 1) = 0.61.
+  EXPECT_NEAR(pooled_1s / double(draws), 0.61, 0.04);
+  EXPECT_LT(block_1s / double(draws), 0.2);
+}
+
+// The fits take replicas as one point each: one curve, one point per hematocrit.
+TEST(Replicas, FitsPoolThemIntoOnePointPerHematocrit) {
+  std::vector<json> runs;
+  const double phis[] = {0.1, 0.2, 0.3, 0.4, 0.46};
+  for (const double phi : phis)
+    for (std::int64_t s = 1; s <= 3; ++s)
+      runs.push_back(run(s, phi, static_cast<int>(phi * 45), phi * (0.8 - 1.2 * phi) + 0.002 * double(s - 2), 0.001));
+  const json fit = fit::optimal_hematocrit(runs);
+  ASSERT_EQ(fit["groups"].size(), 1u);
+  EXPECT_EQ(fit["groups"][0]["points"], 5);
+  EXPECT_NEAR(fit["groups"][0]["phi_star"]["mean"].get<double>(), 1.0 / 3.0, 1e-6);
+}
+
+}  // namespace
+}  // namespace rbc::analysis
