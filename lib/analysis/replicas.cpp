@@ -37,30 +37,33 @@ bool numbers(const json& j) {
   return j.is_array() && std::all_of(j.begin(), j.end(), [](const json& v) { return v.is_number(); });
 }
 
-json pool(const Runs& runs, Rule rule, const std::string& key);
-
-// An object whose "stderr" is an array: the profile values beside it ("y" is the coordinate).
+// An object whose "stderr" is an array: a profile, its values beside ("y" is the coordinate).
 bool is_profile(const json& j) { return j.is_object() && j.contains("stderr") && numbers(j["stderr"]); }
 
+// Point by point, the one value array with the errors beside it; null if the replicas' profiles
+// are not alike (another lattice: cannot happen for runs of one case).
 json pool_profile(const Runs& runs) {
   json out = *runs.front();
   const std::size_t size = out["stderr"].size();
+  std::string value;
+  for (const auto& [name, values] : out.items())
+    if (name != "y" && name != "stderr" && numbers(values) && values.size() == size) value = name;
   for (const json* r : runs)
-    if ((*r)["stderr"].size() != size) return pool(runs, Rule::mean, "");  // not alike: plain means
-  for (auto& [name, values] : out.items()) {
-    if (name == "y" || name == "stderr" || !numbers(values) || values.size() != size) continue;
+    if (!is_profile(*r) || (*r)["stderr"].size() != size || !r->contains(value) ||
+        !numbers((*r)[value]) || (*r)[value].size() != size)
+      return nullptr;
+  if (!value.empty())
     for (std::size_t i = 0; i < size; ++i) {
       std::vector<double> m, e;
       for (const json* r : runs) {
-        m.push_back((*r)[name][i].get<double>());
+        m.push_back((*r)[value][i].get<double>());
         e.push_back((*r)["stderr"][i].get<double>());
       }
       double spread = 0;
       const auto [mean, err] = pooled(m, e, spread);
-      out[name][i] = mean;
+      out[value][i] = mean;
       out["stderr"][i] = err;
     }
-  }
   return out;
 }
 

@@ -26,17 +26,17 @@ json dense(double eps, double breakups, double strain) {
           {"concentration_profile", {{"y", {0.25, 0.5, 0.75}}, {"phi", {0.3, 0.3, 0.3}}}}};
 }
 
-json sweep_point(double lambda, double eps, double ca, double eta) {
-  return {{"case", {{"viscosity_contrast", lambda}, {"adhesion_energy", eps}, {"capillary", ca}}},
+json sweep_point(double lambda, double eps, double ca, double eta, int seed = 1) {
+  return {{"case", {{"viscosity_contrast", lambda}, {"adhesion_energy", eps}, {"capillary", ca}, {"seed", seed}}},
           {"relative_viscosity", estimate(eta, 0.01)}};
 }
 
 // eta_eff at Ca 0.9 and 90 for eps_bar 0 and 220.91 at lambda 1 and 10.
-std::vector<json> capillary_sweep(double low1, double high1, double low10, double high10) {
-  return {sweep_point(1, 0, 0.9, 1.9),    sweep_point(1, 0, 90, 1.80),
-          sweep_point(1, 220.91, 0.9, low1), sweep_point(1, 220.91, 90, high1),
-          sweep_point(10, 0, 0.9, 2.4),   sweep_point(10, 0, 90, 2.30),
-          sweep_point(10, 220.91, 0.9, low10), sweep_point(10, 220.91, 90, high10)};
+std::vector<json> capillary_sweep(double low1, double high1, double low10, double high10, int seed = 1) {
+  return {sweep_point(1, 0, 0.9, 1.9, seed),    sweep_point(1, 0, 90, 1.80, seed),
+          sweep_point(1, 220.91, 0.9, low1, seed), sweep_point(1, 220.91, 90, high1, seed),
+          sweep_point(10, 0, 0.9, 2.4, seed),   sweep_point(10, 0, 90, 2.30, seed),
+          sweep_point(10, 220.91, 0.9, low10, seed), sweep_point(10, 220.91, 90, high10, seed)};
 }
 
 const Verdict& find(const std::vector<Verdict>& v, int claim) { return v.at(static_cast<std::size_t>(claim - 1)); }
@@ -81,6 +81,20 @@ TEST(Claims, ShearThinningAndMergingAtHighCa) {
   EXPECT_EQ(find(check_claims(e), 7).verdict, "not reproduced");  // thickens
   e.capillary_runs.resize(4);
   EXPECT_EQ(find(check_claims(e), 7).verdict, "not resolved");  // no lambda = 10 sweep
+}
+
+// Replicas are pooled before judging: two seeds that agree change nothing; two whose lambda = 10
+// values at Ca = 90 lie 0.3 apart leave their mean (2.30) within its error of the other curve's.
+TEST(Claims, ReplicasArePooledBeforeJudging) {
+  Evidence e;
+  e.capillary_runs = capillary_sweep(2.3, 1.81, 2.6, 2.45);
+  const auto again = capillary_sweep(2.3, 1.81, 2.6, 2.45, 2);
+  e.capillary_runs.insert(e.capillary_runs.end(), again.begin(), again.end());
+  EXPECT_EQ(find(check_claims(e), 7).verdict, "reproduced");
+  e.capillary_runs = capillary_sweep(2.3, 1.81, 2.6, 2.45);
+  const auto spread = capillary_sweep(2.3, 1.81, 2.6, 2.15, 2);
+  e.capillary_runs.insert(e.capillary_runs.end(), spread.begin(), spread.end());
+  EXPECT_EQ(find(check_claims(e), 7).verdict, "not resolved");
 }
 
 }  // namespace

@@ -65,6 +65,13 @@ TEST(Replicas, PooledErrorIsTheSpreadOfTheMeanNeverBelowTheBlockErrors) {
   const std::vector<json> tight = pool_replicas({run(1, 0.3, 14, 0.2000, 0.004), run(2, 0.3, 14, 0.2001, 0.004)});
   ASSERT_EQ(tight.size(), 1u);
   EXPECT_NEAR(tight[0]["flux_ratio"]["stderr"].get<double>(), 0.004 / std::sqrt(2.0), 1e-15);
+
+  // Profiles that are not alike are not pooled (null), the rest of the record still is.
+  json other = run(2, 0.3, 14, 0.21, 0.001);
+  other["concentration_profile"] = {{"y", {0.2, 0.5, 0.8}}, {"phi", {0.1, 0.2, 0.3}}, {"stderr", {0.0, 0.0, 0.0}}};
+  const std::vector<json> unlike = pool_replicas({run(1, 0.3, 14, 0.19, 0.001), other});
+  EXPECT_TRUE(unlike[0]["concentration_profile"].is_null());
+  EXPECT_NEAR(unlike[0]["flux_ratio"]["mean"].get<double>(), 0.20, 1e-15);
 }
 
 // The claim behind the rule: for replicas drawn with a realisation spread far above their block
