@@ -1,8 +1,11 @@
 #include "analysis/replicas.hpp"
 
+#include <fmt/format.h>
+
 #include <algorithm>
 #include <cmath>
 #include <map>
+#include <stdexcept>
 #include <string>
 
 namespace rbc::analysis {
@@ -146,8 +149,15 @@ std::vector<json> pool_replicas(const std::vector<json>& averages) {
   for (const std::string& key : order) {
     const Runs& runs = points[key];
     json seeds = json::array();
-    for (const json* r : runs)
-      seeds.push_back(r->contains("case") ? (*r)["case"].value("seed", std::int64_t{1}) : 1);
+    for (const json* r : runs) {
+      const json seed = r->contains("case") ? (*r)["case"].value("seed", std::int64_t{1}) : 1;
+      // The same run twice would pass for two replicas that agree: an error bar too small.
+      if (std::find(seeds.begin(), seeds.end(), seed) != seeds.end())
+        throw std::invalid_argument(fmt::format(
+            "two averages of one point with the same placement seed {} (the same run given twice?): {}",
+            seed.dump(), (*r)["case"].dump()));
+      seeds.push_back(seed);
+    }
     json p = runs.size() == 1 ? *runs.front() : pool(runs, Rule::mean, "");
     if (p.contains("case")) p["case"].erase("seed");
     p["seeds"] = seeds;

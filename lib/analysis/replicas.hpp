@@ -22,7 +22,8 @@ namespace rbc::analysis {
 
 /// One record per point (case without its seed, hematocrit and cell count), in the order of each point's
 /// first run; "seeds" lists the placement seeds pooled (case.seed is removed: the point is all
-/// of them). A point with one run keeps its values, errors included.
+/// of them). A point with one run keeps its values, errors included. Two runs of one point with
+/// the same seed throw std::invalid_argument.
 std::vector<nlohmann::json> pool_replicas(const std::vector<nlohmann::json>& averages);
 
 }  // namespace rbc::analysis

@@ -72,6 +72,9 @@ TEST(Replicas, PooledErrorIsTheSpreadOfTheMeanNeverBelowTheBlockErrors) {
   const std::vector<json> unlike = pool_replicas({run(1, 0.3, 14, 0.19, 0.001), other});
   EXPECT_TRUE(unlike[0]["concentration_profile"].is_null());
   EXPECT_NEAR(unlike[0]["flux_ratio"]["mean"].get<double>(), 0.20, 1e-15);
+
+  // The same run twice is refused, not taken for two replicas that agree.
+  EXPECT_THROW(pool_replicas({run(1, 0.3, 14, 0.2, 0.001), run(1, 0.3, 14, 0.2, 0.001)}), std::invalid_argument);
 }
 
 // The claim behind the rule: for replicas drawn with a realisation spread far above their block
