@@ -20,7 +20,15 @@ json estimate(double mean, double err) { return {{"mean", mean}, {"stderr", err}
 
 struct Point {
   double x, y, sigma;
+  json seeds = nullptr;       ///< placement seeds pooled into the point (from avg.json files)
+  json replica_sd = nullptr;  ///< their spread, with two seeds or more
 };
+
+// A pooled average's point: its seeds and their spread go into the fit's data.
+Point pooled_point(double x, const json& average, const json& estimate) {
+  return {x, estimate["mean"].get<double>(), estimate["stderr"].get<double>(),
+          average.value("seeds", json(nullptr)), estimate.value("replica_sd", json(nullptr))};
+}
 
 // The case without the named fields: the key runs are grouped by.
 json key_without(json c, std::initializer_list<const char*> drop) {
@@ -36,8 +44,12 @@ json fit_group(const json& key, std::vector<Point> points, const std::vector<int
   g["case"] = key;
   g["points"] = points.size();
   json data = json::array();
-  for (const Point& p : points)
-    data.push_back({{variable, log_x ? std::exp(p.x) : p.x}, {value, p.y}, {"stderr", p.sigma}});
+  for (const Point& p : points) {
+    json d{{variable, log_x ? std::exp(p.x) : p.x}, {value, p.y}, {"stderr", p.sigma}};
+    if (!p.seeds.is_null()) d["seeds"] = p.seeds;
+    if (!p.replica_sd.is_null()) d["replica_sd"] = p.replica_sd;
+    data.push_back(d);
+  }
   g["data"] = data;
   g[std::string(variable) + "_star"] = nullptr;
   g[std::string(value) + "_extreme"] = nullptr;
@@ -84,7 +96,7 @@ json optimal_hematocrit(const std::vector<json>& runs) {
     const json& q = field(a, "flux_ratio", where);
     auto& [k, points] = groups[key.dump()];
     k = key;
-    points.push_back({phi, q["mean"].get<double>(), q["stderr"].get<double>()});
+    points.push_back(pooled_point(phi, a, q));
   }
   json out{{"fit", "optimal_hematocrit"},
            {"model", "Qc/Q0 = phi (a0 + a1 phi [+ a2 phi^2 with 5 points or more]), weighted by the flux errors"},
@@ -132,7 +144,7 @@ json minimal_viscosity(const std::vector<json>& runs) {
     const json& eta = field(a, "normalized_viscosity", where);
     auto& [k, points] = groups[key.dump()];
     k = key;
-    points.push_back({std::log(eps), eta["mean"].get<double>(), eta["stderr"].get<double>()});
+    points.push_back(pooled_point(std::log(eps), a, eta));
   }
   json out{{"fit", "minimal_viscosity"},
            {"model", "[eta] = c0 + c1 x + c2 x^2, x = ln eps_bar (eps_bar > 0); weighted by the errors"},

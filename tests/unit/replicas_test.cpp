@@ -108,6 +108,10 @@ TEST(Replicas, FitsPoolThemIntoOnePointPerHematocrit) {
   const json fit = fit::optimal_hematocrit(runs);
   ASSERT_EQ(fit["groups"].size(), 1u);
   EXPECT_EQ(fit["groups"][0]["points"], 5);
+  // Each fitted point names its seeds and their spread (here 0.002 between neighbouring seeds).
+  const json& point = fit["groups"][0]["data"][0];
+  EXPECT_EQ(point["seeds"], json({1, 2, 3}));
+  EXPECT_NEAR(point["replica_sd"].get<double>(), 0.002, 1e-12);
   EXPECT_NEAR(fit["groups"][0]["phi_star"]["mean"].get<double>(), 1.0 / 3.0, 1e-6);
 }
 
