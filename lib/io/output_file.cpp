@@ -1,5 +1,10 @@
 #include "io/output_file.hpp"
 
+#include <fcntl.h>
+#include <unistd.h>
+
+#include <cerrno>
+#include <cstring>
 #include <filesystem>
 #include <stdexcept>
 #include <system_error>
@@ -27,8 +32,27 @@ OutputFile::~OutputFile() {
   }
 }
 
+namespace {
+// Flushes `path` (a file or a directory) to the disk; throws with the reason if it cannot.
+void sync(const std::string& path, const std::string& what) {
+  const int fd = ::open(path.c_str(), O_RDONLY | O_CLOEXEC);
+  if (fd < 0 || ::fsync(fd) != 0) {
+    const std::string reason = std::strerror(errno);
+    if (fd >= 0) ::close(fd);
+    throw std::runtime_error(what + ": cannot flush to disk (" + reason + ")");
+  }
+  ::close(fd);
+}
+}  // namespace
+
 void OutputFile::commit() {
+  // The contents reach the disk before the rename, and the rename before commit() returns: a
+  // crash of the machine (not only of the process) leaves either the old file or the whole new
+  // one, never a renamed but empty one, and a checkpoint reported written is on the disk.
+  sync(partial_, partial_);
   fs::rename(partial_, path_);
+  const fs::path dir = fs::path(path_).parent_path();
+  sync(dir.empty() ? "." : dir.string(), path_);
   committed_ = true;
 }
 

@@ -16,7 +16,8 @@ class OutputFile {
 
   const std::string& partial() const { return partial_; }
   const std::string& path() const { return path_; }
-  /// Renames the partial file into place.
+  /// Flushes the partial file to the disk, renames it into place and flushes the directory
+  /// (std::runtime_error if the partial file is missing or cannot be flushed).
   void commit();
 
  private:

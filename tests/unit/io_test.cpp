@@ -142,5 +142,24 @@ TEST(OutputFile, NeverOverwritesUnlessAsked) {
   EXPECT_THROW(OutputFile((dir.path / "no/such/dir/x").string(), false), std::invalid_argument);
 }
 
+TEST(OutputFile, CommitPutsTheWholeFileInPlaceAndRefusesAMissingOne) {
+  TempDir dir;
+  const std::string path = (dir.path / "out.txt").string();
+  {
+    OutputFile o(path, false);
+    std::ofstream(o.partial()) << "complete";
+    o.commit();
+  }  // committed: the destructor leaves it
+  std::ifstream in(path);
+  std::string content;
+  in >> content;
+  EXPECT_EQ(content, "complete");
+  EXPECT_FALSE(fs::exists(path + ".partial"));
+  // Nothing written aside: nothing to flush or rename, and the old file stays.
+  OutputFile nothing(path, true);
+  EXPECT_THROW(nothing.commit(), std::runtime_error);
+  EXPECT_TRUE(fs::exists(path));
+}
+
 }  // namespace
 }  // namespace rbc::io
