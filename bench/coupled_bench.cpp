@@ -116,6 +116,7 @@ void pair_forces_dense(benchmark::State& state) {
     benchmark::DoNotOptimize(f.data());
   }
   state.counters["pairs"] = static_cast<double>(pairs.size());
+  state.counters["runs"] = static_cast<double>(pairs.runs().size());
   state.counters["ns_per_pair"] = benchmark::Counter(
       static_cast<double>(pairs.size()) * static_cast<double>(state.iterations()),
       benchmark::Counter::kIsRate | benchmark::Counter::kInvert);

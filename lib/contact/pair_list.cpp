@@ -1,5 +1,6 @@
 #include "contact/pair_list.hpp"
 
+#include <algorithm>
 #include <cmath>
 #include <limits>
 #include <stdexcept>
@@ -32,7 +33,8 @@ void PairList::restore(std::span<const membrane::Vec2> reference, std::size_t gr
                        std::size_t builds) {
   builds_ = builds;
   if (builds == 0) {
-    pairs_.clear();
+    runs_.clear();
+    size_ = 0;
     reference_.clear();
     return;
   }
@@ -41,15 +43,32 @@ void PairList::restore(std::span<const membrane::Vec2> reference, std::size_t gr
 
 void PairList::build(std::span<const membrane::Vec2> nodes, std::size_t group) {
   cells_.build(nodes, group);
-  pairs_.clear();
+  found_.clear();
   cells_.for_each_pair([&](std::size_t i, std::size_t j, membrane::Vec2 d) {
     // d.x is the raw difference of the unwrapped positions shifted by a whole number of
     // periods; floor(q + 1/2) finds it (inlined, where std::round is a library call: this
     // runs for every candidate pair of a rebuild).
     const double image =
         length_ * std::floor((d.x - (nodes[i].x - nodes[j].x)) / length_ + 0.5);
-    pairs_.push_back({static_cast<std::uint32_t>(i), static_cast<std::uint32_t>(j), image});
+    found_.push_back({static_cast<std::uint32_t>(i), static_cast<std::uint32_t>(j), image});
   });
+  // The bins' order is fixed but scatters the partners of a node; sorted by (i, j) they fall
+  // into runs of consecutive j. (i, j) are unique, so the order does not depend on the sort.
+  std::sort(found_.begin(), found_.end(),
+            [](const Entry& a, const Entry& b) { return a.i != b.i ? a.i < b.i : a.j < b.j; });
+  runs_.clear();
+  for (const Entry& e : found_) {
+    if (!runs_.empty()) {
+      Run& last = runs_.back();
+      const std::uint32_t next = last.j + last.count;
+      if (last.i == e.i && last.shift == e.shift && e.j == next) {
+        ++last.count;
+        continue;
+      }
+    }
+    runs_.push_back({e.i, e.j, 1, e.shift});
+  }
+  size_ = found_.size();
   reference_.assign(nodes.begin(), nodes.end());
 }
 

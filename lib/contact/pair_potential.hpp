@@ -27,18 +27,28 @@ struct PairPotential {
   }
 
   /// -dE/dr divided by r, from r^2: the force on node i from node j is this times (r_i - r_j).
-  double force_over_r(double r2) const {
-    const double s2 = sigma * sigma / r2;
-    const double s6 = s2 * s2 * s2;
+  /// T is double or a GCC vector of doubles (the vectorised pair loop, contact/adhesion.cpp).
+  template <class T>
+  T force_over_r(T r2) const {
+    const T inv_r2 = 1.0 / r2;
+    const T s2 = (sigma * sigma) * inv_r2;
+    const T s6 = s2 * s2 * s2;
     // d/dr [(s/r)^12 - 2 (s/r)^6] = -12/r [(s/r)^12 - (s/r)^6]
-    const double core = 12.0 * (s6 * s6 - s6) / r2;
-    double f = 0.0;
-    if (epsilon > 0 && r2 < cutoff * cutoff) f += epsilon * core;
-    if (r2 < sigma * sigma) f += contact_epsilon * core;
-    return f;
+    const T core = 12.0 * (s6 * s6 - s6) * inv_r2;
+    // Selects, not branches; without adhesion its cut-off is one that no r^2 lies below.
+    const double cutoff2 = epsilon > 0 ? cutoff * cutoff : 0.0;
+    return (below(r2, cutoff2, epsilon) + below(r2, sigma * sigma, contact_epsilon)) * core;
   }
 
  private:
+  /// `value` where r2 < limit, else 0.
+  static double below(double r2, double limit, double value) { return r2 < limit ? value : 0.0; }
+  template <class V>
+  static V below(V r2, double limit, double value) {
+    const V zero = {};
+    return r2 < limit ? zero + value : zero;
+  }
+
   static double lj(double s) {
     const double s6 = s * s * s * s * s * s;
     return s6 * s6 - 2.0 * s6;

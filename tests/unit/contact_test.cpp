@@ -182,6 +182,79 @@ TEST(PairForces, MatchFiniteDifferencesAndObeyActionReaction) {
   EXPECT_LT(worst / scale, 1e-6);
 }
 
+// The vectorised loop over runs (blocks of four partners from an even node, lanes outside
+// the run masked, the arrays' last nodes one by one) against the plain sum pair by pair: cells
+// of 7 nodes on a grid, each next to the one stored before it (so the node before a run is
+// often a neighbour of i on i's own membrane, which the mask must leave out), across the
+// periodic edge, for node counts of every remainder modulo 4 (the tails at the arrays' end).
+TEST(PairForces, RunsGiveThePairByPairSum) {
+  const double length = 40.0, width = 30.0;
+  const std::size_t per_cell = 7;
+  std::mt19937 rng(11);
+  std::uniform_real_distribution<double> jitter(-0.2, 0.2);
+  std::vector<Vec2> all;
+  for (int row = 0; row < 5; ++row)
+    for (int column = 0; column < 8; ++column) {
+      const Vec2 centre{5.0 * column - 1.0, 4.0 + 5.0 * row};
+      for (std::size_t k = 0; k < per_cell; ++k) {
+        const double a = 6.283185307179586 * static_cast<double>(k) / static_cast<double>(per_cell);
+        all.push_back(centre + Vec2{1.5 * std::cos(a) + jitter(rng), 1.5 * std::sin(a) + jitter(rng)});
+      }
+    }
+  for (const std::size_t cells : {37u, 38u, 39u, 40u}) {  // 259, 266, 273, 280 nodes
+    const std::vector<Vec2> nodes(all.begin(), all.begin() + static_cast<std::ptrdiff_t>(cells * per_cell));
+    PairList list(length, width, potential.range(), 0.5);
+    list.update(nodes, per_cell);
+    std::vector<Vec2> want(nodes.size()), got(nodes.size());
+    std::size_t pairs = 0;
+    list.for_each_pair(nodes, [&](std::size_t i, std::size_t j, Vec2 d) {
+      const Vec2 f = potential.force_over_r(d.x * d.x + d.y * d.y) * d;
+      want[i] += f;
+      want[j] -= f;
+      ++pairs;
+    });
+    std::size_t odd_starts = 0, long_runs = 0, last_nodes = 0;
+    for (const PairList::Run& r : list.runs()) {
+      odd_starts += r.j % 2;
+      long_runs += r.count > 4;
+      last_nodes += r.j + r.count + 2 >= nodes.size();
+    }
+    EXPECT_GT(pairs, 1000u);
+    EXPECT_GT(odd_starts, 10u);
+    EXPECT_GT(long_runs, 10u);
+    EXPECT_GT(last_nodes, 0u);
+    add_pair_forces(potential, list, nodes, got);
+    double scale = 0.0;
+    for (const Vec2& f : want) scale = std::max(scale, norm(f));
+    for (std::size_t k = 0; k < nodes.size(); ++k) {
+      EXPECT_NEAR(got[k].x, want[k].x, 1e-13 * scale) << cells << " cells, node " << k;
+      EXPECT_NEAR(got[k].y, want[k].y, 1e-13 * scale) << cells << " cells, node " << k;
+    }
+  }
+  // Partners with gaps: node 0 of the first cell faces every other node of the second, so its
+  // runs are single nodes one apart, and a block of one run covers the next run's partner.
+  std::vector<Vec2> comb;
+  for (int k = 0; k < 8; ++k) comb.push_back({20.0 + 0.1 * k, 5.0 + 3.0 * k});  // a far line
+  comb[0] = {20.0, 10.0};
+  for (int k = 0; k < 8; ++k) comb.push_back({k % 2 ? 20.0 + 0.4 * k : 32.0, 12.0 + 0.1 * k});
+  PairList list(length, width, potential.range(), 0.5);
+  list.update(comb, 8);
+  std::vector<Vec2> want(comb.size()), got(comb.size());
+  list.for_each_pair(comb, [&](std::size_t i, std::size_t j, Vec2 d) {
+    const Vec2 f = potential.force_over_r(d.x * d.x + d.y * d.y) * d;
+    want[i] += f;
+    want[j] -= f;
+  });
+  std::size_t single = 0;
+  for (const PairList::Run& r : list.runs()) single += r.i == 0 && r.count == 1;
+  EXPECT_GE(single, 3u);
+  add_pair_forces(potential, list, comb, got);
+  for (std::size_t k = 0; k < comb.size(); ++k) {
+    EXPECT_NEAR(got[k].x, want[k].x, 1e-13 * norm(want[0])) << "comb, node " << k;
+    EXPECT_NEAR(got[k].y, want[k].y, 1e-13 * norm(want[0])) << "comb, node " << k;
+  }
+}
+
 TEST(PairForces, IndependentOfTheOrderInWhichCellsAreStored) {
   const std::vector<Vec2> nodes = cluster(2);
   std::vector<Vec2> f;
