@@ -12,7 +12,7 @@
 #                       the report figures/index.html (every figure, caption, claims table)
 #   make bench          run the benchmarks (build/bin/rbc-bench)
 #   make tradeoff       the speed-accuracy table and figure: figures/tradeoff.md, .pdf (2.6 CPU h at quick)
-#   make extremes       the study's extremes at R0 = 8, 10, 15: figures/extremes.md (1 CPU h at quick)
+#   make extremes       the study's extremes at R0 = 8, 10, 15, 20: figures/extremes.md (4.5 CPU h at quick)
 #   make submit         the runs of `make validate` as a SLURM job array, then one job for the
 #                       fits, figures and claims (SBATCH_OPTIONS: account, time, partition)
 #   make fits           the fits that need no runs (the seed's Table 1); a study's fits are
@@ -201,7 +201,8 @@ $(FIG_DIR)/tradeoff.md: $(tradeoff_CASES:%=%/avg.json) | build
 # (rbc-fit writes the table and the fit together: the figure reads the fit.)
 $(FIG_DIR)/tradeoff.pdf: $(FIG_DIR)/tradeoff.md figures/tradeoff.gp | build
 	$(BIN)/rbc-plot tradeoff $(FITS_DIR)/tradeoff.json --script figures/tradeoff.gp -o $@ --overwrite
-# The study's extremes, each at R0 = 8 and 10 against R0 = 15, with their stability (same table).
+# The study's extremes, each at R0 = 8, 10 (and 15) against its finest R0, with their stability
+# (same table).
 extremes: $(FIG_DIR)/extremes.md
 $(FIG_DIR)/extremes.md: $(extremes_CASES:%=%/avg.json) | build
 	@mkdir -p $(FITS_DIR) $(FIG_DIR)
