@@ -8,7 +8,7 @@
 // positions are unwrapped and move continuously, so the image stays right while |d| << L/2.
 // The pairs are stored as runs: node i with nodes j, j+1, ..., j+count-1 (of other cells), all in
 // the same image. Near a membrane the partners of a node are a stretch of consecutive nodes
-// of the facing membrane (about ten at the adhesion range), so a run's partners are contiguous
+// of the facing membrane (5.8 on average in the dense benchmark's state), so a run's partners are contiguous
 // in memory and the force loop over them vectorises (contact/adhesion.cpp).
 #include <cstddef>
 #include <cstdint>

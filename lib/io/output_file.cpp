@@ -33,10 +33,12 @@ OutputFile::~OutputFile() {
 }
 
 namespace {
-// Flushes `path` (a file or a directory) to the disk; throws with the reason if it cannot.
+// Flushes `path` (a file or a directory) to the disk; throws with the reason if it cannot. A
+// file system that does not do fsync (EINVAL, ENOTSUP: some FUSE and special mounts) is not an
+// error: there the rename is all there is, and refusing would lose the finished output.
 void sync(const std::string& path, const std::string& what) {
   const int fd = ::open(path.c_str(), O_RDONLY | O_CLOEXEC);
-  if (fd < 0 || ::fsync(fd) != 0) {
+  if (fd < 0 || (::fsync(fd) != 0 && errno != EINVAL && errno != ENOTSUP)) {
     const std::string reason = std::strerror(errno);
     if (fd >= 0) ::close(fd);
     throw std::runtime_error(what + ": cannot flush to disk (" + reason + ")");
