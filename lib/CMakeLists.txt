@@ -1,7 +1,7 @@
 # The rbc2d library: one concept per folder (DESIGN.md sec. 4).
 # Layers, each using only those after it: plot, claims, fit, run, io, observe, suspension, ibm,
-# contact, fluid, membrane, analysis, study, units, lattice.
-# The fluid (with the header-only lattice) is a target of its own, which the rest links: it uses
+# contact, fluid, membrane, analysis, study, units, lattice, parallel.
+# The fluid (with the header-only lattice and parallel) is a target of its own, which the rest links: it uses
 # nothing else, and the single-precision build (make test-float) compiles only it.
 add_library(rbc_fluid
   fluid/boundaries.cpp

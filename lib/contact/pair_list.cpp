@@ -18,12 +18,18 @@ PairList::PairList(double length, double width, double range, double skin)
 bool PairList::update(std::span<const membrane::Vec2> nodes, std::size_t group) {
   if (nodes.size() > std::numeric_limits<std::uint32_t>::max())
     throw std::invalid_argument("pair list: more nodes than 32-bit indices hold");
-  bool rebuild = builds_ == 0 || nodes.size() != reference_.size();
-  for (std::size_t k = 0; !rebuild && k < nodes.size(); ++k) {
-    const membrane::Vec2 moved = nodes[k] - reference_[k];
-    rebuild = moved.x * moved.x + moved.y * moved.y > half_skin2_;
+  if (builds_ > 0 && nodes.size() == reference_.size()) {
+    // The largest squared move, without an early exit: a loop the compiler vectorises (the list
+    // mostly stays, so an exit would rarely be taken early). A NaN move is not the largest.
+    double largest = 0.0;
+#pragma omp simd reduction(max : largest)
+    for (std::size_t k = 0; k < nodes.size(); ++k) {
+      const membrane::Vec2 moved = nodes[k] - reference_[k];
+      const double d2 = moved.x * moved.x + moved.y * moved.y;
+      largest = d2 > largest ? d2 : largest;
+    }
+    if (!(largest > half_skin2_)) return false;
   }
-  if (!rebuild) return false;
   build(nodes, group);
   ++builds_;
   return true;

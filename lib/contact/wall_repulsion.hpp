@@ -7,6 +7,8 @@
 // interpolation stencil would otherwise start to reach past the wall; the strength is set in
 // units of the membrane's stretching force (suspension/cell_forces.hpp), large enough that
 // viscous forces cannot push a node through.
+#include <algorithm>
+
 #include "membrane/vec2.hpp"
 
 namespace rbc::contact {
@@ -16,17 +18,11 @@ struct WallRepulsion {
   double range = 0;     ///< distance below which the force acts
   double strength = 0;  ///< force at the wall
 
+  // Branch-free (s clamped at 0 beyond the range), so a loop over nodes vectorises.
   membrane::Vec2 force(membrane::Vec2 p) const {
-    double fy = 0.0;
-    if (p.y < range) {
-      const double s = 1.0 - p.y / range;
-      fy += strength * s * s;
-    }
-    if (width - p.y < range) {
-      const double s = 1.0 - (width - p.y) / range;
-      fy -= strength * s * s;
-    }
-    return {0.0, fy};
+    const double lower = std::max(0.0, 1.0 - p.y / range);
+    const double upper = std::max(0.0, 1.0 - (width - p.y) / range);
+    return {0.0, strength * lower * lower - strength * upper * upper};
   }
 
   double energy(membrane::Vec2 p) const {

@@ -8,6 +8,7 @@
 #include <utility>
 
 #include "fluid/boundaries.hpp"
+#include "parallel/team.hpp"
 
 namespace rbc::fluid {
 
@@ -67,12 +68,11 @@ void Fluid::step() {
   const int ny = config_.ny;
   // Each thread takes one contiguous band of rows, so a given thread count always splits the
   // lattice the same way (and results are bitwise reproducible).
-#pragma omp parallel
-  {
+  parallel::on_each_thread([&] {
     const int t = omp_get_thread_num();
     const int n = omp_get_num_threads();
     collide_stream(current_, next_, config_, fields, ny * t / n, ny * (t + 1) / n);
-  }
+  });
   std::swap(current_, next_);
   refresh_ghosts();
 }

@@ -46,8 +46,21 @@ void make_stencils(Kernel k, std::span<const membrane::Vec2> nodes, const Lattic
 void spread(std::span<const Stencil> stencils, std::span<const membrane::Vec2> forces,
             FieldRef field, int row_begin, int row_end) {
   if (forces.size() != stencils.size()) throw std::invalid_argument("spread: sizes differ");
-  for (std::size_t k = 0; k < stencils.size(); ++k)
-    spread_rows(stencils[k], forces[k], field, row_begin, row_end);
+  // Successive nodes of a membrane add into overlapping field entries, so in storage order
+  // each read-modify-write waits for the previous node's store to the same rows (a chain of
+  // store-to-load forwarding through memory). Taking node k of each third of the nodes in turn
+  // (other cells, other field entries) runs three such chains side by side: 8.2 -> 5.9 ns a
+  // node in the dense state (docs/performance.md). The order is fixed by the node count alone,
+  // so every field entry is still summed in the same order at any thread count.
+  constexpr std::size_t streams = 3;
+  const std::size_t n = stencils.size(), third = n / streams;
+  for (std::size_t k = 0; k < third; ++k)
+    for (std::size_t s = 0; s < streams; ++s) {
+      const std::size_t m = s * third + k;
+      spread_rows(stencils[m], forces[m], field, row_begin, row_end);
+    }
+  for (std::size_t m = streams * third; m < n; ++m)
+    spread_rows(stencils[m], forces[m], field, row_begin, row_end);
 }
 
 void interpolate(std::span<const Stencil> stencils, ConstFieldRef field,

@@ -189,7 +189,8 @@ inline void spread(const Stencil& s, membrane::Vec2 f, FieldRef field) {
 }
 
 /// All nodes at once (what the coupled step calls). spread: forces[k] with stencils[k], into
-/// the rows [row_begin, row_end) only.
+/// the rows [row_begin, row_end) only, visiting the nodes in an order fixed by their count
+/// (three thirds interleaved), so each field entry's sum has one order at any thread count.
 void spread(std::span<const Stencil> stencils, std::span<const membrane::Vec2> forces,
             FieldRef field, int row_begin, int row_end);
 /// out[k] = the field interpolated with stencils[k].

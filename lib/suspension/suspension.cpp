@@ -11,6 +11,7 @@
 
 #include "contact/adhesion.hpp"
 #include "membrane/cell_geometry.hpp"
+#include "parallel/team.hpp"
 
 namespace rbc::suspension {
 
@@ -98,8 +99,7 @@ void Suspension::step() {
     part += t - clock;
     clock = t;
   };
-#pragma omp parallel
-  {
+  parallel::on_each_thread([&] {
     compute_forces();  // ends with a barrier
     const bool master = omp_get_thread_num() == 0;
     if (master) lap(times_.forces);
@@ -115,7 +115,7 @@ void Suspension::step() {
 #pragma omp barrier
     if (master) lap(times_.stencils);
     ibm::spread(stencils_, forces_, {fx.data(), fy.data(), lattice_}, row_begin, row_end);
-  }
+  });
   lap(times_.spreading);
 
   fluid_.step();  // step 3
@@ -125,18 +125,18 @@ void Suspension::step() {
   const ibm::ConstFieldRef u{fluid_.velocity_x().data(), fluid_.velocity_y().data(), lattice_};
   const double width = fluid_.ny();
   const bool walls = walls_.has_value();
-  bool failed = false;
-#pragma omp parallel reduction(|| : failed)
-  {
+  const bool failed = parallel::on_each_thread_any([&] {
     const auto [lo, hi] = thread_share(nodes.size());
     const std::span<Vec2> v = std::span(velocities_).subspan(lo, hi - lo);
     ibm::interpolate(std::span(stencils_).subspan(lo, hi - lo), u, v);
+    bool mine = false;
     for (std::size_t k = 0; k < v.size(); ++k) {
       Vec2& r = nodes[lo + k];
       r += v[k];
-      failed = failed | too_fast(v[k]) | (walls & outside(r, width));
+      mine = mine | too_fast(v[k]) | (walls & outside(r, width));
     }
-  }
+    return mine;
+  });
   if (failed) report_failure();
   lap(times_.interpolation);
 

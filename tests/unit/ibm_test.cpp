@@ -6,6 +6,7 @@
 #include <numbers>
 #include <random>
 #include <set>
+#include <utility>
 #include <vector>
 
 #include "ibm/interior.hpp"
@@ -170,6 +171,31 @@ TEST(Stencil, NeverReachesPastTheWallsOrOutsideTheColumns) {
         EXPECT_NEAR(kept, 1.0, 1e-14);
       }
     }
+}
+
+// The bulk spreading (nodes visited as interleaved thirds, by bands of rows as the threads do)
+// adds every node's force once: the same field as spreading node by node, for node counts of
+// every remainder modulo 3, with nodes beside the walls and across the periodic edge.
+TEST(Stencil, BulkSpreadingByBandsAddsEveryNodeOnce) {
+  for (const int count : {57, 58, 59, 2}) {
+    std::vector<Vec2> points = random_points(23 + static_cast<unsigned>(count), count, 0.1,
+                                             lattice.ny - 0.1);
+    points.front() = {lattice.nx - 0.7, 0.4};
+    points.back() = {0.2, lattice.ny - 1.1};
+    std::vector<Stencil> stencils(points.size());
+    make_stencils(Kernel::peskin4, points, lattice, stencils);
+    std::vector<Vec2> forces;
+    for (std::size_t m = 0; m < points.size(); ++m)
+      forces.push_back({std::sin(1.0 + static_cast<double>(m)), std::cos(3.0 * static_cast<double>(m))});
+    Field one_by_one, banded;
+    for (std::size_t m = 0; m < points.size(); ++m) spread(stencils[m], forces[m], one_by_one.ref());
+    for (const auto& [lo, hi] : {std::pair{0, 7}, std::pair{7, 8}, std::pair{8, lattice.ny}})
+      spread(stencils, forces, banded.ref(), lo, hi);
+    for (std::size_t n = 0; n < banded.x.size(); ++n) {
+      EXPECT_NEAR(banded.x[n], one_by_one.x[n], 1e-15) << count << " entry " << n;
+      EXPECT_NEAR(banded.y[n], one_by_one.y[n], 1e-15) << count << " entry " << n;
+    }
+  }
 }
 
 // The bulk builder (vectorised over blocks of nodes) gives make_stencil's stencils: the same
