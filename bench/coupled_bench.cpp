@@ -4,6 +4,8 @@
 #include <benchmark/benchmark.h>
 #include <omp.h>
 
+#include <chrono>
+
 #include "contact/adhesion.hpp"
 #include "ibm/interior.hpp"
 #include "suspension/placement.hpp"
@@ -60,14 +62,16 @@ void coupled_step(benchmark::State& state, double lambda, bool contact) {
 
 // The issue-4 case: phi = 0.46 (33 cells, random placement by rbc-init), R0 = 8, 240 x 60,
 // Ca = 25, eps_bar = 36.81 (adhesion range 2.5 sigma), lambda = 1.
+// radius: R0 in lattice units (the lattice grows as R0^2, the membrane nodes as R0).
 struct DenseAdhesion {
   units::Scene scene;
   units::LatticeParameters p;
-  DenseAdhesion() {
+  explicit DenseAdhesion(double radius = 8.0) {
     scene.cells.hematocrit = 0.46;
     scene.flow.capillary = 25.0;
     scene.flow.reynolds = 1.0;
     scene.adhesion.energy = 36.81;
+    scene.numerics.radius_lattice = radius;
     p = units::derive(scene);
   }
   // After 2000 steps: cells in contact, the pair list in its steady rebuild rhythm.
@@ -81,9 +85,12 @@ struct DenseAdhesion {
   }
 };
 
+// Also measures, in the same process right after, the fluid-only step with a force field on
+// the same lattice (fluid_only_us) and gives the ratio of the two (vs_fluid_only; issue 7's
+// target: at most 2): this machine drifts by tens of per cent between runs of a process.
 void coupled_step_dense_adhesion(benchmark::State& state) {
   omp_set_num_threads(static_cast<int>(state.range(0)));
-  const DenseAdhesion d;
+  const DenseAdhesion d(static_cast<double>(state.range(1)));
   suspension::Suspension sus = d.run_in();
   const suspension::StepTimes before = sus.step_times();
   for (auto _ : state) sus.step();
@@ -91,12 +98,25 @@ void coupled_step_dense_adhesion(benchmark::State& state) {
   state.counters["membrane_nodes"] = static_cast<double>(sus.cells().nodes().size());
   // The step's parts (suspension::StepTimes), microseconds per step.
   const suspension::StepTimes& after = sus.step_times();
-  const double us = 1e6 / static_cast<double>(after.steps - before.steps);
+  const double steps = static_cast<double>(after.steps - before.steps), us = 1e6 / steps;
   state.counters["forces_us"] = (after.forces - before.forces) * us;
   state.counters["stencils_us"] = (after.stencils - before.stencils) * us;
   state.counters["spreading_us"] = (after.spreading - before.spreading) * us;
   state.counters["fluid_us"] = (after.fluid - before.fluid) * us;
   state.counters["interpolation_us"] = (after.interpolation - before.interpolation) * us;
+  const double coupled_us = (after.forces + after.stencils + after.spreading + after.fluid +
+                             after.interpolation + after.interior - before.forces -
+                             before.stencils - before.spreading - before.fluid -
+                             before.interpolation - before.interior) * us;
+  state.counters["lagrangian_share"] = 1.0 - state.counters["fluid_us"] / coupled_us;
+  fluid::Fluid alone(suspension::channel_config(d.scene, d.p));
+  alone.force_x();
+  const auto start = std::chrono::steady_clock::now();
+  for (double k = 0; k < steps; ++k) alone.step();
+  const double alone_us =
+      std::chrono::duration<double>(std::chrono::steady_clock::now() - start).count() * us;
+  state.counters["fluid_only_us"] = alone_us;
+  state.counters["vs_fluid_only"] = coupled_us / alone_us;
 }
 
 // The pair forces of that dense state alone (the Verlet list's check and the forces over its
@@ -242,7 +262,13 @@ void threads(benchmark::internal::Benchmark* b) {
 BENCHMARK_CAPTURE(fluid_step_forced, lambda1, 1.0)->Apply(threads);
 BENCHMARK_CAPTURE(coupled_step, lambda1, 1.0, true)->Apply(threads);
 BENCHMARK_CAPTURE(coupled_step, lambda1_ibm_only, 1.0, false)->Apply(threads);
-BENCHMARK(coupled_step_dense_adhesion)->Apply(threads);
+BENCHMARK(coupled_step_dense_adhesion)
+    ->ArgsProduct({{1, 2}, {8}})
+    ->Args({1, 10})
+    ->Args({1, 15})
+    ->ArgNames({"threads", "R0"})
+    ->UseRealTime()
+    ->MinTime(0.5);
 BENCHMARK_CAPTURE(fluid_step_forced, lambda10, 10.0)->Apply(threads);
 BENCHMARK_CAPTURE(coupled_step, lambda10, 10.0, true)->Apply(threads);
 BENCHMARK_CAPTURE(coupled_step, lambda10_ibm_only, 10.0, false)->Apply(threads);

@@ -129,13 +129,14 @@ void Suspension::step() {
     const auto [lo, hi] = thread_share(nodes.size());
     const std::span<Vec2> v = std::span(velocities_).subspan(lo, hi - lo);
     ibm::interpolate(std::span(stencils_).subspan(lo, hi - lo), u, v);
-    bool mine = false;
+    std::size_t bad = 0;  // a count, not a bool: GCC vectorises this reduction
+#pragma omp simd reduction(+ : bad)
     for (std::size_t k = 0; k < v.size(); ++k) {
-      Vec2& r = nodes[lo + k];
-      r += v[k];
-      mine = mine | too_fast(v[k]) | (walls & outside(r, width));
+      const Vec2 r = nodes[lo + k] + v[k];
+      nodes[lo + k] = r;
+      bad += static_cast<std::size_t>(too_fast(v[k]) | (walls & outside(r, width)));
     }
-    return mine;
+    return bad > 0;
   });
   if (failed) report_failure();
   lap(times_.interpolation);
