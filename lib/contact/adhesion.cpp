@@ -23,6 +23,8 @@ V4 load(const Vec2* p) {
 }
 void store(Vec2* p, V4 v) { std::memcpy(static_cast<void*>(p), &v, sizeof v); }
 
+// clang spells the shuffles otherwise (checked with clang 14: unit_contact passes with this
+// file compiled by it, the rest by GCC).
 #if defined(__clang__)
 #define RBC_SHUFFLE2(a, b, ...) __builtin_shufflevector(a, b, __VA_ARGS__)
 #define RBC_SHUFFLE1(a, ...) __builtin_shufflevector(a, a, __VA_ARGS__)
@@ -58,9 +60,9 @@ void add_pair_forces(const PairPotential& u, const PairList& pairs,
       // r^2 of partners b, b + 2, b + 1, b + 3 (one division for four pairs).
       const V4 r2 = RBC_SHUFFLE2(sa, sb, 0, 4, 2, 6) + RBC_SHUFFLE2(sa, sb, 1, 5, 3, 7);
       const Mask4 node = Mask4{0, 2, 1, 3} + static_cast<std::int64_t>(b);
-      const V4 g = (node >= static_cast<std::int64_t>(first)) & (node < static_cast<std::int64_t>(end))
-                       ? pot.force_over_r(r2)
-                       : zero;
+      const Mask4 inside =
+          (node >= static_cast<std::int64_t>(first)) & (node < static_cast<std::int64_t>(end));
+      const V4 g = inside ? pot.force_over_r(r2) : zero;
       const V4 fa = RBC_SHUFFLE1(g, 0, 0, 2, 2) * da, fb = RBC_SHUFFLE1(g, 1, 1, 3, 3) * db;
       store(&forces[b], load(&forces[b]) - fa);
       store(&forces[b + 2], load(&forces[b + 2]) - fb);
