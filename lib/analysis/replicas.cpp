@@ -16,21 +16,6 @@ using Runs = std::vector<const json*>;
 
 enum class Rule { mean, sum, worst };
 
-// Mean and pooled standard error of one estimate over the replicas (header).
-std::pair<double, double> pooled(const std::vector<double>& means, const std::vector<double>& errors,
-                                 double& spread) {
-  const auto n = static_cast<double>(means.size());
-  double mean = 0, within = 0;
-  for (std::size_t k = 0; k < means.size(); ++k) {
-    mean += means[k] / n;
-    within += errors[k] * errors[k] / n;
-  }
-  double between = 0;
-  for (const double m : means) between += (m - mean) * (m - mean) / (n - 1);
-  spread = std::sqrt(between);
-  return {mean, std::sqrt(std::max(between, within) / n)};
-}
-
 bool is_estimate(const json& j) {
   return j.is_object() && j.contains("mean") && j.contains("stderr") && j["mean"].is_number() &&
          j["stderr"].is_number();
@@ -62,10 +47,9 @@ json pool_profile(const Runs& runs) {
         m.push_back((*r)[value][i].get<double>());
         e.push_back((*r)["stderr"][i].get<double>());
       }
-      double spread = 0;
-      const auto [mean, err] = pooled(m, e, spread);
-      out[value][i] = mean;
-      out["stderr"][i] = err;
+      const Pooled p = pool_estimate(m, e);
+      out[value][i] = p.mean;
+      out["stderr"][i] = p.error;
     }
   return out;
 }
@@ -80,9 +64,8 @@ json pool(const Runs& runs, Rule rule, const std::string& key) {
       m.push_back((*r)["mean"].get<double>());
       e.push_back((*r)["stderr"].get<double>());
     }
-    double spread = 0;
-    const auto [mean, err] = pooled(m, e, spread);
-    return {{"mean", mean}, {"stderr", err}, {"replica_sd", spread}};
+    const Pooled p = pool_estimate(m, e);
+    return {{"mean", p.mean}, {"stderr", p.error}, {"replica_sd", p.spread}};
   }
   if (is_profile(first) && rule == Rule::mean) return pool_profile(runs);
   if (first.is_object()) {
@@ -132,6 +115,21 @@ json pool(const Runs& runs, Rule rule, const std::string& key) {
 }
 
 }  // namespace
+
+Pooled pool_estimate(const std::vector<double>& means, const std::vector<double>& errors) {
+  if (means.size() < 2 || errors.size() != means.size())
+    throw std::invalid_argument("pool_estimate: needs two or more means, each with its error");
+  const auto n = static_cast<double>(means.size());
+  double mean = 0, within = 0, typical = 0;
+  for (std::size_t k = 0; k < means.size(); ++k) {
+    mean += means[k] / n;
+    within += errors[k] * errors[k] / n;
+    typical += errors[k] / n;
+  }
+  double between = 0;
+  for (const double m : means) between += (m - mean) * (m - mean) / (n - 1);
+  return {mean, std::sqrt(std::max(between, within) / n), std::sqrt(between), typical};
+}
 
 std::vector<json> pool_replicas(const std::vector<json>& averages) {
   std::vector<std::string> order;

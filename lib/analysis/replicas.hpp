@@ -20,6 +20,16 @@
 
 namespace rbc::analysis {
 
+/// One estimate pooled over N >= 2 replicas with means m_k and block errors s_k (above).
+struct Pooled {
+  double mean = 0;     ///< (1/N) sum m_k
+  double error = 0;    ///< the pooled standard error of the mean
+  double spread = 0;   ///< S, the sample sd of the m_k: the run-to-run spread of one run
+  double typical = 0;  ///< (1/N) sum s_k, a single run's own block error
+};
+/// Throws std::invalid_argument for fewer than two means or sizes that differ.
+Pooled pool_estimate(const std::vector<double>& means, const std::vector<double>& errors);
+
 /// One record per point (case without its seed, hematocrit and cell count), in the order of each point's
 /// first run; "seeds" lists the placement seeds pooled (case.seed is removed: the point is all
 /// of them). A point with one run keeps its values, errors included. Two runs of one point with

@@ -8,6 +8,8 @@
 #include <map>
 #include <stdexcept>
 
+#include "analysis/replicas.hpp"
+
 namespace rbc::fit {
 namespace {
 
@@ -79,16 +81,10 @@ json replica_spread(const std::vector<const json*>& runs, const char* observable
       stderrs.push_back((*r)[observable]["stderr"].get<double>());
     }
   if (x.size() < 2) return nullptr;
-  double mean = 0, typical_stderr = 0;
-  for (std::size_t k = 0; k < x.size(); ++k) {
-    mean += x[k] / static_cast<double>(x.size());
-    typical_stderr += stderrs[k] / static_cast<double>(x.size());
-  }
-  double var = 0;
-  for (const double v : x) var += (v - mean) * (v - mean) / static_cast<double>(x.size() - 1);
-  return {{"mean", mean},
-          {"relative_sd", std::sqrt(var) / std::abs(mean)},
-          {"relative_stderr", typical_stderr / std::abs(mean)}};
+  const analysis::Pooled p = analysis::pool_estimate(x, stderrs);
+  return {{"mean", p.mean},
+          {"relative_sd", p.spread / std::abs(p.mean)},
+          {"relative_stderr", p.typical / std::abs(p.mean)}};
 }
 
 }  // namespace

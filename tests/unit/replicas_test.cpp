@@ -27,6 +27,22 @@ json run(std::int64_t seed, double phi, int cells, double q, double q_err) {
                        {"flux_error_trusted", seed != 3}}}};
 }
 
+// The pooled estimate's parts, by hand: means 1, 2, 3 (S = 1) with block errors 0.1 give the
+// error S / sqrt(3); two means closer than their block errors keep the block errors' floor.
+TEST(Replicas, PoolEstimateGivesMeanSpreadAndErrorWithItsFloor) {
+  const Pooled p = pool_estimate({1.0, 2.0, 3.0}, {0.1, 0.1, 0.1});
+  EXPECT_DOUBLE_EQ(p.mean, 2.0);
+  EXPECT_DOUBLE_EQ(p.spread, 1.0);
+  EXPECT_DOUBLE_EQ(p.error, 1.0 / std::sqrt(3.0));
+  EXPECT_DOUBLE_EQ(p.typical, 0.1);
+  const Pooled close = pool_estimate({1.0, 1.001}, {0.3, 0.4});
+  EXPECT_NEAR(close.spread, 0.001 / std::sqrt(2.0), 1e-15);
+  EXPECT_DOUBLE_EQ(close.error, std::sqrt((0.09 + 0.16) / 2.0 / 2.0));
+  EXPECT_DOUBLE_EQ(close.typical, 0.35);
+  EXPECT_THROW(pool_estimate({1.0}, {0.1}), std::invalid_argument);
+  EXPECT_THROW(pool_estimate({1.0, 2.0}, {0.1}), std::invalid_argument);
+}
+
 TEST(Replicas, PooledErrorIsTheSpreadOfTheMeanNeverBelowTheBlockErrors) {
   // Three seeds at phi = 0.3 spread by 0.01 (block errors 0.001), one run at phi = 0.4.
   const std::vector<json> runs{run(1, 0.3, 14, 0.20, 0.001), run(2, 0.3, 14, 0.21, 0.001),
