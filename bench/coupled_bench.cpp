@@ -98,7 +98,8 @@ void coupled_step_dense_adhesion(benchmark::State& state) {
   state.counters["membrane_nodes"] = static_cast<double>(sus.cells().nodes().size());
   // The step's parts (suspension::StepTimes), microseconds per step.
   const suspension::StepTimes& after = sus.step_times();
-  const double steps = static_cast<double>(after.steps - before.steps), us = 1e6 / steps;
+  const std::size_t steps = after.steps - before.steps;
+  const double us = 1e6 / static_cast<double>(steps);
   state.counters["forces_us"] = (after.forces - before.forces) * us;
   state.counters["stencils_us"] = (after.stencils - before.stencils) * us;
   state.counters["spreading_us"] = (after.spreading - before.spreading) * us;
@@ -112,7 +113,7 @@ void coupled_step_dense_adhesion(benchmark::State& state) {
   fluid::Fluid alone(suspension::channel_config(d.scene, d.p));
   alone.force_x();
   const auto start = std::chrono::steady_clock::now();
-  for (double k = 0; k < steps; ++k) alone.step();
+  for (std::size_t k = 0; k < steps; ++k) alone.step();
   const double alone_us =
       std::chrono::duration<double>(std::chrono::steady_clock::now() - start).count() * us;
   state.counters["fluid_only_us"] = alone_us;
