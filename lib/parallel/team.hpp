@@ -8,7 +8,7 @@
 // outside any parallel region, the same orphaned constructs find no team and cost nothing
 // (omp_get_thread_num() is 0, omp_get_num_threads() 1, barriers return at once). On this
 // machine (a VM, where a system call is dear) a one-thread region with one barrier inside
-// costs 2.4 us: ~7 us of each one-thread coupled step went to six of them
+// costs 2.4 us, and a one-thread coupled step had six or more barriers: ~7 us of its ~120
 // (docs/performance.md, "Barriers of a team of one").
 #include <omp.h>
 
