@@ -184,13 +184,13 @@ $(FIG_DIR)/index.html: $(FIG_DIR)/validation.md $(FIGURES:%=$(FIG_DIR)/%.pdf) $(
 $(FIG_DIR)/validation.md: $(FITS_DIR)/flux-hematocrit-hematocrit.json $(FITS_DIR)/flux-hematocrit-adhesion.json \
                        $(FITS_DIR)/flux-hematocrit-viscosity.json $(FITS_DIR)/flux-hematocrit-lambda10-hematocrit.json \
                        $(flux-hematocrit_CASES:%=%/avg.json) $(flux-hematocrit-lambda10_CASES:%=%/avg.json) \
-                       $(snapshots-dense_CASES:%=%/avg.json) $(viscosity-capillary_CASES:%=%/avg.json) | build
+                       $(concentration-dense_CASES:%=%/avg.json) $(viscosity-capillary_CASES:%=%/avg.json) | build
 	@mkdir -p $(FIG_DIR)
 	$(BIN)/rbc-validate --profile $(PROFILE) -o $@ --overwrite \
 	  --flux-fit $(FITS_DIR)/flux-hematocrit-hematocrit.json --adhesion-fit $(FITS_DIR)/flux-hematocrit-adhesion.json \
 	  --viscosity-fit $(FITS_DIR)/flux-hematocrit-viscosity.json --lambda10-fit $(FITS_DIR)/flux-hematocrit-lambda10-hematocrit.json \
 	  --flux-runs $(flux-hematocrit_CASES:%=%/avg.json) --lambda10-runs $(flux-hematocrit-lambda10_CASES:%=%/avg.json) \
-	  --dense-runs $(snapshots-dense_CASES:%=%/avg.json) --capillary-runs $(viscosity-capillary_CASES:%=%/avg.json)
+	  --dense-runs $(concentration-dense_CASES:%=%/avg.json) --capillary-runs $(viscosity-capillary_CASES:%=%/avg.json)
 
 # The speed-accuracy table (issue 7): each numerical knob against its finest value, with its
 # cost (lib/fit/tradeoff.hpp); docs/accuracy.md discusses it.

@@ -20,7 +20,7 @@ int main(int argc, char** argv) {
   app.add_option("--lambda10-fit", lambda10_fit, "rbc-fit hematocrit of flux-hematocrit-lambda10")->check(CLI::ExistingFile);
   app.add_option("--flux-runs", flux_runs, "avg.json of flux-hematocrit")->check(CLI::ExistingFile);
   app.add_option("--lambda10-runs", lambda10_runs, "avg.json of flux-hematocrit-lambda10")->check(CLI::ExistingFile);
-  app.add_option("--dense-runs", dense_runs, "avg.json of snapshots-dense")->check(CLI::ExistingFile);
+  app.add_option("--dense-runs", dense_runs, "avg.json of concentration-dense (its replicas pooled)")->check(CLI::ExistingFile);
   app.add_option("--capillary-runs", capillary_runs, "avg.json of viscosity-capillary")->check(CLI::ExistingFile);
   app.add_option("--profile", profile, "profile name, for the report");
   app.add_option("-o,--output", out, "Markdown table to write")->required();

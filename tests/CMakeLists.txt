@@ -38,6 +38,7 @@ rbc_test(unit_contact unit unit/contact_test.cpp)
 rbc_test(unit_placement unit unit/placement_test.cpp)
 rbc_test(unit_clusters unit unit/clusters_test.cpp)
 rbc_test(unit_fit unit unit/fit_test.cpp unit/claims_test.cpp unit/tradeoff_test.cpp)
+rbc_test(unit_plot unit unit/plot_test.cpp)
 # Validation runs in the release build only (minutes of physics; under the sanitizers most of
 # an hour), so the sanitizer build does not compile it.
 if(NOT RBC_SANITIZE)

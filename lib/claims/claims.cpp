@@ -309,7 +309,7 @@ Verdict claim9(const Evidence& e) {
     if (eps == 0) none = &a;
     if (!strong || eps > (*strong)["case"]["adhesion_energy"].get<double>()) strong = &a;
   }
-  if (!none || !strong || none == strong) return missing(9, s, "snapshots-dense averages");
+  if (!none || !strong || none == strong) return missing(9, s, "concentration-dense averages");
   const int p0 = peaks((*none)["concentration_profile"]), p1 = peaks((*strong)["concentration_profile"]);
   const double c0 = central_fraction((*none)["concentration_profile"]), c1 = central_fraction((*strong)["concentration_profile"]);
   return {9, s, fmt::format("peaks: {} at eps_bar = 0, {} at eps_bar = {}; fraction of cells in the central half {:.2f} -> {:.2f}",
@@ -334,7 +334,7 @@ Verdict claim10(const Evidence& e) {
       large = b.get<double>();
     }
   }
-  if (!std::isfinite(physiological) || !std::isfinite(large)) return missing(10, s, "snapshots-dense averages at eps_bar = 36.81 and a large eps_bar");
+  if (!std::isfinite(physiological) || !std::isfinite(large)) return missing(10, s, "concentration-dense averages at eps_bar = 36.81 and a large eps_bar");
   return {10, s, fmt::format("break-ups per strain unit at phi = 0.46, Ca = 25 over {:.3g} steady strain units: {:.3g} at eps_bar = 36.81, {:.3g} at eps_bar = {}", observed, physiological, large, largest_eps),
           fmt::format("over at least {} steady strain units: reproduced if the physiological case breaks up at least 0.05 times per strain unit and the largest eps_bar at most a tenth as often; not reproduced if the physiological case breaks up less", min_span),
           observed < min_span ? not_resolved

@@ -17,7 +17,7 @@ struct Evidence {
   nlohmann::json lambda10_fit;    ///< rbc-fit hematocrit of study flux-hematocrit-lambda10
   std::vector<nlohmann::json> flux_runs;      ///< avg.json of flux-hematocrit
   std::vector<nlohmann::json> lambda10_runs;  ///< avg.json of flux-hematocrit-lambda10
-  std::vector<nlohmann::json> dense_runs;     ///< avg.json of snapshots-dense (phi = 0.46, Ca = 25)
+  std::vector<nlohmann::json> dense_runs;     ///< avg.json of concentration-dense (phi = 0.46, Ca = 25)
   std::vector<nlohmann::json> capillary_runs; ///< avg.json of viscosity-capillary (phi = 0.4)
 };
 
