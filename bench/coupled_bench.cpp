@@ -143,6 +143,25 @@ void pair_forces_dense(benchmark::State& state) {
       benchmark::Counter::kIsRate | benchmark::Counter::kInvert);
 }
 
+// A rebuild of that dense state's Verlet list (cell list, search, sort into runs), and how
+// often the coupled step rebuilds it (builds_per_1000_steps, over 2000 steps after the run-in).
+void pair_list_build_dense(benchmark::State& state) {
+  const DenseAdhesion d;
+  suspension::Suspension sus = d.run_in();
+  const std::size_t builds_before = sus.state().pair_builds;
+  for (int k = 0; k < 2000; ++k) sus.step();
+  const std::size_t builds = sus.state().pair_builds - builds_before;
+  const std::span<const membrane::Vec2> nodes = sus.cells().nodes();
+  contact::PairList pairs(d.p.nx, d.p.ny, sus.coupling().pairs.range(), suspension::pair_list_skin);
+  const auto group = static_cast<std::size_t>(d.p.nodes_per_cell);
+  for (auto _ : state) {
+    pairs.restore(nodes, group, 1);  // a build at these positions
+    benchmark::DoNotOptimize(pairs.runs().data());
+  }
+  state.counters["pairs"] = static_cast<double>(pairs.size());
+  state.counters["builds_per_1000_steps"] = static_cast<double>(builds) / 2.0;
+}
+
 void fluid_step_forced(benchmark::State& state, double lambda) {
   omp_set_num_threads(static_cast<int>(state.range(0)));
   const Setup s = dense(lambda);
@@ -280,3 +299,4 @@ BENCHMARK(ibm_interior)->MinTime(0.3);
 BENCHMARK_CAPTURE(pair_forces, cell_list, true)->Arg(10)->Arg(30)->Arg(100)->ArgName("cells")->MinTime(0.3);
 BENCHMARK_CAPTURE(pair_forces, verlet, false)->Arg(10)->Arg(30)->Arg(100)->ArgName("cells")->MinTime(0.3);
 BENCHMARK(pair_forces_dense)->MinTime(0.3);
+BENCHMARK(pair_list_build_dense)->MinTime(0.3);
