@@ -12,7 +12,7 @@
 #                       the report figures/index.html (every figure, caption, claims table)
 #   make bench          run the benchmarks (build/bin/rbc-bench)
 #   make tradeoff       the speed-accuracy table and figure: figures/tradeoff.md, .pdf (2.6 CPU h at quick)
-#   make extremes       the study's extremes at R0 = 8, 10, 15, 20: figures/extremes.md (5.1 CPU h at quick)
+#   make extremes       the study's extremes at R0 = 8, 10, 15, 20: figures/extremes.md (5.9 CPU h at quick)
 #   make submit         the runs of `make validate` as a SLURM job array, then one job for the
 #                       fits, figures and claims (SBATCH_OPTIONS: account, time, partition)
 #   make fits           the fits that need no runs (the seed's Table 1); a study's fits are
