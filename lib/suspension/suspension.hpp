@@ -38,8 +38,8 @@ inline constexpr double max_node_step = 0.5;
 inline constexpr double max_area_drift = 0.01;
 inline constexpr double max_perimeter_drift = 0.1;
 /// Skin of the Verlet list of node pairs between cells (lattice units): rebuilt once a node has
-/// moved a quarter lattice unit, every ~50-100 steps at Re = 1; 10 % more pairs than the
-/// adhesion range r_c = 5 alone.
+/// moved a quarter lattice unit, every ~125 steps in the dense benchmark (phi = 0.46, Re = 1,
+/// `pair_list_build_dense`); 10 % more pairs than the adhesion range r_c = 5 alone.
 inline constexpr double pair_list_skin = 0.5;
 
 class StepFailure : public std::runtime_error {
