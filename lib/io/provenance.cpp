@@ -29,6 +29,7 @@ void write_provenance(H5::H5File& file, const Provenance& p) {
   write_attribute(group, "version", p.version);
   write_attribute(group, "command", p.command);
   write_attribute(group, "date", p.date);
+  write_attribute(group, "populations", p.populations);
 }
 
 }  // namespace rbc::io

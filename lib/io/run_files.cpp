@@ -252,6 +252,11 @@ RawSeries read_run_contents(const H5::H5File& file, const std::string& path) {
   return with_path(path, [&] {
     RawSeries s;
     s.header = read_header(file, path);
+    if (file.nameExists("provenance")) {
+      const H5::Group provenance = file.openGroup("provenance");
+      if (provenance.attrExists("populations"))
+        s.populations = read_string_attribute(provenance, "populations");
+    }
     if (file.attrExists("wall_seconds")) {
       s.wall_seconds = read_double_attribute(file, "wall_seconds");
       s.cpu_seconds = read_double_attribute(file, "cpu_seconds");

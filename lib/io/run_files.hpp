@@ -78,6 +78,9 @@ struct RawSeries {
   std::vector<double> snapshot_strain;
   std::vector<double> snapshot_nodes;  ///< snapshots x (2 x all nodes): x0 y0 x1 y1 ...
   double wall_seconds = NAN, cpu_seconds = NAN, threads = NAN;  ///< NaN if not recorded
+  /// How the build that wrote the file stored the populations ("double", "float"), from its
+  /// provenance; empty in files from before it was recorded.
+  std::string populations;
   std::vector<double> field_strain;    ///< field snapshots (empty without them)
   /// field snapshots x (nx x ny), index y * nx + x
   std::vector<double> field_velocity_x, field_velocity_y, field_density, field_inside;

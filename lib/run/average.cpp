@@ -134,6 +134,7 @@ json average(const io::RawSeries& raw, const AverageOptions& options) {
                     ? json{{"wall_seconds", raw.wall_seconds}, {"cpu_seconds", raw.cpu_seconds},
                            {"threads", raw.threads}, {"lattice_updates", raw.step.back() * p.nx * p.ny}}
                     : json(nullptr);
+  if (avg["cost"].is_object() && !raw.populations.empty()) avg["cost"]["populations"] = raw.populations;
   avg["flux_ratio"] = estimate({0.0, 0.0});
   avg["cell_velocity"] = nullptr;
   avg["flux_ratio_crossings"] = nullptr;

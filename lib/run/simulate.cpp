@@ -8,6 +8,7 @@
 #include <ctime>
 
 #include "fluid/health.hpp"
+#include "io/provenance.hpp"
 #include "observe/cell_sample.hpp"
 #include "observe/channel_flow.hpp"
 #include "observe/field_snapshot.hpp"
@@ -61,6 +62,12 @@ void check_resume(const io::CheckpointFile& resume, const io::CaseHeader& header
   const io::Checkpoint& c = resume.checkpoint;
   if (resume.series.header.scene_text != header.scene_text || c.initial_nodes != initial_digest)
     throw std::invalid_argument("the checkpoint is of another scene or other initial cells");
+  // A run is made by one build: its populations are not continued in another precision.
+  if (!resume.series.populations.empty() && resume.series.populations != io::build_populations)
+    throw std::invalid_argument(fmt::format(
+        "the checkpoint was written by a build storing the populations in {}, this one stores "
+        "them in {}: resume with that build (cmake -DRBC_FLOAT), or --overwrite to start afresh",
+        resume.series.populations, io::build_populations));
   if (c.output_interval != plan.interval)
     throw std::invalid_argument(fmt::format(
         "the checkpoint was written with an output interval of {} steps, this run has {}: "

@@ -6,6 +6,7 @@
 #include <sys/wait.h>
 #include <unistd.h>
 
+#include <algorithm>
 #include <chrono>
 #include <cstring>
 #include <nlohmann/json.hpp>
@@ -14,6 +15,8 @@
 #include <vector>
 
 #include "io/checkpoint.hpp"
+#include "io/hdf5_file.hpp"
+#include "io/provenance.hpp"
 #include "io/run_files.hpp"
 #include "pipeline_fixture.hpp"
 
@@ -173,6 +176,37 @@ TEST_F(Restart, ACheckpointOfAnotherSceneIsNotResumed) {
   ASSERT_EQ(r.status, 0) << r.err;
   EXPECT_NE(r.err.find("starting afresh"), std::string::npos) << r.err;
   EXPECT_NEAR(io::read_raw((dir / "raw.h5").string()).strain.back(), 1.0, 1e-9);
+}
+
+// A run is made by one build: a checkpoint written by a build of the other population
+// precision (cmake -DRBC_FLOAT) is refused with its reason and kept, not continued in another
+// precision; --overwrite starts afresh, and avg.json says which precision made the run.
+TEST_F(Restart, ACheckpointOfTheOtherPrecisionIsRefusedAndKept) {
+  const std::string args = std::string("init.h5 -o raw.h5 --resume ") + simulate_args;
+  const pid_t pid = start(dir, args, dir / "stderr.txt");
+  while (!fs::exists(dir / "raw.h5.checkpoint"))
+    std::this_thread::sleep_for(std::chrono::milliseconds(20));
+  kill(pid, SIGTERM);
+  ASSERT_EQ(wait_for(pid), 75) << read("stderr.txt");
+  const fs::path checkpoint = dir / "raw.h5.checkpoint";
+  EXPECT_EQ(io::read_checkpoint(checkpoint.string()).series.populations, io::build_populations);
+  const std::string other = std::string(io::build_populations) == "double" ? "float" : "double";
+  {
+    H5::H5File file(checkpoint.string(), H5F_ACC_RDWR);
+    H5::Group provenance = file.openGroup("provenance");
+    provenance.removeAttr("populations");
+    io::write_attribute(provenance, "populations", other);
+  }
+  const Result refused = run("rbc-simulate", args);
+  EXPECT_NE(refused.status, 0);
+  EXPECT_EQ(std::count(refused.err.begin(), refused.err.end(), '\n'), 1) << refused.err;
+  EXPECT_NE(refused.err.find("storing the populations in " + other), std::string::npos) << refused.err;
+  EXPECT_TRUE(fs::exists(checkpoint));
+  EXPECT_FALSE(fs::exists(dir / "raw.h5"));
+  const Result fresh = run("rbc-simulate", std::string("init.h5 -o raw.h5 --overwrite ") + simulate_args);
+  ASSERT_EQ(fresh.status, 0) << fresh.err;
+  ASSERT_EQ(run("rbc-average", "raw.h5 -o avg.json").status, 0);
+  EXPECT_EQ(nlohmann::json::parse(read("avg.json"))["cost"]["populations"], io::build_populations);
 }
 
 }  // namespace
