@@ -108,6 +108,14 @@ class Restart : public Pipeline {
     ASSERT_EQ(run("rbc-average", "raw.h5 -o avg.json").status, 0);
     EXPECT_EQ(physics(read("reference.json")), physics(read("avg.json")));
   }
+  /// Starts rbc-simulate with `args` and stops it by SIGTERM once its first checkpoint exists.
+  void stop_at_first_checkpoint(const std::string& args) {
+    const pid_t pid = start(dir, args, dir / "stderr.txt");
+    while (!fs::exists(dir / "raw.h5.checkpoint"))
+      std::this_thread::sleep_for(std::chrono::milliseconds(20));
+    kill(pid, SIGTERM);
+    ASSERT_EQ(wait_for(pid), 75) << read("stderr.txt");
+  }
   double uninterrupted_seconds = 0;
 };
 
@@ -163,11 +171,7 @@ TEST_F(Restart, SigtermAndSigusr1CheckpointAndExit) {
 
 TEST_F(Restart, ACheckpointOfAnotherSceneIsNotResumed) {
   const std::string args = std::string("init.h5 -o raw.h5 --resume ") + simulate_args;
-  const pid_t pid = start(dir, args, dir / "stderr.txt");
-  while (!fs::exists(dir / "raw.h5.checkpoint"))
-    std::this_thread::sleep_for(std::chrono::milliseconds(20));
-  kill(pid, SIGTERM);
-  ASSERT_EQ(wait_for(pid), 75) << read("stderr.txt");
+  ASSERT_NO_FATAL_FAILURE(stop_at_first_checkpoint(args));
   std::string other = scene;
   other.replace(other.find("strain = 20.0"), 13, "strain = 1.0");
   write("other.toml", other);
@@ -183,11 +187,7 @@ TEST_F(Restart, ACheckpointOfAnotherSceneIsNotResumed) {
 // precision; --overwrite starts afresh, and avg.json says which precision made the run.
 TEST_F(Restart, ACheckpointOfTheOtherPrecisionIsRefusedAndKept) {
   const std::string args = std::string("init.h5 -o raw.h5 --resume ") + simulate_args;
-  const pid_t pid = start(dir, args, dir / "stderr.txt");
-  while (!fs::exists(dir / "raw.h5.checkpoint"))
-    std::this_thread::sleep_for(std::chrono::milliseconds(20));
-  kill(pid, SIGTERM);
-  ASSERT_EQ(wait_for(pid), 75) << read("stderr.txt");
+  ASSERT_NO_FATAL_FAILURE(stop_at_first_checkpoint(args));
   const fs::path checkpoint = dir / "raw.h5.checkpoint";
   EXPECT_EQ(io::read_checkpoint(checkpoint.string()).series.populations, io::build_populations);
   const std::string other = std::string(io::build_populations) == "double" ? "float" : "double";
