@@ -1,10 +1,14 @@
 // rbc-study STUDY.toml --profile P.toml --runs DIR : one scene.toml per case of a study.
 // A scene file is rewritten only when its content changes, so Make reruns exactly the cases
 // whose physics changed.
+#include <unistd.h>
+
 #include <filesystem>
 #include <fstream>
 #include <iostream>
 #include <sstream>
+#include <stdexcept>
+#include <string>
 
 #include "run/stage.hpp"
 #include "study/study.hpp"
@@ -20,11 +24,18 @@ std::string read(const fs::path& p) {
   return s.str();
 }
 
+// Studies share cases (velocity- and viscosity-hematocrit are the runs of flux-hematocrit), and
+// `make -j` expands them at once: each process writes its own partial file, so no writer renames
+// or truncates another's, and the rename puts one whole file in place (the same text from each).
+void write_atomically(const fs::path& p, const std::string& text) {
+  const fs::path partial = p.string() + ".partial." + std::to_string(::getpid());
+  if (!(std::ofstream(partial) << text)) throw std::runtime_error(partial.string() + ": cannot write");
+  fs::rename(partial, p);
+}
+
 void write_if_changed(const fs::path& p, const std::string& text) {
   if (fs::exists(p) && read(p) == text) return;
-  const fs::path partial = p.string() + ".partial";
-  std::ofstream(partial) << text;
-  fs::rename(partial, p);
+  write_atomically(p, text);
 }
 
 }  // namespace
@@ -52,10 +63,8 @@ int main(int argc, char** argv) {
       std::cout << dir.string() << "\n";
     }
     if (!make_fragment.empty()) {
-      const fs::path partial = make_fragment + ".partial";
-      std::ofstream(partial) << "# written by rbc-study from " << study_path << "\n"
-                             << study.name << "_CASES :=" << list << "\n";
-      fs::rename(partial, make_fragment);
+      write_atomically(make_fragment, "# written by rbc-study from " + study_path + "\n" +
+                                          study.name + "_CASES :=" + list + "\n");
     }
   });
 }
