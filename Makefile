@@ -13,6 +13,8 @@
 #   make bench          run the benchmarks (build/bin/rbc-bench)
 #   make tradeoff       the speed-accuracy table and figure: figures/tradeoff.md, .pdf (2.6 CPU h at quick)
 #   make extremes       the study's extremes at R0 = 8, 10, 15, 20: figures/extremes.md (5.9 CPU h at quick)
+#   make reynolds       Re = 2 against 1 in dense suspensions at every Ca: figures/reynolds.md (0.5 CPU h at quick;
+#                       at smoke's R0 = 6 its two Re = 0.8 runs go unstable and stop it, a result)
 #   make submit         the runs of `make validate` as a SLURM job array, then one job for the
 #                       fits, figures and claims (SBATCH_OPTIONS: account, time, partition)
 #   make fits           the fits that need no runs (the seed's Table 1); a study's fits are
@@ -35,9 +37,10 @@ FITS_DIR := $(WORK)/fits/$(PROFILE)
 FIG_DIR := $(WORK)/figures
 PROFILE_FILE := study/profiles/$(PROFILE).toml
 # Every study but table1 (which has no runs); a figure's runs are those of its study. The
-# tradeoff and extremes studies are not a figure's: `make tradeoff` and `make extremes` run them.
+# tradeoff, extremes and reynolds studies are not a figure's: `make tradeoff`, `make extremes` and
+# `make reynolds` run them.
 STUDIES := $(filter-out table1,$(basename $(notdir $(wildcard study/*.toml))))
-FIGURE_STUDIES := $(filter-out tradeoff extremes,$(STUDIES))
+FIGURE_STUDIES := $(filter-out tradeoff extremes reynolds,$(STUDIES))
 # The seed's figures 1-15 in its order, then the two validation figures.
 FIGURES := snapshots-lambda1 snapshots-lambda10 flux-hematocrit-lambda10 flux-hematocrit \
            flux-adhesion snapshots-ca0.9 snapshots-ca9 streamlines concentration-dense \
@@ -49,7 +52,7 @@ PACKAGES := cmake g++ make libeigen3-dev libhdf5-dev libgsl-dev gnuplot-nox libc
             libtomlplusplus-dev nlohmann-json3-dev libfmt-dev libgtest-dev libgmock-dev \
             libbenchmark-dev
 
-.PHONY: all build deps test test-sanitize test-float tradeoff extremes figures fits validate submit bench clean clean-runs $(FIGURES:%=figure-%)
+.PHONY: all build deps test test-sanitize test-float tradeoff extremes reynolds figures fits validate submit bench clean clean-runs $(FIGURES:%=figure-%)
 .DELETE_ON_ERROR:
 # Keep every run file: init.h5 and raw.h5 are intermediate to Make but are results to us.
 .SECONDARY:
@@ -106,7 +109,7 @@ figures: $(FIGURES:%=figure-%)
 
 # The studies' case lists; rebuilt (with their scene files) when a study or the profile
 # changes. Only read when a goal needs runs, so `make test` does not expand studies.
-ifneq ($(filter figures figure-% validate fits/% tradeoff extremes submit,$(MAKECMDGOALS)),)
+ifneq ($(filter figures figure-% validate fits/% tradeoff extremes reynolds submit,$(MAKECMDGOALS)),)
 include $(STUDIES:%=$(RUNS)/%.mk)
 endif
 
@@ -207,6 +210,12 @@ extremes: $(FIG_DIR)/extremes.md
 $(FIG_DIR)/extremes.md: $(extremes_CASES:%=%/avg.json) | build
 	@mkdir -p $(FITS_DIR) $(FIG_DIR)
 	$(BIN)/rbc-fit tradeoff $(filter %.json,$^) -o $(FITS_DIR)/extremes.json --table $@ --overwrite
+# Re = 2 against the studies' Re = 1 (the Re of the stiffest case doubled likewise) in dense
+# suspensions of every Ca panel: the change and the stability a cheaper Re would bring (same table).
+reynolds: $(FIG_DIR)/reynolds.md
+$(FIG_DIR)/reynolds.md: $(reynolds_CASES:%=%/avg.json) | build
+	@mkdir -p $(FITS_DIR) $(FIG_DIR)
+	$(BIN)/rbc-fit tradeoff $(filter %.json,$^) -o $(FITS_DIR)/reynolds.json --table $@ --overwrite
 
 # The profile's runs on SLURM: one job array, a task per case (make of its avg.json: init, run,
 # averages; one CPU each), then one job, once the whole array has ended, that makes the fits,

@@ -32,8 +32,8 @@ inline constexpr double wall_repulsion_strain = 0.05;
 /// 3.5 % at 42, and past the 10 % guard within 0.04 strain at 245 (Ca = 0.9, eps_bar = 220.91).
 /// 40 caps that ratio where the drift is ~3.5 %; 10 would hold 1.3 % but makes the springs four
 /// times stiffer, and the explicit coupling then needs a smaller lattice time step (a lower
-/// flow.reynolds: unstable above k_l / nu0 ~ 1.5-1.75 in dense adhesive suspensions,
-/// docs/validation.md).
+/// flow.reynolds: unstable above k_l / nu0 ~ 1.5-1.75 in dense adhesive suspensions at R0 = 5,
+/// docs/validation.md; at R0 = 8 one ran stable at 2.9, docs/accuracy.md).
 inline constexpr double adhesion_stiffness_ratio = 40.0;
 
 /// The membrane's force scale (energy): the largest of the bending scale kappa/R0, the viscous
