@@ -87,6 +87,42 @@ json replica_spread(const std::vector<const json*>& runs, const char* observable
           {"relative_stderr", p.typical / std::abs(p.mean)}};
 }
 
+// One knob value against the knob's finest value, over every case and seed that has both.
+struct PairedChanges {
+  std::string knob;
+  json value, finest;
+  std::vector<json> flux, viscosity;  // relative_change of each pair (null where unmeasured)
+  std::size_t cases = 0;
+};
+
+// Mean of the pairs' changes with its standard error (sample sd / sqrt(pairs)), the sd, and one
+// pair's typical error from its two runs' block averages (root mean square): an sd far above
+// that error is the runs' trajectories parting, not the knob.
+json paired_summary(const std::vector<json>& changes) {
+  std::vector<double> x, e;
+  for (const json& c : changes)
+    if (c.is_object()) {
+      x.push_back(c["mean"].get<double>());
+      e.push_back(c["stderr"].get<double>());
+    }
+  if (x.empty()) return nullptr;
+  const double n = static_cast<double>(x.size());
+  double mean = 0, e2 = 0;
+  for (std::size_t k = 0; k < x.size(); ++k) {
+    mean += x[k] / n;
+    e2 += e[k] * e[k] / n;
+  }
+  json out = {{"mean", mean}, {"pair_stderr", std::sqrt(e2)}, {"sd", nullptr}, {"stderr", nullptr}};
+  if (x.size() > 1) {
+    double ss = 0;
+    for (const double v : x) ss += (v - mean) * (v - mean);
+    const double sd = std::sqrt(ss / (n - 1));
+    out["sd"] = sd;
+    out["stderr"] = sd / std::sqrt(n);
+  }
+  return out;
+}
+
 }  // namespace
 
 json tradeoff(const std::vector<json>& averages) {
@@ -100,6 +136,7 @@ json tradeoff(const std::vector<json>& averages) {
         .push_back(&a);
   }
   json groups = json::array(), replica_groups = json::array();
+  std::vector<PairedChanges> paired;  // in order of first appearance
   for (const auto& [key, runs] : cases) {
     // The centre: each knob's most frequent value (every knob's series passes through it).
     std::map<std::string, json> centre;
@@ -138,18 +175,46 @@ json tradeoff(const std::vector<json>& averages) {
                                 {"flux_ratio", replica_spread(replicas, "flux_ratio")},
                                 {"normalized_viscosity", replica_spread(replicas, "normalized_viscosity")}});
     for (const Knob& k : knobs()) {
-      std::vector<const json*> series;
-      for (const json* r : runs) {
-        bool others_central = knob_value(*r, "seed").get<std::int64_t>() == centre_seed;
-        for (const Knob& other : knobs())
-          if (std::string(other.key) != k.key) others_central = others_central && knob_value(*r, other.key) == centre[other.key];
-        if (others_central) series.push_back(r);
-      }
+      // The runs of one seed that differ from the centre in this knob only, coarsest first.
+      const auto series_of = [&](std::int64_t seed) {
+        std::vector<const json*> series;
+        for (const json* r : runs) {
+          bool others_central = knob_value(*r, "seed").get<std::int64_t>() == seed;
+          for (const Knob& other : knobs())
+            if (std::string(other.key) != k.key) others_central = others_central && knob_value(*r, other.key) == centre[other.key];
+          if (others_central) series.push_back(r);
+        }
+        std::sort(series.begin(), series.end(), [&](const json* a, const json* b) {
+          return k.coarser(knob_value(*a, k.key), knob_value(*b, k.key));
+        });
+        return series;
+      };
+      const std::vector<const json*> series = series_of(centre_seed);
       if (series.size() < 2) continue;
-      std::sort(series.begin(), series.end(), [&](const json* a, const json* b) {
-        return k.coarser(knob_value(*a, k.key), knob_value(*b, k.key));
-      });
       const json& finest = *series.back();
+      const json finest_value = knob_value(finest, k.key);
+      // Every seed's pairs (this value, the finest) for the summary over cases and seeds.
+      std::vector<std::string> counted;  // the values this case has added a pair to
+      for (const auto& seed_runs : by_seed) {
+        const std::vector<const json*> own = series_of(seed_runs.first);
+        if (own.size() < 2 || knob_value(*own.back(), k.key) != finest_value) continue;
+        for (const json* r : own) {
+          const json value = knob_value(*r, k.key);
+          if (value == finest_value) continue;
+          auto it = std::find_if(paired.begin(), paired.end(), [&](const PairedChanges& p) {
+            return p.knob == k.key && p.value == value && p.finest == finest_value;
+          });
+          if (it == paired.end()) it = paired.insert(paired.end(), {k.key, value, finest_value, {}, {}, 0});
+          it->flux.push_back(relative_change((*r)["flux_ratio"], (*own.back())["flux_ratio"]));
+          it->viscosity.push_back(
+              relative_change((*r)["normalized_viscosity"], (*own.back())["normalized_viscosity"]));
+          const std::string tag = k.key + value.dump();
+          if (std::find(counted.begin(), counted.end(), tag) == counted.end()) {
+            counted.push_back(tag);
+            ++it->cases;
+          }
+        }
+      }
       json list = json::array();
       for (const json* r : series) {
         const double strain = (*r)["strain"].get<double>();
@@ -171,10 +236,20 @@ json tradeoff(const std::vector<json>& averages) {
     }
   }
   if (groups.empty()) throw std::invalid_argument("tradeoff: no knob is varied around a common centre");
+  json paired_json = json::array();
+  for (const PairedChanges& p : paired)
+    paired_json.push_back({{"knob", p.knob},
+                           {"value", p.value},
+                           {"finest", p.finest},
+                           {"pairs", p.flux.size()},
+                           {"cases", p.cases},
+                           {"flux_ratio_change", paired_summary(p.flux)},
+                           {"viscosity_change", paired_summary(p.viscosity)}});
   return {{"fit", "tradeoff"},
           {"model", "one knob at a time around the centre; changes relative to the knob's finest value"},
           {"groups", groups},
-          {"replicas", replica_groups}};
+          {"replicas", replica_groups},
+          {"paired", paired_json}};
 }
 
 std::string tradeoff_markdown(const json& t) {
@@ -206,6 +281,25 @@ std::string tradeoff_markdown(const json& t) {
                         finest || !std::isfinite(l2) ? "—" : fmt::format("{:.1f} %", 100 * l2),
                         r["cpu_seconds_per_strain"].get<double>(), stability(r["quality"]));
     }
+  }
+  if (t.contains("paired") && !t["paired"].empty()) {
+    const auto summary = [](const json& e) {
+      if (!e.is_object()) return std::string("n/a | n/a | n/a");
+      const auto or_na = [](const json& v) { return v.is_number() ? fmt::format("{:.2f} %", 100 * v.get<double>()) : std::string("n/a"); };
+      const std::string mean = e["stderr"].is_number()
+                                   ? fmt::format("{:+.2f} ± {:.2f} %", 100 * e["mean"].get<double>(), 100 * e["stderr"].get<double>())
+                                   : fmt::format("{:+.2f} %", 100 * e["mean"].get<double>());
+      return fmt::format("{} | {} | {:.2f} %", mean, or_na(e["sd"]), 100 * e["pair_stderr"].get<double>());
+    };
+    const auto text = [](const json& v) { return v.is_string() ? v.get<std::string>() : fmt::format("{:.3g}", v.get<double>()); };
+    md += "\nPaired changes over cases and seeds: each knob value against its finest, the mean change with its standard\n"
+          "error (sd / √pairs), the pairs' sd, and one pair's error from its two runs' block averages\n\n"
+          "| knob | value vs finest | pairs (cases) | Qc/Q0 change | sd | one pair's error | [η] change | sd | one pair's error |\n"
+          "|---|---|---|---|---|---|---|---|---|\n";
+    for (const json& p : t["paired"])
+      md += fmt::format("| {} | {} vs {} | {} ({}) | {} | {} |\n", p["knob"].get<std::string>(), text(p["value"]), text(p["finest"]),
+                        p["pairs"].get<std::size_t>(), p["cases"].get<std::size_t>(), summary(p["flux_ratio_change"]),
+                        summary(p["viscosity_change"]));
   }
   if (!t.contains("replicas") || t["replicas"].empty()) return md;
   const auto spread = [](const json& e) {

@@ -96,6 +96,38 @@ TEST(Tradeoff, ReplicasAtTheCentreGiveTheRunToRunSpreadAndStayOutOfTheSeries) {
   EXPECT_NE(tradeoff_markdown(t).find("run-to-run sd"), std::string::npos);
 }
 
+// The summary over cases and seeds: every seed whose own series reaches the knob's finest value
+// gives one pair per coarser value; their mean, sd, the mean's standard error and one pair's
+// error from the block averages.
+TEST(Tradeoff, PairedChangesPoolEverySeedThatReachesTheFinestValue) {
+  const std::vector<json> runs{run(5, 1, 0.19, 10, 1, 1), run(8, 1, 0.20, 100, 1, 1), run(15, 1, 0.21, 1000, 1, 1),
+                               run(5, 1, 0.20, 10, 1, 2), run(8, 1, 0.22, 100, 1, 2), run(15, 1, 0.25, 1000, 1, 2),
+                               run(8, 1, 0.23, 100, 1, 3),                              // a replica only
+                               run(5, 1, 0.50, 10, 1, 4), run(8, 1, 0.60, 100, 1, 4)};  // no R0 = 15: left out
+  const json t = tradeoff(runs);
+  ASSERT_EQ(t["paired"].size(), 2u);
+  const json& coarse = t["paired"][0];
+  EXPECT_EQ(coarse["knob"], "radius_lattice");
+  EXPECT_EQ(coarse["value"], 5.0);
+  EXPECT_EQ(coarse["finest"], 15.0);
+  EXPECT_EQ(coarse["pairs"], 2u);
+  EXPECT_EQ(coarse["cases"], 1u);
+  const double a = 0.19 / 0.21 - 1, b = 0.20 / 0.25 - 1;
+  const json& q = coarse["flux_ratio_change"];
+  EXPECT_NEAR(q["mean"].get<double>(), (a + b) / 2, 1e-12);
+  EXPECT_NEAR(q["sd"].get<double>(), std::abs(a - b) / std::sqrt(2.0), 1e-12);
+  EXPECT_NEAR(q["stderr"].get<double>(), std::abs(a - b) / 2, 1e-12);
+  const double ea = std::sqrt(2.0) * 0.001 / 0.21, eb = std::sqrt(2.0) * 0.001 / 0.25;
+  EXPECT_NEAR(q["pair_stderr"].get<double>(), std::sqrt((ea * ea + eb * eb) / 2), 1e-12);
+  EXPECT_NEAR(t["paired"][1]["flux_ratio_change"]["mean"].get<double>(), (0.20 / 0.21 + 0.22 / 0.25) / 2 - 1, 1e-12);
+  EXPECT_NE(tradeoff_markdown(t).find("| radius_lattice | 5 vs 15 | 2 (1) | -14.76 ± 5.24 % | 7.41 % |"), std::string::npos);
+  // One pair: a mean without an sd.
+  const json single = tradeoff({run(5, 1, 0.19, 10), run(8, 1, 0.20, 100), run(15, 1, 0.21, 1000)});
+  EXPECT_EQ(single["paired"][0]["pairs"], 1u);
+  EXPECT_TRUE(single["paired"][0]["flux_ratio_change"]["sd"].is_null());
+  EXPECT_NE(tradeoff_markdown(single).find("| 1 (1) | -9.52 % | n/a |"), std::string::npos);
+}
+
 // The figure's tables: one row per non-finest run (|change| in %, its label), the replicas'
 // spread per case; anything but one tradeoff fit is refused.
 TEST(Tradeoff, FigureTablesHoldEveryChangeAndTheReplicaSpread) {
