@@ -29,7 +29,8 @@ bool trt_finest(const json& a, const json& b) { return a != "trt" && b == "trt";
 const std::vector<Knob>& knobs() {
   static const std::vector<Knob> k{{"radius_lattice", larger_finer}, {"reynolds", smaller_finer},
                                    {"length", larger_finer},         {"kernel", peskin4_finest},
-                                   {"collision", trt_finest},        {"tau_out", smaller_finer}};
+                                   {"collision", trt_finest},        {"tau_out", smaller_finer},
+                                   {"strain", larger_finer}};
   return k;
 }
 
@@ -38,8 +39,10 @@ json knob_value(const json& avg, const char* key) {
   const json& c = avg["case"];
   if (std::string(key) == "length")
     return std::round(100.0 * c["length"].get<double>() / c["width"].get<double>()) / 100.0;
-  // avg.json files written before the seed was recorded are of the scene's default seed, 1.
+  // avg.json files written before the seed was recorded are of the scene's default seed, 1;
+  // before the run length was, it is the strain the run reached (no profile stops early).
   if (std::string(key) == "seed" && !c.contains("seed")) return 1;
+  if (std::string(key) == "strain" && !c.contains("strain")) return avg["strain"];
   if (!c.contains(key)) throw std::invalid_argument(std::string("avg.json case lacks \"") + key + "\"");
   return c[key];
 }
@@ -161,19 +164,36 @@ json tradeoff(const std::vector<json>& averages) {
     std::int64_t centre_seed = by_seed.begin()->first;
     for (const auto& [seed, list] : by_seed)
       if (list.size() > by_seed[centre_seed].size()) centre_seed = seed;
-    std::vector<const json*> replicas;
-    for (const json* r : runs) {
-      bool central = true;
-      for (const Knob& k : knobs()) central = central && knob_value(*r, k.key) == centre[k.key];
-      if (central) replicas.push_back(r);
-    }
     const json case_json = {{"capillary", key[0]}, {"viscosity_contrast", key[1]}, {"adhesion_energy", key[2]},
                             {"hematocrit", (*runs.front())["hematocrit"]}};
-    if (replicas.size() > 1)
-      replica_groups.push_back({{"case", case_json},
-                                {"seeds", replicas.size()},
-                                {"flux_ratio", replica_spread(replicas, "flux_ratio")},
-                                {"normalized_viscosity", replica_spread(replicas, "normalized_viscosity")}});
+    // Replicas at the centre, then at each knob value away from it that has several seeds
+    // (whether a longer run or a longer channel narrows the spread).
+    std::vector<std::pair<std::string, json>> settings{{"", nullptr}};
+    for (const Knob& k : knobs()) {
+      std::vector<std::string> seen;
+      for (const json* r : runs) {
+        const json v = knob_value(*r, k.key);
+        if (v == centre[k.key] || std::find(seen.begin(), seen.end(), v.dump()) != seen.end()) continue;
+        seen.push_back(v.dump());
+        settings.emplace_back(k.key, v);
+      }
+    }
+    for (const auto& [knob, value] : settings) {
+      std::vector<const json*> replicas;
+      for (const json* r : runs) {
+        bool alike = true;
+        for (const Knob& k : knobs())
+          alike = alike && knob_value(*r, k.key) == (k.key == knob ? value : centre[k.key]);
+        if (alike) replicas.push_back(r);
+      }
+      if (replicas.size() > 1)
+        replica_groups.push_back({{"case", case_json},
+                                  {"knob", knob.empty() ? json(nullptr) : json(knob)},
+                                  {"value", value},
+                                  {"seeds", replicas.size()},
+                                  {"flux_ratio", replica_spread(replicas, "flux_ratio")},
+                                  {"normalized_viscosity", replica_spread(replicas, "normalized_viscosity")}});
+    }
     for (const Knob& k : knobs()) {
       // The runs of one seed that differ from the centre in this knob only, coarsest first.
       const auto series_of = [&](std::int64_t seed) {
@@ -307,13 +327,18 @@ std::string tradeoff_markdown(const json& t) {
                                        100 * e["relative_stderr"].get<double>())
                          : std::string("n/a | n/a | n/a");
   };
-  md += "\nReplicas at the centre (placement seeds): the spread of single runs\n\n"
-        "| case (Ca, λ, ε̄, φ) | seeds | Qc/Q0 | run-to-run sd | mean stderr | [η] | run-to-run sd | mean stderr |\n"
-        "|---|---|---|---|---|---|---|---|\n";
+  md += "\nReplicas (placement seeds) at the centre, and at any knob value run with several: the spread of single runs\n\n"
+        "| case (Ca, λ, ε̄, φ) | setting | seeds | Qc/Q0 | run-to-run sd | mean stderr | [η] | run-to-run sd | mean stderr |\n"
+        "|---|---|---|---|---|---|---|---|---|\n";
   for (const json& g : t["replicas"]) {
     const json& c = g["case"];
-    md += fmt::format("| {}, {}, {}, {:.2f} | {} | {} | {} |\n", c["capillary"].get<double>(), c["viscosity_contrast"].get<double>(),
-                      c["adhesion_energy"].get<double>(), c["hematocrit"].get<double>(), g["seeds"].get<std::size_t>(),
+    const json knob = g.value("knob", json(nullptr)), value = g.value("value", json(nullptr));
+    const std::string setting =
+        knob.is_null() ? std::string("centre")
+                       : knob.get<std::string>() + " " +
+                             (value.is_string() ? value.get<std::string>() : fmt::format("{:.3g}", value.get<double>()));
+    md += fmt::format("| {}, {}, {}, {:.2f} | {} | {} | {} | {} |\n", c["capillary"].get<double>(), c["viscosity_contrast"].get<double>(),
+                      c["adhesion_energy"].get<double>(), c["hematocrit"].get<double>(), setting, g["seeds"].get<std::size_t>(),
                       spread(g["flux_ratio"]), spread(g["normalized_viscosity"]));
   }
   return md;

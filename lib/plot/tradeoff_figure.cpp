@@ -52,7 +52,7 @@ std::map<std::string, std::string> tradeoff_figure(const Inputs& in, const std::
     double flux_sd = NAN, viscosity_sd = NAN;
     if (t.contains("replicas"))
       for (const json& r : t["replicas"])
-        if (r["case"] == c) {
+        if (r["case"] == c && r.value("knob", json(nullptr)).is_null()) {  // the centre's
           if (r["flux_ratio"].is_object()) flux_sd = 100 * r["flux_ratio"]["relative_sd"].get<double>();
           if (r["normalized_viscosity"].is_object()) viscosity_sd = 100 * r["normalized_viscosity"]["relative_sd"].get<double>();
         }

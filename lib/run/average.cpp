@@ -122,7 +122,8 @@ json average(const io::RawSeries& raw, const AverageOptions& options) {
                  {"collision", scene.numerics.collision},
                  {"kernel", scene.numerics.kernel},
                  {"tau_out", p.tau_out},
-                 {"seed", scene.cells.seed}};
+                 {"seed", scene.cells.seed},
+                 {"strain", scene.run.strain}};
   avg["hematocrit"] = p.hematocrit;
   avg["cells"] = p.cells;
   avg["flow"] = scene.flow.kind;

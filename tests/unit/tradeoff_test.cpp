@@ -85,8 +85,9 @@ TEST(Tradeoff, ReplicasAtTheCentreGiveTheRunToRunSpreadAndStayOutOfTheSeries) {
   const json& r0 = t["groups"][0];
   ASSERT_EQ(r0["runs"].size(), 3u);  // seed 1 only
   EXPECT_NEAR(r0["runs"][0]["flux_ratio_change"]["mean"].get<double>(), 0.19 / 0.21 - 1, 1e-12);
-  ASSERT_EQ(t["replicas"].size(), 1u);
+  ASSERT_EQ(t["replicas"].size(), 2u);  // the centre, and R0 = 15 with seeds 1 and 2
   const json& rep = t["replicas"][0];
+  EXPECT_TRUE(rep["knob"].is_null());
   EXPECT_EQ(rep["seeds"], 3u);
   EXPECT_NEAR(rep["flux_ratio"]["mean"].get<double>(), 0.22, 1e-12);
   EXPECT_NEAR(rep["flux_ratio"]["relative_sd"].get<double>(), 0.02 / 0.22, 1e-12);  // sd of 0.20, 0.22, 0.24
@@ -94,6 +95,27 @@ TEST(Tradeoff, ReplicasAtTheCentreGiveTheRunToRunSpreadAndStayOutOfTheSeries) {
   EXPECT_NEAR(rep["normalized_viscosity"]["mean"].get<double>(), 2.1, 1e-12);
   EXPECT_NEAR(rep["normalized_viscosity"]["relative_sd"].get<double>(), std::sqrt(0.03) / 2.1, 1e-12);
   EXPECT_NE(tradeoff_markdown(t).find("run-to-run sd"), std::string::npos);
+  const json& fine = t["replicas"][1];
+  EXPECT_EQ(fine["knob"], "radius_lattice");
+  EXPECT_EQ(fine["value"], 15.0);
+  EXPECT_EQ(fine["seeds"], 2u);
+  EXPECT_NEAR(fine["flux_ratio"]["mean"].get<double>(), 0.255, 1e-12);
+  EXPECT_NEAR(fine["flux_ratio"]["relative_sd"].get<double>(), 0.09 / std::sqrt(2.0) / 0.255, 1e-12);
+  EXPECT_NE(tradeoff_markdown(t).find("| 25, 1, 0, 0.30 | radius_lattice 15 | 2 |"), std::string::npos);
+}
+
+// The run length is a knob like the others (longer is finer), read from the case where
+// avg.json records it and from the strain the run reached where it does not.
+TEST(Tradeoff, RunLengthIsAKnob) {
+  std::vector<json> runs{run(8, 1, 0.20, 100), run(8, 1, 0.22, 400), run(5, 1, 0.19, 10)};
+  runs[1]["strain"] = 200.0;
+  const json t = tradeoff(runs);
+  ASSERT_EQ(t["groups"].size(), 2u);
+  const json& length = t["groups"][0]["knob"] == "strain" ? t["groups"][0] : t["groups"][1];
+  EXPECT_EQ(length["finest"], 200.0);
+  EXPECT_NEAR(length["runs"][0]["flux_ratio_change"]["mean"].get<double>(), 0.20 / 0.22 - 1, 1e-12);
+  for (json& r : runs) r["case"]["strain"] = r["strain"];  // recorded: the same answer
+  EXPECT_EQ(tradeoff(runs)["groups"], t["groups"]);
 }
 
 // The summary over cases and seeds: every seed whose own series reaches the knob's finest value
