@@ -29,8 +29,17 @@ std::string read(const fs::path& p) {
 // or truncates another's, and the rename puts one whole file in place (the same text from each).
 void write_atomically(const fs::path& p, const std::string& text) {
   const fs::path partial = p.string() + ".partial." + std::to_string(::getpid());
-  if (!(std::ofstream(partial) << text)) throw std::runtime_error(partial.string() + ": cannot write");
-  fs::rename(partial, p);
+  try {
+    std::ofstream out(partial);
+    out << text;
+    out.close();
+    if (!out) throw std::runtime_error(partial.string() + ": cannot write");
+    fs::rename(partial, p);
+  } catch (...) {
+    std::error_code ignored;  // a failed write or rename leaves nothing behind
+    fs::remove(partial, ignored);
+    throw;
+  }
 }
 
 void write_if_changed(const fs::path& p, const std::string& text) {

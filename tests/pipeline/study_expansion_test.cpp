@@ -42,5 +42,21 @@ TEST_F(Pipeline, ConcurrentExpansionsOfSharedCasesAllSucceed) {
     EXPECT_EQ(entry.path().string().find(".partial"), std::string::npos) << entry.path();
 }
 
+// A scene that cannot be put in place (here a directory stands where scene.toml goes) stops
+// the expansion with the reason, and leaves no partial file beside it.
+TEST_F(Pipeline, FailedSceneWriteLeavesNoPartialFile) {
+  const std::string profile = write("tiny.toml", "[numerics]\nradius_lattice = 3.0\n");
+  const std::string study = "'" + source("study/single-cell.toml") + "'";
+  ASSERT_EQ(run("rbc-study", study + " --profile " + profile + " --runs first").status, 0);
+  const fs::path scene = fs::directory_iterator(dir / "first")->path() / "scene.toml";
+  const std::string name = scene.parent_path().filename().string();
+  fs::create_directories(dir / "blocked" / name / "scene.toml" / "occupied");
+  const auto r = run("rbc-study", study + " --profile " + profile + " --runs blocked");
+  EXPECT_NE(r.status, 0);
+  EXPECT_NE(r.err.find("scene.toml"), std::string::npos) << r.err;
+  for (const auto& entry : fs::recursive_directory_iterator(dir / "blocked"))
+    EXPECT_EQ(entry.path().string().find(".partial"), std::string::npos) << entry.path();
+}
+
 }  // namespace
 }  // namespace rbc::pipeline
