@@ -13,7 +13,7 @@
 #   make bench          run the benchmarks (build/bin/rbc-bench)
 #   make tradeoff       the speed-accuracy table and figure: figures/tradeoff.md, .pdf (2.6 CPU h at quick)
 #   make extremes       the study's extremes at R0 = 8, 10, 15, 20: figures/extremes.md (5.9 CPU h at quick)
-#   make reynolds       Re = 2 against 1 in dense suspensions at every Ca: figures/reynolds.md (0.8 CPU h at quick;
+#   make reynolds       Re = 2 against 1 in dense suspensions at every Ca: figures/reynolds.md (1.2 CPU h at quick;
 #                       at smoke's R0 = 6 its two Re = 0.8 runs go unstable and stop it, a result)
 #   make submit         the runs of `make validate` as a SLURM job array, then one job for the
 #                       fits, figures and claims (SBATCH_OPTIONS: account, time, partition)
