@@ -6,11 +6,13 @@
 //   radius_lattice  largest is finest     reynolds  smallest (closest to Stokes flow)
 //   length          largest (L/W)         kernel    peskin4
 //   collision       trt                   tau_out   smallest (tau_in = 1/2 + lambda (tau_out - 1/2))
+//   strain          largest (run length)
 // giving the relative change of Qc/Q0 and [eta] (with combined standard errors), the relative
 // L2 difference of the concentration profiles, the CPU seconds per strain unit and the run's
-// stability (quality). Runs at the centre with other placement seeds are replicas: their
-// spread (sample sd of Qc/Q0 and [eta]) is the run-to-run variation of single runs; the knobs'
-// series stay at the centre's seed.
+// stability (quality). Runs with other placement seeds are replicas: their spread (sample sd of
+// Qc/Q0 and [eta]) is the run-to-run variation of single runs, at the centre and at any knob
+// value run with several seeds. The knobs' series stay at the centre's seed; the paired summary
+// pools every seed whose own series reaches the finest value, over all cases, per knob value.
 #include <nlohmann/json.hpp>
 #include <string>
 #include <vector>
@@ -18,7 +20,10 @@
 namespace rbc::fit {
 
 /// {"fit": "tradeoff", "groups": [{"case", "knob", "centre", "finest", "runs": [...]}],
-///  "replicas": [{"case", "seeds", "flux_ratio", "normalized_viscosity"}]}.
+///  "replicas": [{"case", "knob" (null at the centre), "value", "seeds", "flux_ratio",
+///                "normalized_viscosity"}],
+///  "paired": [{"knob", "value", "finest", "pairs", "cases", "flux_ratio_change",
+///              "viscosity_change"}]}  (changes: mean, sd, stderr of the mean, pair_stderr).
 nlohmann::json tradeoff(const std::vector<nlohmann::json>& averages);
 
 /// The groups as a Markdown table (figures/tradeoff.md, docs/accuracy.md).
