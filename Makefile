@@ -15,6 +15,9 @@
 #   make extremes       the study's extremes at R0 = 8, 10, 15, 20: figures/extremes.md (5.9 CPU h at quick)
 #   make reynolds       Re = 2 against 1 in dense suspensions at every Ca: figures/reynolds.md (1.2 CPU h at quick;
 #                       at smoke's R0 = 6 its two Re = 0.8 runs go unstable and stop it, a result)
+#   make top-up         after the runs: more seeds for the points whose seeds disagree beyond the
+#                       profile's [replicas] target_error (up to max_seeds; runs/PROFILE/seeds.json)
+#   make adaptive       make validate and make top-up in turn until no point needs more seeds
 #   make submit         the runs of `make validate` as a SLURM job array, then one job for the
 #                       fits, figures and claims (SBATCH_OPTIONS: account, time, partition)
 #   make fits           the fits that need no runs (the seed's Table 1); a study's fits are
@@ -36,6 +39,8 @@ RUNS    := $(WORK)/runs/$(PROFILE)
 FITS_DIR := $(WORK)/fits/$(PROFILE)
 FIG_DIR := $(WORK)/figures
 PROFILE_FILE := study/profiles/$(PROFILE).toml
+# Seeds beyond the profile's, per point (written by `make top-up`, read by every expansion).
+SEEDS_FILE := $(RUNS)/seeds.json
 # Every study but table1 (which has no runs); a figure's runs are those of its study. The
 # tradeoff, extremes and reynolds studies are not a figure's: `make tradeoff`, `make extremes` and
 # `make reynolds` run them.
@@ -52,7 +57,7 @@ PACKAGES := cmake g++ make libeigen3-dev libhdf5-dev libgsl-dev gnuplot-nox libc
             libtomlplusplus-dev nlohmann-json3-dev libfmt-dev libgtest-dev libgmock-dev \
             libbenchmark-dev
 
-.PHONY: all build deps test test-sanitize test-float tradeoff extremes reynolds figures fits validate submit bench clean clean-runs $(FIGURES:%=figure-%)
+.PHONY: all build deps test test-sanitize test-float tradeoff extremes reynolds figures fits validate top-up adaptive submit bench clean clean-runs $(FIGURES:%=figure-%)
 .DELETE_ON_ERROR:
 # Keep every run file: init.h5 and raw.h5 are intermediate to Make but are results to us.
 .SECONDARY:
@@ -113,9 +118,27 @@ ifneq ($(filter figures figure-% validate fits/% tradeoff extremes reynolds subm
 include $(STUDIES:%=$(RUNS)/%.mk)
 endif
 
-$(RUNS)/%.mk: study/%.toml $(PROFILE_FILE) | build
+$(RUNS)/%.mk: study/%.toml $(PROFILE_FILE) $(wildcard $(SEEDS_FILE)) | build
 	@mkdir -p $(RUNS)
-	$(BIN)/rbc-study $< --profile $(PROFILE_FILE) --runs $(RUNS) --make $@ > /dev/null
+	$(BIN)/rbc-study $< --profile $(PROFILE_FILE) --runs $(RUNS) --seeds $(SEEDS_FILE) --make $@ > /dev/null
+
+# Points whose finished seeds disagree beyond the profile's target get more seeds
+# (study/top_up.hpp); the next `make figures` or `make validate` runs only those. Studies in
+# turn, so one writer at a time.
+top-up: | build
+	@mkdir -p $(RUNS)
+	@for s in $(FIGURE_STUDIES); do \
+	  $(BIN)/rbc-study study/$$s.toml --profile $(PROFILE_FILE) --runs $(RUNS) --seeds $(SEEDS_FILE) --top-up || exit 1; \
+	done
+
+# Until a top-up adds nothing: each round runs the new seeds and remakes what depends on them.
+adaptive:
+	@while :; do \
+	  $(MAKE) validate || exit 1; \
+	  before=$$(cat $(SEEDS_FILE) 2>/dev/null); \
+	  $(MAKE) top-up || exit 1; \
+	  [ "$$before" = "$$(cat $(SEEDS_FILE))" ] && break; \
+	done
 
 .SECONDEXPANSION:
 # The stages, chained by files. Binaries are order-only prerequisites: rebuilding the code

@@ -61,6 +61,7 @@ add_library(rbc
   run/progress.cpp
   run/simulate.cpp
   study/study.cpp
+  study/top_up.cpp
   suspension/cells.cpp
   suspension/channel.cpp
   suspension/placement.cpp

@@ -1,6 +1,8 @@
 // rbc-study STUDY.toml --profile P.toml --runs DIR : one scene.toml per case of a study.
 // A scene file is rewritten only when its content changes, so Make reruns exactly the cases
-// whose physics changed.
+// whose physics changed. With --seeds FILE the points FILE names run its number of seeds;
+// --top-up instead writes no scenes but adds to FILE the points whose finished seeds disagree
+// beyond the profile's target_error (study/top_up.hpp), one line per point on stdout.
 #include <unistd.h>
 
 #include <filesystem>
@@ -10,8 +12,11 @@
 #include <stdexcept>
 #include <string>
 
+#include <fmt/format.h>
+
 #include "run/stage.hpp"
 #include "study/study.hpp"
+#include "study/top_up.hpp"
 
 namespace fs = std::filesystem;
 
@@ -51,7 +56,8 @@ void write_if_changed(const fs::path& p, const std::string& text) {
 
 int main(int argc, char** argv) {
   CLI::App app{"Expands a study under a profile into one scene.toml per case."};
-  std::string study_path, profile, runs, make_fragment;
+  std::string study_path, profile, runs, make_fragment, seeds_file;
+  bool top_up = false;
   app.add_option("study", study_path, "study file (study/<figure>.toml)")
       ->required()->check(CLI::ExistingFile);
   app.add_option("--profile", profile, "profile file (study/profiles/<name>.toml)")
@@ -59,8 +65,24 @@ int main(int argc, char** argv) {
   app.add_option("--runs", runs, "directory of the profile's cases (runs/<profile>)")->required();
   app.add_option("--make", make_fragment,
                  "also write a Make fragment defining <study>_CASES (always rewritten)");
+  app.add_option("--seeds", seeds_file,
+                 "seeds per point beyond the profile's (runs/<profile>/seeds.json; may be absent)");
+  app.add_flag("--top-up", top_up,
+               "write no scenes: add to --seeds the points whose finished seeds need more");
   return rbc::run::stage_main("rbc-study", argc, argv, app, [&] {
-    const rbc::study::Study study = rbc::study::expand(study_path, profile);
+    if (top_up && (seeds_file.empty() || !make_fragment.empty()))
+      throw std::invalid_argument("--top-up needs --seeds and takes no --make");
+    rbc::study::ExtraSeeds extra;
+    if (!seeds_file.empty() && fs::exists(seeds_file))
+      extra = rbc::study::parse_extra_seeds(read(seeds_file), seeds_file);
+    const rbc::study::Study study = rbc::study::expand(study_path, profile, extra);
+    if (top_up) {
+      for (const auto& t : rbc::study::top_up(study, runs, extra))
+        std::cout << fmt::format("{}: {} -> {} seeds (Qc/Q0 pooled error {:.1f} %)\n", t.point, t.from, t.to,
+                                 100 * t.relative_error);
+      write_if_changed(seeds_file, rbc::study::extra_seeds_text(extra));
+      return;
+    }
     std::string list;
     for (const auto& c : study.cases) {
       const fs::path dir = fs::path(runs) / c.name;

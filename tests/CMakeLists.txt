@@ -30,7 +30,7 @@ rbc_test(unit_fluid unit unit/populations_test.cpp)
 rbc_test(unit_units unit unit/units_test.cpp unit/scene_test.cpp)
 rbc_test(unit_analysis unit unit/analysis_test.cpp unit/average_test.cpp unit/replicas_test.cpp)
 rbc_test(unit_io unit unit/io_test.cpp)
-rbc_test(unit_study unit unit/study_test.cpp)
+rbc_test(unit_study unit unit/study_test.cpp unit/top_up_test.cpp)
 rbc_test(unit_membrane unit unit/membrane_test.cpp)
 rbc_test(unit_ibm unit unit/ibm_test.cpp)
 rbc_test(unit_suspension unit unit/suspension_test.cpp)
@@ -54,7 +54,8 @@ rbc_test(pipeline_stages pipeline pipeline/cell_free_test.cpp pipeline/bad_input
   pipeline/single_cell_test.cpp pipeline/stopping_test.cpp pipeline/fields_test.cpp
   pipeline/restart_test.cpp pipeline/xdmf_test.cpp pipeline/study_expansion_test.cpp)
 target_compile_definitions(pipeline_stages PRIVATE RBC_BIN_DIR="${CMAKE_BINARY_DIR}/bin"
-                                                   RBC_SOURCE_DIR="${CMAKE_SOURCE_DIR}")
+                                                   RBC_SOURCE_DIR="${CMAKE_SOURCE_DIR}"
+                                                   RBC_BUILD_DIR="${CMAKE_BINARY_DIR}")
 add_dependencies(pipeline_stages rbc-study rbc-init rbc-simulate rbc-average rbc-fit rbc-plot
                  rbc-validate rbc-report)
 # `make validate PROFILE=smoke` into a temporary directory (minutes: the release build only).

@@ -2,6 +2,7 @@
 
 #include <fmt/format.h>
 
+#include <algorithm>
 #include <filesystem>
 #include <set>
 #include <sstream>
@@ -88,7 +89,7 @@ bool matches(const std::vector<std::pair<std::string, std::string>>& keys, const
 
 // The cases of study `of` (a file beside `study_path`) that pass the [select] filter.
 Study select_cases(const toml::table& study, const std::string& study_path, const std::string& of,
-                   const std::string& profile_path) {
+                   const std::string& profile_path, const ExtraSeeds& extra) {
   for (const char* own : {"base", "pinned", "sweep"})
     if (study.contains(own))
       fail(study_path + ": a study with cases_of takes its cases from " + of + ", not from [" + own + "]");
@@ -96,11 +97,13 @@ Study select_cases(const toml::table& study, const std::string& study_path, cons
   if (!std::filesystem::exists(other)) fail(study_path + ": cases_of names " + of + ", but " + other.string() + " does not exist");
   if (parse_file(other.string())["study"]["cases_of"])
     fail(study_path + ": cases_of must name a study with its own sweep, and " + of + " has cases_of itself");
-  Study source = expand(other.string(), profile_path);
+  Study source = expand(other.string(), profile_path, extra);
   const bool replicated = study["study"]["replicated"].value_or(false);
   const toml::table* select = study["select"].as_table();
   if (study.contains("select") && !select) fail(study_path + ": select must be a table");
   Study out;
+  out.replicated = replicated && source.replicated;
+  out.replicas = source.replicas;
   for (Case& c : source.cases) {
     const auto keys = flat(c.scene);
     bool keep = true;
@@ -148,23 +151,39 @@ std::string case_name(const units::Scene& s, const units::Scene& reference) {
   return name;
 }
 
-Study expand(const std::string& study_path, const std::string& profile_path) {
+Study expand(const std::string& study_path, const std::string& profile_path, const ExtraSeeds& extra) {
   const toml::table study = parse_file(study_path);
   toml::table profile = parse_file(profile_path);
   // [replicas] is the profile's only section that is not scene keys.
-  int seeds = 1;
+  Replicas replicas;
   if (profile.contains("replicas")) {
     const toml::table* r = profile["replicas"].as_table();
     if (!r) fail(profile_path + ": replicas must be a table");
     for (auto&& [key, node] : *r)
-      if (key.str() != "seeds") fail(profile_path + ": unknown key replicas." + std::string(key.str()));
-    const auto n = (*r)["seeds"].value<std::int64_t>();
-    if (!n || *n < 1 || *n > 100 || !(*r)["seeds"].is_integer())
-      fail(profile_path + ": replicas.seeds must be an integer from 1 to 100");
-    seeds = static_cast<int>(*n);
+      if (key.str() != "seeds" && key.str() != "max_seeds" && key.str() != "target_error")
+        fail(profile_path + ": unknown key replicas." + std::string(key.str()));
+    const auto count = [&](const char* key, int fallback) {
+      if (!r->contains(key)) return fallback;
+      const auto n = (*r)[key].value<std::int64_t>();
+      if (!n || *n < 1 || *n > 100 || !(*r)[key].is_integer())
+        fail(profile_path + ": replicas." + key + " must be an integer from 1 to 100");
+      return static_cast<int>(*n);
+    };
+    replicas.seeds = count("seeds", 1);
+    replicas.max_seeds = count("max_seeds", replicas.seeds);
+    if (replicas.max_seeds < replicas.seeds) fail(profile_path + ": replicas.max_seeds is below replicas.seeds");
+    if (r->contains("target_error")) {
+      const auto e = (*r)["target_error"].value<double>();
+      if (!e || !(*e > 0 && *e < 1)) fail(profile_path + ": replicas.target_error must be a number in (0, 1)");
+      replicas.target_error = *e;
+    }
+    if (replicas.max_seeds > replicas.seeds && replicas.target_error == 0)
+      fail(profile_path + ": replicas.max_seeds above replicas.seeds needs replicas.target_error");
     profile.erase("replicas");
   }
+  int seeds = replicas.seeds;
   Study out;
+  out.replicas = replicas;
   for (auto&& [key, node] : study) {
     const std::string k(key.str());
     if (k != "study" && k != "base" && k != "pinned" && k != "sweep" && k != "select")
@@ -186,13 +205,14 @@ Study expand(const std::string& study_path, const std::string& profile_path) {
   if (out.name.empty()) fail(study_path + ": study.name is missing");
   if (const auto of = study["study"]["cases_of"].value<std::string>()) {
     if (*of == out.name) fail(study_path + ": cases_of names the study itself");
-    Study selected = select_cases(study, study_path, *of, profile_path);
+    Study selected = select_cases(study, study_path, *of, profile_path, extra);
     selected.name = out.name;
     selected.description = out.description;
     return selected;
   }
   if (study.contains("select")) fail(study_path + ": [select] needs study.cases_of");
-  if (!study["study"]["replicated"].value_or(false)) seeds = 1;
+  out.replicated = study["study"]["replicated"].value_or(false);
+  if (!out.replicated) seeds = 1;
 
   toml::table defaults = toml::parse(units::to_toml(units::Scene{}));
   toml::table reference_table = defaults;
@@ -238,13 +258,18 @@ Study expand(const std::string& study_path, const std::string& profile_path) {
       const units::Scene scene = units::parse_scene(text_of(point), origin);
       if (scene.cells.count && scene.cells.hematocrit > 0)
         fail(origin + ": give cells.hematocrit or cells.count, not both");
-      for (int r = 0; r < seeds; ++r) {
+      const std::string point_name = case_name(scene, reference);
+      int point_seeds = seeds;
+      if (const auto more = extra.find(point_name); out.replicated && more != extra.end())
+        point_seeds = std::clamp(more->second, seeds, replicas.max_seeds);
+      for (int r = 0; r < point_seeds; ++r) {
         Case c;
         c.scene = scene;
         c.scene.cells.seed += r;
         c.replica = r;
         c.scene_text = units::to_toml(c.scene);
         c.name = case_name(c.scene, reference);
+        c.point = point_name;
         if (names.insert(c.name).second) out.cases.push_back(std::move(c));
       }
       std::size_t a = 0;

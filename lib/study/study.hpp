@@ -26,6 +26,11 @@
 // (docs/accuracy.md); the fits and figures pool the replicas (run/replicas.hpp). A study that
 // is not replicated, or takes cases_of one without being replicated itself, gets each point's
 // first seed only (a snapshot shows one realisation).
+// Top-up: where a point's seeds disagree, more of them (study/top_up.hpp). The profile bounds it,
+//     [replicas]  seeds = N, max_seeds = M, target_error = e
+// and runs/<profile>/seeds.json (written by `rbc-study --top-up`, read through `extra`) names
+// the points that run more than N seeds, never more than M.
+#include <map>
 #include <string>
 #include <vector>
 
@@ -38,16 +43,33 @@ struct Case {
   units::Scene scene;
   std::string scene_text;  ///< canonical TOML (units::to_toml)
   int replica = 0;         ///< 0 for the point's own seed, k for seed + k
+  std::string point;       ///< the name of the point's first-seed case (its own for replica 0)
+};
+
+/// The profile's [replicas]: every point's seeds, and the bounds of a top-up (max_seeds equal
+/// to seeds: none).
+struct Replicas {
+  int seeds = 1;
+  int max_seeds = 1;
+  double target_error = 0;  ///< pooled relative standard error of Qc/Q0 a top-up aims at
 };
 
 struct Study {
   std::string name;
   std::string description;
+  bool replicated = false;  ///< runs every point with the profile's seeds (else the first only)
+  Replicas replicas;
   std::vector<Case> cases;
 };
 
-/// Expands a study under a profile; throws std::invalid_argument with a one-line reason.
-Study expand(const std::string& study_path, const std::string& profile_path);
+/// Seeds of the points that run more than the profile's: point name -> seeds.
+using ExtraSeeds = std::map<std::string, int>;
+
+/// Expands a study under a profile; a replicated study's point named in `extra` runs that many
+/// seeds (at least the profile's, at most its max_seeds). Throws std::invalid_argument with a
+/// one-line reason.
+Study expand(const std::string& study_path, const std::string& profile_path,
+             const ExtraSeeds& extra = {});
 
 /// A case's directory name: Ca, lambda, eps_bar and phi (or the cell count) always, then every
 /// other scene key whose value differs from `reference` (the profile applied to the defaults),

@@ -15,6 +15,7 @@ namespace fs = std::filesystem;
 struct Result {
   int status;
   std::string err;  ///< stderr
+  std::string out;  ///< stdout
 };
 
 class Pipeline : public ::testing::Test {
@@ -31,14 +32,17 @@ class Pipeline : public ::testing::Test {
   }
   /// Runs bin/<program> with arguments (already shell-quoted as needed) from `dir`.
   Result run(const std::string& program, const std::string& args) const {
-    const fs::path err = dir / "stderr.txt";
+    const fs::path err = dir / "stderr.txt", out = dir / "stdout.txt";
     const std::string command = "cd '" + dir.string() + "' && '" RBC_BIN_DIR "/" + program +
-                                "' " + args + " 2> '" + err.string() + "' > /dev/null";
+                                "' " + args + " 2> '" + err.string() + "' > '" + out.string() + "'";
     const int raw = std::system(command.c_str());
-    std::ifstream in(err);
-    std::stringstream text;
-    text << in.rdbuf();
-    return {WIFEXITED(raw) ? WEXITSTATUS(raw) : -1, text.str()};
+    const auto text = [](const fs::path& p) {
+      std::ifstream in(p);
+      std::stringstream s;
+      s << in.rdbuf();
+      return s.str();
+    };
+    return {WIFEXITED(raw) ? WEXITSTATUS(raw) : -1, text(err), text(out)};
   }
   std::string write(const std::string& name, const std::string& text) const {
     std::ofstream(dir / name) << text;

@@ -58,5 +58,50 @@ TEST_F(Pipeline, FailedSceneWriteLeavesNoPartialFile) {
     EXPECT_EQ(entry.path().string().find(".partial"), std::string::npos) << entry.path();
 }
 
+// The top-up as a user runs it: expand, the runs finish (their avg.json, made up here), then
+// `rbc-study --top-up` names the point whose seeds disagree and writes the seeds file, and the
+// next expansion with that file adds the new seeds' cases. Through Make, `make top-up` runs it
+// over every figure study.
+TEST_F(Pipeline, TopUpAddsSeedsWhereFinishedSeedsDisagree) {
+  const std::string profile =
+      write("p.toml", "[numerics]\nradius_lattice = 3.0\n[replicas]\nseeds = 2\nmax_seeds = 5\ntarget_error = 0.05\n");
+  const std::string study = write("s.toml", "[study]\nname = \"s\"\nreplicated = true\n[sweep]\n"
+                                            "\"cells.hematocrit\" = [0.1, 0.2]\n");
+  const std::string args = study + " --profile " + profile + " --runs runs --seeds runs/seeds.json";
+  ASSERT_EQ(run("rbc-study", args).status, 0);
+  const std::string point = "ca25_lam1_eps0_phi0.2";
+  ASSERT_TRUE(fs::exists(dir / "runs" / (point + "_seed2") / "scene.toml"));
+  const auto avg = [&](const std::string& c, double flux) {
+    write("runs/" + c + "/avg.json", "{\"flux_ratio\": {\"mean\": " + std::to_string(flux) + ", \"stderr\": 0.001}}");
+  };
+  avg(point, 0.2);
+  avg(point + "_seed2", 0.3);
+  avg("ca25_lam1_eps0_phi0.1", 0.2);  // the other point: one seed finished
+
+  const auto topped = run("rbc-study", args + " --top-up");
+  ASSERT_EQ(topped.status, 0) << topped.err;
+  EXPECT_EQ(topped.out, point + ": 2 -> 5 seeds (Qc/Q0 pooled error 20.0 %)\n");
+  EXPECT_FALSE(fs::exists(dir / "runs" / (point + "_seed3"))) << "a top-up writes no scenes";
+  ASSERT_EQ(run("rbc-study", args).status, 0);
+  for (const char* seed : {"_seed3", "_seed4", "_seed5"})
+    EXPECT_TRUE(fs::exists(dir / "runs" / (point + seed) / "scene.toml")) << seed;
+  EXPECT_FALSE(fs::exists(dir / "runs" / (point + "_seed6")));
+  EXPECT_EQ(run("rbc-study", args + " --top-up").out, "");  // the new seeds have not run
+
+  EXPECT_NE(run("rbc-study", study + " --profile " + profile + " --runs runs --top-up").status, 0);
+  write("runs/seeds.json", "{\"seeds\": {\"" + point + "\": -1}}");
+  const auto bad = run("rbc-study", args);
+  EXPECT_NE(bad.status, 0);
+  EXPECT_NE(bad.err.find("seeds.json"), std::string::npos) << bad.err;
+
+  // make top-up over the figure studies of the smoke profile, nothing run yet: no point added,
+  // an empty seeds file.
+  const std::string make = "env -u MAKEFLAGS -u MFLAGS -u MAKELEVEL make -C '" RBC_SOURCE_DIR
+                           "' --no-print-directory PROFILE=smoke SKIP_BUILD=1 WORK='" + dir.string() +
+                           "/work' BUILD='" RBC_BUILD_DIR "' top-up > '" + dir.string() + "/make.log' 2>&1";
+  ASSERT_EQ(std::system(make.c_str()), 0) << read("make.log");
+  EXPECT_EQ(read("work/runs/smoke/seeds.json"), "{\n  \"seeds\": {}\n}\n");
+}
+
 }  // namespace
 }  // namespace rbc::pipeline

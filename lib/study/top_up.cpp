@@ -1,0 +1,77 @@
+#include "study/top_up.hpp"
+
+#include <nlohmann/json.hpp>
+
+#include <cmath>
+#include <fstream>
+#include <map>
+#include <stdexcept>
+
+#include "analysis/replicas.hpp"
+
+namespace rbc::study {
+
+int seeds_needed(int n, double error, double target, int max_seeds) {
+  if (n < 1 || !(target > 0) || !(error >= 0)) throw std::invalid_argument("seeds_needed: bad arguments");
+  if (n >= max_seeds || error <= target) return n;
+  const double needed = std::ceil(n * (error / target) * (error / target) - 1e-9);
+  return needed >= max_seeds ? max_seeds : std::max(n, static_cast<int>(needed));
+}
+
+std::vector<TopUp> top_up(const Study& study, const std::filesystem::path& runs, ExtraSeeds& extra) {
+  std::vector<TopUp> added;
+  if (!study.replicated || study.replicas.max_seeds <= study.replicas.seeds) return added;
+  // Each point's cases in expansion order; a point is judged once all of them have finished.
+  std::map<std::string, std::vector<const Case*>> points;
+  std::vector<std::string> order;
+  for (const Case& c : study.cases) {
+    if (!points.contains(c.point)) order.push_back(c.point);
+    points[c.point].push_back(&c);
+  }
+  for (const std::string& point : order) {
+    std::vector<double> means, errors;
+    bool finished = true;
+    for (const Case* c : points[point]) {
+      std::ifstream in(runs / c->name / "avg.json");
+      if (!in) {
+        finished = false;
+        break;
+      }
+      const nlohmann::json avg = nlohmann::json::parse(in, nullptr, false);
+      if (avg.is_discarded() || !avg.contains("flux_ratio") || !avg["flux_ratio"].is_object())
+        throw std::invalid_argument((runs / c->name / "avg.json").string() + ": no flux_ratio estimate");
+      means.push_back(avg["flux_ratio"]["mean"].get<double>());
+      errors.push_back(avg["flux_ratio"]["stderr"].get<double>());
+    }
+    if (!finished || means.size() < 2) continue;
+    const analysis::Pooled p = analysis::pool_estimate(means, errors);
+    const double relative = p.error / std::abs(p.mean);
+    const int n = static_cast<int>(means.size());
+    const int want = seeds_needed(n, relative, study.replicas.target_error, study.replicas.max_seeds);
+    if (want <= n || (extra.contains(point) && extra[point] >= want)) continue;
+    extra[point] = want;
+    added.push_back({point, n, want, relative});
+  }
+  return added;
+}
+
+ExtraSeeds parse_extra_seeds(const std::string& text, const std::string& origin) {
+  const nlohmann::json j = nlohmann::json::parse(text, nullptr, false);
+  if (j.is_discarded() || !j.is_object() || !j.contains("seeds") || !j["seeds"].is_object())
+    throw std::invalid_argument(origin + ": not a seeds file ({\"seeds\": {\"<point>\": n}})");
+  ExtraSeeds out;
+  for (const auto& [point, n] : j["seeds"].items()) {
+    if (!n.is_number_integer() || n.get<int>() < 1)
+      throw std::invalid_argument(origin + ": seeds of " + point + " must be a positive integer");
+    out[point] = n.get<int>();
+  }
+  return out;
+}
+
+std::string extra_seeds_text(const ExtraSeeds& extra) {
+  nlohmann::json seeds = nlohmann::json::object();
+  for (const auto& [point, n] : extra) seeds[point] = n;
+  return nlohmann::json{{"seeds", seeds}}.dump(2) + "\n";
+}
+
+}  // namespace rbc::study
