@@ -6,23 +6,14 @@
 #include <set>
 
 #include "study/study.hpp"
+#include "temp_files.hpp"
 
 namespace rbc::study {
 namespace {
 
 namespace fs = std::filesystem;
 
-struct Files {
-  fs::path dir = fs::temp_directory_path() /
-                 ("rbc_study_test_" +
-                  std::string(::testing::UnitTest::GetInstance()->current_test_info()->name()));
-  Files() { fs::create_directories(dir); }
-  ~Files() { fs::remove_all(dir); }
-  std::string write(const std::string& name, const std::string& text) {
-    std::ofstream(dir / name) << text;
-    return (dir / name).string();
-  }
-};
+using Files = rbc::testing::TempFiles;
 
 TEST(Study, CartesianSweepUnderAProfile) {
   Files f;

@@ -10,27 +10,15 @@
 
 #include "study/study.hpp"
 #include "study/top_up.hpp"
+#include "temp_files.hpp"
 
 namespace rbc::study {
 namespace {
 
 namespace fs = std::filesystem;
 
-struct Files {
-  fs::path dir = fs::temp_directory_path() /
-                 ("rbc_top_up_test_" +
-                  std::string(::testing::UnitTest::GetInstance()->current_test_info()->name()));
-  Files() {
-    fs::remove_all(dir);
-    fs::create_directories(dir);
-  }
-  ~Files() { fs::remove_all(dir); }
-  std::string write(const std::string& name, const std::string& text) {
-    fs::create_directories((dir / name).parent_path());
-    std::ofstream(dir / name) << text;
-    return (dir / name).string();
-  }
-  void avg(const std::string& c, double flux, double stderr_) {
+struct Files : rbc::testing::TempFiles {
+  void avg(const std::string& c, double flux, double stderr_) const {
     write("runs/" + c + "/avg.json",
           nlohmann::json{{"flux_ratio", {{"mean", flux}, {"stderr", stderr_}}}}.dump());
   }
