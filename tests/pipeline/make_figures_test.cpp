@@ -110,6 +110,13 @@ TEST(MakeFigures, TheSmokeProfileMakesEveryFigureAndTheClaimsTable) {
   // Nothing is stale now: make has no simulation, fit or plot left to run.
   ASSERT_EQ(std::system((make + "validate --question > /dev/null 2>&1").c_str()), 0)
       << "a second make validate would redo work";
+  // The smoke profile has no top-up: `make adaptive` ends after the seeds file appears empty,
+  // having run nothing, and leaves nothing stale.
+  ASSERT_EQ(std::system((make + "adaptive > '" + (work / "adaptive.log").string() + "' 2>&1").c_str()), 0)
+      << read(work / "adaptive.log");
+  EXPECT_EQ(read(work / "adaptive.log").find("rbc-simulate"), std::string::npos) << read(work / "adaptive.log");
+  EXPECT_EQ(read(work / "runs" / "smoke" / "seeds.json"), "{\n  \"seeds\": {}\n}\n");
+  EXPECT_EQ(std::system((make + "validate --question > /dev/null 2>&1").c_str()), 0);
   fs::remove_all(work);
 }
 
