@@ -4,8 +4,10 @@
 #include <gtest/gtest.h>
 #include <omp.h>
 
+#include <algorithm>
 #include <chrono>
 #include <string>
+#include <vector>
 
 #include "membrane/cell_shape.hpp"
 #include "suspension/channel.hpp"
@@ -65,25 +67,35 @@ TEST(CoupledStep, ThreadCountDoesNotChangeTheResultBitForBit) {
 }
 
 // The step's time breakdown adds up: every part non-negative, the parts together within the
-// wall time around the steps (nothing between the laps is left out).
+// wall time around the steps (nothing between the laps is left out). Judged step by step, on
+// the median step: a step that the machine preempted outside the laps (CI runs tests side by
+// side) is one step, while a part left out of the laps would shift every step.
 TEST(CoupledStep, StepTimesAccountForTheStepsWallTime) {
+  const auto parts_sum = [](const StepTimes& t) {
+    return t.forces + t.stencils + t.spreading + t.fluid + t.interpolation + t.interior;
+  };
   for (const double lambda : {1.0, 10.0}) {
     Suspension s = Small(lambda).make();
-    const auto start = std::chrono::steady_clock::now();
-    for (int i = 0; i < 50; ++i) s.step();
-    const double wall = std::chrono::duration<double>(std::chrono::steady_clock::now() - start).count();
+    double wall = 0.0;
+    std::vector<double> shares;
+    for (int i = 0; i < 50; ++i) {
+      const double before = parts_sum(s.step_times());
+      const auto start = std::chrono::steady_clock::now();
+      s.step();
+      const double step = std::chrono::duration<double>(std::chrono::steady_clock::now() - start).count();
+      wall += step;
+      shares.push_back((parts_sum(s.step_times()) - before) / step);
+    }
     const StepTimes& t = s.step_times();
     EXPECT_EQ(t.steps, 50u);
-    const double parts[] = {t.forces, t.stencils, t.spreading, t.fluid, t.interpolation, t.interior};
-    double sum = 0.0;
-    for (const double part : parts) {
+    for (const double part : {t.forces, t.stencils, t.spreading, t.fluid, t.interpolation, t.interior})
       EXPECT_GE(part, 0.0);
-      sum += part;
-    }
     EXPECT_GT(t.fluid, 0.0);
     EXPECT_GT(t.forces, 0.0);
-    EXPECT_LE(sum, wall);
-    EXPECT_GT(sum, 0.9 * wall) << "the parts miss time spent in the step";
+    EXPECT_LE(parts_sum(t), wall);
+    std::nth_element(shares.begin(), shares.begin() + 25, shares.end());
+    EXPECT_GT(shares[25], 0.9) << "the parts miss time spent in the step";
+    EXPECT_LE(shares[25], 1.0);
   }
 }
 
