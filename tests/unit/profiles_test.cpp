@@ -1,0 +1,67 @@
+// The shipped profiles against the shipped figure studies: every case `make figures` runs under
+// smoke, quick or paper derives to lattice parameters (Mach, tau, cells: units::derive refuses
+// the impossible), and its membrane springs stay within the stiffness that was measured stable
+// at its resolution. The explicit coupling bounds k_l / nu0 (units/lattice_parameters.hpp):
+// dense adhesive suspensions at R0 = 5 went unstable from 1.75 (docs/validation.md); at R0 = 6
+// (smoke) 1.45 held and 2.9 did not (make reynolds PROFILE=smoke); at R0 = 8 (quick) and 15
+// (paper) 2.9 held in dense adhesive suspensions (make reynolds; by hand at R0 = 15,
+// docs/accuracy.md). A profile or study edit that raises Re past these fails
+// here before hours of runs stop on a guard.
+#include <gtest/gtest.h>
+
+#include <algorithm>
+#include <filesystem>
+#include <set>
+#include <string>
+
+#include "study/study.hpp"
+#include "units/lattice_parameters.hpp"
+
+namespace rbc::study {
+namespace {
+
+namespace fs = std::filesystem;
+
+/// Largest k_l / nu0 measured stable at a lattice radius, rounded up in the third digit (the
+/// measurements above: 1.4545 at R0 = 6, Ca = 0.9, eps_bar = 220.91, Re = 0.4; twice that at
+/// Re = 0.8 from R0 = 8).
+double measured_stable_spring_ratio(double radius_lattice) { return radius_lattice < 8 ? 1.46 : 2.91; }
+
+/// The studies `make figures` runs: all but table1 (no runs) and the three measurements of
+/// numerical knobs (tradeoff, extremes, reynolds), which probe the limits on purpose.
+std::vector<fs::path> figure_studies() {
+  const std::set<std::string> measurements{"table1", "tradeoff", "extremes", "reynolds"};
+  std::vector<fs::path> out;
+  for (const auto& entry : fs::directory_iterator(fs::path(RBC_SOURCE_DIR) / "study"))
+    if (entry.path().extension() == ".toml" && !measurements.contains(entry.path().stem().string()))
+      out.push_back(entry.path());
+  std::sort(out.begin(), out.end());
+  return out;
+}
+
+class ShippedProfile : public ::testing::TestWithParam<std::string> {};
+
+TEST_P(ShippedProfile, EveryFigureCaseIsWithinTheMeasuredStableSpringStiffness) {
+  const fs::path profile = fs::path(RBC_SOURCE_DIR) / "study" / "profiles" / (GetParam() + ".toml");
+  const auto studies = figure_studies();
+  ASSERT_GE(studies.size(), 15u);
+  std::set<std::string> cases;  // a case shared by several studies (cases_of) counts once
+  for (const fs::path& path : studies) {
+    const Study study = expand(path.string(), profile.string());
+    for (const Case& c : study.cases) {
+      cases.insert(c.name);
+      units::LatticeParameters p;
+      ASSERT_NO_THROW(p = units::derive(c.scene)) << path.filename() << " " << c.name;
+      const double ratio = p.stretching_constant / p.viscosity;
+      EXPECT_LE(ratio, measured_stable_spring_ratio(c.scene.numerics.radius_lattice))
+          << path.filename().string() << " " << c.name << ": Re " << c.scene.flow.reynolds << ", R0 "
+          << c.scene.numerics.radius_lattice;
+    }
+  }
+  EXPECT_GT(cases.size(), 200u);
+}
+
+INSTANTIATE_TEST_SUITE_P(Profiles, ShippedProfile, ::testing::Values("smoke", "quick", "paper"));
+
+}  // namespace
+}  // namespace rbc::study
