@@ -6,6 +6,7 @@
 #include "io/json_file.hpp"
 #include "io/output_file.hpp"
 #include "plot/figure.hpp"
+#include "run/average.hpp"
 #include "run/stage.hpp"
 
 namespace fs = std::filesystem;
@@ -51,6 +52,8 @@ int main(int argc, char** argv) {
         continue;
       }
       in.data.push_back(rbc::io::read_json_file(path));
+      // An average (not an rbc-fit output) is grouped by its case, as in the fits.
+      if (!in.data.back().contains("fit")) rbc::run::complete_case(in.data.back());
       in.origins.push_back(path);
     }
     const std::string png = fs::path(out).replace_extension(".png").string();

@@ -39,10 +39,7 @@ json knob_value(const json& avg, const char* key) {
   const json& c = avg["case"];
   if (std::string(key) == "length")
     return std::round(100.0 * c["length"].get<double>() / c["width"].get<double>()) / 100.0;
-  // avg.json files written before the seed was recorded are of the scene's default seed, 1;
-  // before the run length was, it is the strain the run reached (no profile stops early).
-  if (std::string(key) == "seed" && !c.contains("seed")) return 1;
-  if (std::string(key) == "strain" && !c.contains("strain")) return avg["strain"];
+  // (Older files' seed and run length are filled in by run::read_averages.)
   if (!c.contains(key)) throw std::invalid_argument(std::string("avg.json case lacks \"") + key + "\"");
   return c[key];
 }

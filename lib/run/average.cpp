@@ -241,11 +241,19 @@ void check_average(const json& avg, const std::string& origin) {
       throw std::invalid_argument(origin + ": velocity_profile lacks \"" + key + "\"");
 }
 
+void complete_case(json& avg) {
+  if (!avg.is_object() || !avg.contains("case") || !avg["case"].is_object()) return;  // left to the checks
+  json& c = avg["case"];
+  if (!c.contains("strain") && avg.contains("strain")) c["strain"] = avg["strain"];
+  if (!c.contains("seed")) c["seed"] = 1;
+}
+
 std::vector<json> read_averages(const std::vector<std::string>& paths) {
   std::vector<json> all;
   for (const auto& path : paths) {
     all.push_back(io::read_json_file(path));
     check_average(all.back(), path);
+    complete_case(all.back());
   }
   return all;
 }

@@ -32,7 +32,13 @@ double flux_ratio_relative_error(std::span<const double> mean_velocity,
 /// Fields every avg.json has (rbc-plot and rbc-fit refuse files without them).
 void check_average(const nlohmann::json& avg, const std::string& origin);
 
-/// Reads avg.json files and checks each (io::read_json_file, check_average).
+/// Gives an avg.json written before its `case` recorded the run length or the placement seed
+/// those keys: the run length is the strain the run reached, the seed the scene's default, 1.
+/// Readers group runs by their `case` (fits, pooled replicas, the tradeoff's knobs), so without
+/// this an older file of the same point falls into a group of its own.
+void complete_case(nlohmann::json& avg);
+
+/// Reads avg.json files, checks each (io::read_json_file, check_average) and completes its case.
 std::vector<nlohmann::json> read_averages(const std::vector<std::string>& paths);
 
 }  // namespace rbc::run

@@ -8,6 +8,7 @@
 
 #include "run/average.hpp"
 #include "suspension/channel.hpp"
+#include "temp_files.hpp"
 
 namespace rbc::run {
 namespace {
@@ -100,6 +101,27 @@ TEST(Average, StoppingErrorIsTheBlockingErrorOnceItCanBeTrusted) {
   for (std::size_t i = 0; i < drifting.size(); ++i)
     drifting[i] = 10.0 + std::sin(static_cast<double>(i) / 700.0) + 0.01 * noise(rng);
   EXPECT_TRUE(std::isinf(flux_ratio_relative_error(std::vector<double>(4096, 1.0), drifting)));
+}
+
+// Files written before avg.json's case recorded the run length and the seed are read with them
+// (the strain reached, seed 1), so that they group with newer files of the same point: on
+// 2026-12-15 the optimal-hematocrit fits split every point whose seed-1 run was averaged
+// before the run length was recorded into a group of its own, and claims 1-4 lost their fits.
+TEST(Average, OlderFilesAreReadWithTheRunLengthAndSeedTheirCaseLacks) {
+  nlohmann::json avg = {{"case", {{"capillary", 25.0}}}, {"strain", 50.0}};
+  for (const char* key : {"hematocrit", "cells", "steady_from", "flux_ratio", "cell_velocity",
+                          "relative_viscosity", "normalized_viscosity", "concentration_profile",
+                          "aggregation", "quality"})
+    avg[key] = nullptr;
+  avg["velocity_profile"] = {{"y", nlohmann::json::array()}, {"u", nlohmann::json::array()},
+                             {"stderr", nlohmann::json::array()}};
+  rbc::testing::TempFiles files;
+  nlohmann::json newer = avg;
+  newer["case"]["strain"] = 40.0;  // recorded: kept, even where the run went on further
+  newer["case"]["seed"] = 3;
+  const auto read = read_averages({files.write("old.json", avg.dump()), files.write("new.json", newer.dump())});
+  EXPECT_EQ(read[0]["case"], (nlohmann::json{{"capillary", 25.0}, {"strain", 50.0}, {"seed", 1}}));
+  EXPECT_EQ(read[1]["case"], newer["case"]);
 }
 
 }  // namespace

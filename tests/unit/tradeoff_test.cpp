@@ -30,7 +30,8 @@ json run(double radius, double reynolds, double flux, double cpu, double profile
   }
   return {{"case", {{"capillary", 25.0}, {"viscosity_contrast", 1.0}, {"adhesion_energy", 0.0},
                     {"radius_lattice", radius}, {"reynolds", reynolds}, {"width", width}, {"length", length},
-                    {"kernel", "peskin4"}, {"collision", "trt"}, {"tau_out", 1.0}, {"seed", seed}}},
+                    {"kernel", "peskin4"}, {"collision", "trt"}, {"tau_out", 1.0}, {"seed", seed},
+                    {"strain", 50.0}}},
           {"hematocrit", 0.3},
           {"strain", 50.0},
           {"flux_ratio", {{"mean", flux}, {"stderr", 0.001}}},
@@ -64,10 +65,6 @@ TEST(Tradeoff, EachKnobAgainstItsFinestValueAroundTheCentre) {
   std::vector<json> with_quality = runs;
   with_quality[0]["quality"] = {{"area_drift", 0.0123}, {"perimeter_drift", 0.0456}, {"max_mach", 0.0789}};
   EXPECT_NE(tradeoff_markdown(tradeoff(with_quality)).find("1.2e-02 / 4.6e-02, 0.079"), std::string::npos);
-
-  std::vector<json> unseeded = runs;  // written before avg.json recorded the seed: seed 1
-  for (json& r : unseeded) r["case"].erase("seed");
-  EXPECT_EQ(tradeoff(unseeded)["groups"], t["groups"]);
 
   std::vector<json> uncosted = runs;
   uncosted[0]["cost"] = nullptr;
@@ -104,18 +101,18 @@ TEST(Tradeoff, ReplicasAtTheCentreGiveTheRunToRunSpreadAndStayOutOfTheSeries) {
   EXPECT_NE(tradeoff_markdown(t).find("| 25, 1, 0, 0.30 | radius_lattice 15 | 2 |"), std::string::npos);
 }
 
-// The run length is a knob like the others (longer is finer), read from the case where
-// avg.json records it and from the strain the run reached where it does not.
+// The run length is a knob like the others (longer is finer); a case without it is refused
+// (run::read_averages gives older files the strain they reached).
 TEST(Tradeoff, RunLengthIsAKnob) {
   std::vector<json> runs{run(8, 1, 0.20, 100), run(8, 1, 0.22, 400), run(5, 1, 0.19, 10)};
-  runs[1]["strain"] = 200.0;
+  runs[1]["strain"] = runs[1]["case"]["strain"] = 200.0;
   const json t = tradeoff(runs);
   ASSERT_EQ(t["groups"].size(), 2u);
   const json& length = t["groups"][0]["knob"] == "strain" ? t["groups"][0] : t["groups"][1];
   EXPECT_EQ(length["finest"], 200.0);
   EXPECT_NEAR(length["runs"][0]["flux_ratio_change"]["mean"].get<double>(), 0.20 / 0.22 - 1, 1e-12);
-  for (json& r : runs) r["case"]["strain"] = r["strain"];  // recorded: the same answer
-  EXPECT_EQ(tradeoff(runs)["groups"], t["groups"]);
+  runs[0]["case"].erase("strain");
+  EXPECT_THROW(tradeoff(runs), std::invalid_argument);
 }
 
 // The summary over cases and seeds: every seed whose own series reaches the knob's finest value
