@@ -15,6 +15,9 @@
 #   make extremes       the study's extremes at R0 = 8, 10, 15, 20: figures/extremes.md (5.9 CPU h at quick)
 #   make reynolds       Re = 2 against 1 in dense suspensions at every Ca: figures/reynolds.md (1.2 CPU h at quick;
 #                       at smoke's R0 = 6 its two Re = 0.8 runs go unstable and stop it, a result)
+#   make adhesion-range beyond the seed: its adhesion ladder extended (study/adhesion-range.toml) and
+#                       claims 1-6 judged on it: figures/adhesion-range.md, .pdf (70 runs beyond
+#                       flux-hematocrit's)
 #   make top-up         after the runs: more seeds for the points whose seeds disagree beyond the
 #                       profile's [replicas] target_error (up to max_seeds; runs/PROFILE/seeds.json)
 #   make adaptive       make validate and make top-up in turn until no point needs more seeds
@@ -42,10 +45,10 @@ PROFILE_FILE := study/profiles/$(PROFILE).toml
 # Seeds beyond the profile's, per point (written by `make top-up`, read by every expansion).
 SEEDS_FILE := $(RUNS)/seeds.json
 # Every study but table1 (which has no runs); a figure's runs are those of its study. The
-# tradeoff, extremes and reynolds studies are not a figure's: `make tradeoff`, `make extremes` and
-# `make reynolds` run them.
+# tradeoff, extremes, reynolds and adhesion-range studies are not a figure's: `make tradeoff`,
+# `make extremes`, `make reynolds` and `make adhesion-range` run them.
 STUDIES := $(filter-out table1,$(basename $(notdir $(wildcard study/*.toml))))
-FIGURE_STUDIES := $(filter-out tradeoff extremes reynolds,$(STUDIES))
+FIGURE_STUDIES := $(filter-out tradeoff extremes reynolds adhesion-range,$(STUDIES))
 # The seed's figures 1-15 in its order, then the two validation figures.
 FIGURES := snapshots-lambda1 snapshots-lambda10 flux-hematocrit-lambda10 flux-hematocrit \
            flux-adhesion snapshots-ca0.9 snapshots-ca9 streamlines concentration-dense \
@@ -57,7 +60,7 @@ PACKAGES := cmake g++ make libeigen3-dev libhdf5-dev libgsl-dev gnuplot-nox libc
             libtomlplusplus-dev nlohmann-json3-dev libfmt-dev libgtest-dev libgmock-dev \
             libbenchmark-dev
 
-.PHONY: all build deps test test-sanitize test-float tradeoff extremes reynolds figures fits validate top-up adaptive submit bench clean clean-runs $(FIGURES:%=figure-%)
+.PHONY: all build deps test test-sanitize test-float tradeoff extremes reynolds adhesion-range figures fits validate top-up adaptive submit bench clean clean-runs $(FIGURES:%=figure-%)
 .DELETE_ON_ERROR:
 # Keep every run file: init.h5 and raw.h5 are intermediate to Make but are results to us.
 .SECONDARY:
@@ -114,7 +117,7 @@ figures: $(FIGURES:%=figure-%)
 
 # The studies' case lists; rebuilt (with their scene files) when a study or the profile
 # changes. Only read when a goal needs runs, so `make test` does not expand studies.
-ifneq ($(filter figures figure-% validate fits/% tradeoff extremes reynolds submit,$(MAKECMDGOALS)),)
+ifneq ($(filter figures figure-% validate fits/% tradeoff extremes reynolds adhesion-range submit,$(MAKECMDGOALS)),)
 include $(STUDIES:%=$(RUNS)/%.mk)
 endif
 
@@ -239,6 +242,20 @@ reynolds: $(FIG_DIR)/reynolds.md
 $(FIG_DIR)/reynolds.md: $(reynolds_CASES:%=%/avg.json) | build
 	@mkdir -p $(FITS_DIR) $(FIG_DIR)
 	$(BIN)/rbc-fit tradeoff $(filter %.json,$^) -o $(FITS_DIR)/reynolds.json --table $@ --overwrite
+# Beyond the seed: flux-hematocrit's adhesion ladder extended (its own runs shared), the claims
+# that rest on that ladder (1-6) judged on the whole of it, and seed Fig. 5 over it.
+adhesion-range: $(FIG_DIR)/adhesion-range.md $(FIG_DIR)/adhesion-range.pdf
+$(FIG_DIR)/adhesion-range.md: $(FITS_DIR)/adhesion-range-hematocrit.json $(FITS_DIR)/adhesion-range-adhesion.json \
+                              $(FITS_DIR)/adhesion-range-viscosity.json $(adhesion-range_CASES:%=%/avg.json) | build
+	@mkdir -p $(FIG_DIR)
+	$(BIN)/rbc-validate --profile $(PROFILE) -o $@ --overwrite --claims 1 2 3 4 5 6 \
+	  --title "Claims 1-6 on the seed's adhesion ladder extended (study/adhesion-range.toml), profile \`$(PROFILE)\`" \
+	  --flux-fit $(FITS_DIR)/adhesion-range-hematocrit.json --adhesion-fit $(FITS_DIR)/adhesion-range-adhesion.json \
+	  --viscosity-fit $(FITS_DIR)/adhesion-range-viscosity.json --flux-runs $(adhesion-range_CASES:%=%/avg.json)
+$(FIG_DIR)/adhesion-range.pdf: $(FITS_DIR)/adhesion-range-hematocrit.json $(FITS_DIR)/adhesion-range-adhesion.json \
+    figures/adhesion-range.gp figures/flux-adhesion.gp | build
+	@mkdir -p $(FIG_DIR)
+	$(BIN)/rbc-plot adhesion-range $(filter %.json,$^) --script figures/adhesion-range.gp -o $@ --overwrite
 
 # The profile's runs on SLURM: one job array, a task per case (make of its avg.json: init, run,
 # averages; one CPU each), then one job, once the whole array has ended, that makes the fits,

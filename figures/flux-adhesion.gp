@@ -2,10 +2,12 @@
 # per Ca: points are the maxima of the optimal-hematocrit fits (error bars: their errors),
 # lines the quadratic in ln eps_bar, open circles eps_bar* (horizontal bars: its error).
 # eps_bar = 0 is drawn at a quarter of the smallest positive eps_bar, labelled 0.
-# Variables from rbc-plot: table, fit_table, curves, curve_labels, min_positive_x.
+# Variables from rbc-plot: table, fit_table, curves, curve_labels, min_positive_x; figure_title
+# from a script that loads this one (adhesion-range.gp).
 zero_x = min_positive_x / 4
 px(x) = x <= 0 ? zero_x : x
-set title 'Maximal cell flux against adhesion energy'
+if (!exists('figure_title')) figure_title = 'Maximal cell flux against adhesion energy'
+set title figure_title
 set xlabel 'adhesion energy {/Symbol e}'
 set ylabel 'max_{/Symbol f} Q_c / Q_0'
 set logscale x

@@ -353,9 +353,9 @@ std::vector<Verdict> check_claims(const Evidence& runs) {
           claim6(e), claim7(e), claim8(e), claim9(e), claim10(e)};
 }
 
-std::string markdown(const std::vector<Verdict>& verdicts, const std::string& profile) {
-  std::string md = fmt::format("# The seed's claims at profile `{}`\n\n"
-                               "| # | the seed says | we measure | criterion | verdict |\n|---|---|---|---|---|\n", profile);
+std::string markdown(const std::vector<Verdict>& verdicts, const std::string& profile, const std::string& title) {
+  std::string md = fmt::format("# {}\n\n| # | the seed says | we measure | criterion | verdict |\n|---|---|---|---|---|\n",
+                               title.empty() ? fmt::format("The seed's claims at profile `{}`", profile) : title);
   for (const Verdict& v : verdicts)
     md += fmt::format("| {} | {} | {} | {} | **{}** |\n", v.claim, v.statement, v.measured, v.criterion, v.verdict);
   return md;

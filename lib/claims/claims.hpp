@@ -31,7 +31,8 @@ struct Verdict {
 
 std::vector<Verdict> check_claims(const Evidence& e);
 
-/// The verdicts as a Markdown table (figures/validation.md).
-std::string markdown(const std::vector<Verdict>& verdicts, const std::string& profile);
+/// The verdicts as a Markdown table (figures/validation.md), under `title` (by default "The
+/// seed's claims at profile `<profile>`").
+std::string markdown(const std::vector<Verdict>& verdicts, const std::string& profile, const std::string& title = "");
 
 }  // namespace rbc::claims

@@ -8,7 +8,7 @@ namespace rbc::plot {
 std::map<std::string, std::string> poiseuille_figure(const Inputs&, const std::string&);
 std::map<std::string, std::string> single_cell_figure(const Inputs&, const std::string&);
 std::map<std::string, std::string> concentration_figure(const Inputs&, const std::string&);
-std::map<std::string, std::string> flux_adhesion_figure(const Inputs&, const std::string&);
+std::map<std::string, std::string> flux_adhesion_figure(const std::string& name, const Inputs&, const std::string&);
 std::map<std::string, std::string> streamlines_figure(const Inputs&, const std::string&);
 std::map<std::string, std::string> schematic_figure(const Inputs&, const std::string&);
 std::map<std::string, std::string> tradeoff_figure(const Inputs&, const std::string&);
@@ -20,6 +20,9 @@ FigureMaker curves(CurvesSpec spec) {
 FigureMaker snapshots(const std::string& name, SnapshotsSpec::Columns columns) {
   const SnapshotsSpec spec{name, columns};
   return [spec](const Inputs& in, const std::string& dir) { return snapshots_figure(spec, in, dir); };
+}
+FigureMaker flux_adhesion(const std::string& name) {
+  return [name](const Inputs& in, const std::string& dir) { return flux_adhesion_figure(name, in, dir); };
 }
 constexpr auto by_time = SnapshotsSpec::Columns::times;
 constexpr auto by_hematocrit = SnapshotsSpec::Columns::hematocrits;
@@ -34,7 +37,9 @@ const std::map<std::string, FigureMaker>& registry() {
       {"snapshots-dense", snapshots("snapshots-dense", by_time)},
       {"snapshots-ca0.9", snapshots("snapshots-ca0.9", by_hematocrit)},
       {"snapshots-ca9", snapshots("snapshots-ca9", by_hematocrit)},
-      {"flux-adhesion", &flux_adhesion_figure},
+      {"flux-adhesion", flux_adhesion("flux-adhesion")},
+      // Beyond the seed (make adhesion-range): Fig. 5 over the extended adhesion ladder.
+      {"adhesion-range", flux_adhesion("adhesion-range")},
       {"streamlines", &streamlines_figure},
       {"schematic", &schematic_figure},
       // The seed's figures 4, 3, 11, 12: against phi, panels by Ca, curves by eps_bar.
@@ -74,6 +79,7 @@ std::string figure_caption(const std::string& name) {
       {"snapshots-ca9", "Seed Fig. 7: configurations at Ca = 9, lambda = 1, phi = 0.1 (left) and 0.4 (right), adhesion energies 0 ... 158 (last snapshot)."},
       {"streamlines", "Seed Fig. 8: streamlines in the frame moving with the cells (contours of the stream function) at Ca = 9, phi = 0.1, five adhesion energies."},
       {"flux-adhesion", "Seed Fig. 5: maximal Qc/Q0 over phi against the adhesion energy (log axis), one curve per Ca, with the fitted optimal adhesion energy (open circles, horizontal bars: its error)."},
+      {"adhesion-range", "Beyond the seed (make adhesion-range): Fig. 5 over the seed's adhesion ladder extended, to twice and four times its largest energy at Ca = 25 and 90 and with 36.81, 73.63, 147.27 added at Ca = 0.9: maximal Qc/Q0 over phi against eps_bar, the fitted quadratic in ln eps_bar and eps_bar* (open circles)."},
       {"viscosity-capillary", "Seed Fig. 14: effective viscosity eta_eff/eta0 (left axis) and [eta] (right axis) against Ca at phi = 0.4, lambda = 1 and 10 (shear thinning). Points: the mean over placement seeds; bars: its standard error from their spread."},
       {"schematic", "Seed Fig. 15: the simulated channel: walls, periodic length, the imposed cell-free profile and one configuration of cells."},
       {"snapshots-dense", "Seed Fig. 10: membranes at phi = 0.46, Ca = 25, lambda = 1 for four adhesion energies at three times."},

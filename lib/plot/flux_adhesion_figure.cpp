@@ -1,5 +1,6 @@
 // Figure "flux-adhesion" (the seed's Fig. 5): the maximal Qc/Q0 over phi against eps_bar, one
-// curve per Ca. Points: each group's fitted maximum (rbc-fit hematocrit; groups whose flux has
+// curve per Ca; "adhesion-range" is the same figure over the extended ladder of
+// study/adhesion-range.toml. Points: each group's fitted maximum (rbc-fit hematocrit; groups whose flux has
 // no interior maximum have none and are left out); curves: the quadratic in ln eps_bar of
 // rbc-fit adhesion over its points, with eps_bar* marked where it is interior.
 #include <fmt/format.h>
@@ -15,17 +16,17 @@ namespace rbc::plot {
 
 using nlohmann::json;
 
-std::map<std::string, std::string> flux_adhesion_figure(const Inputs& in, const std::string& dir) {
+std::map<std::string, std::string> flux_adhesion_figure(const std::string& name, const Inputs& in, const std::string& dir) {
   const auto kind = [](const json& d) {
     return d.contains("fit") && d["fit"].is_string() ? d["fit"].get<std::string>() : std::string();
   };
   if (in.data.size() != 2 || !in.raws.empty() || kind(in.data[0]) == kind(in.data[1]))
-    throw std::invalid_argument("figure flux-adhesion takes one optimal_hematocrit and one optimal_adhesion fit");
+    throw std::invalid_argument("figure " + name + " takes one optimal_hematocrit and one optimal_adhesion fit");
   const bool first_maxima = kind(in.data[0]) == "optimal_hematocrit";
   const json& maxima_file = in.data[first_maxima ? 0 : 1];
   const json& adhesion_file = in.data[first_maxima ? 1 : 0];
   if (kind(maxima_file) != "optimal_hematocrit" || kind(adhesion_file) != "optimal_adhesion")
-    throw std::invalid_argument("figure flux-adhesion takes one optimal_hematocrit and one optimal_adhesion fit");
+    throw std::invalid_argument("figure " + name + " takes one optimal_hematocrit and one optimal_adhesion fit");
   const json* maxima = &maxima_file;
   const json* adhesion = &adhesion_file;
 
@@ -39,8 +40,8 @@ std::map<std::string, std::string> flux_adhesion_figure(const Inputs& in, const 
     if (eps > 0 && (min_positive == 0.0 || eps < min_positive)) min_positive = eps;
   }
   if (points.empty())
-    throw std::invalid_argument("figure flux-adhesion: no group of the hematocrit fit has an interior maximum");
-  const std::string data_path = dir + "/flux-adhesion.dat", fit_path = dir + "/flux-adhesion-fit.dat";
+    throw std::invalid_argument("figure " + name + ": no group of the hematocrit fit has an interior maximum");
+  const std::string data_path = dir + "/" + name + ".dat", fit_path = dir + "/" + name + "-fit.dat";
   std::ofstream data(data_path), curves(fit_path);
   data << "# eps_bar, max Qc/Q0, stderr: one block per Ca\n";
   curves << "# per Ca: the fitted curve (eps_bar, max Qc/Q0), then eps_bar* (x, y, x error)\n";

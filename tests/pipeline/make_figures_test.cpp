@@ -5,7 +5,8 @@
 // must find nothing to redo. Before that, a first `make` is interrupted as Ctrl-C would (SIGINT
 // to its process group) once some runs are done: the rerun must keep those and resume the
 // interrupted ones from their checkpoints. The smoke profile runs two placement seeds per point
-// of the replicated studies, and the fits must pool them.
+// of the replicated studies, and the fits must pool them. Then `make adhesion-range`, which
+// makes the one figure beyond the seed's.
 #include <gtest/gtest.h>
 
 #include <signal.h>
@@ -17,6 +18,7 @@
 #include <filesystem>
 #include <fstream>
 #include <map>
+#include <set>
 #include <sstream>
 #include <thread>
 
@@ -83,6 +85,27 @@ TEST(MakeFigures, TheSmokeProfileMakesEveryFigureAndTheClaimsTable) {
         << "an interrupted run started afresh";
   }
   EXPECT_FALSE(any_checkpoint(runs)) << "a checkpoint outlived its finished run";
+  // Beyond the seed: `make adhesion-range` shares flux-hematocrit's runs (the same scenes) and
+  // runs only the 70 of its extended ladder (7 energies x 5 phi x 2 seeds).
+  const auto validated = finished_runs(runs);
+  ASSERT_EQ(std::system((make + "adhesion-range > '" + (work / "range.log").string() + "' 2>&1").c_str()), 0)
+      << read(work / "range.log");
+  const auto ranged = finished_runs(runs);
+  EXPECT_EQ(ranged.size(), validated.size() + 70);
+  for (const auto& [raw, time] : validated)
+    EXPECT_TRUE(ranged.contains(raw) && ranged.at(raw) == time) << raw << " was redone";
+  const std::string range_claims = read(work / "figures" / "adhesion-range.md");
+  for (int claim = 1; claim <= 6; ++claim)
+    EXPECT_NE(range_claims.find("| " + std::to_string(claim) + " |"), std::string::npos) << "claim " << claim;
+  EXPECT_EQ(range_claims.find("| 7 |"), std::string::npos) << range_claims;
+  const nlohmann::json range_fit =
+      nlohmann::json::parse(read(work / "fits" / "smoke" / "adhesion-range-hematocrit.json"));
+  std::set<double> ca90_energies;
+  for (const auto& g : range_fit["groups"])
+    if (g["case"]["capillary"] == 90.0) ca90_energies.insert(g["case"]["adhesion_energy"].get<double>());
+  EXPECT_EQ(ca90_energies, (std::set<double>{0, 132.55, 265.09, 530.18, 1060.37, 2120.74, 4241.48}));
+  ASSERT_EQ(std::system((make + "adhesion-range --question > /dev/null 2>&1").c_str()), 0)
+      << "a second make adhesion-range would redo work";
   for (const std::string& name : rbc::plot::figure_names())
     for (const char* ext : {".pdf", ".png"}) {
       if (name == "tradeoff") continue;  // made by `make tradeoff`, not by validate (unit_fit tests it)

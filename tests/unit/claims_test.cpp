@@ -67,6 +67,8 @@ TEST(Claims, BreakUpRatesNeedLongRuns) {
   e.dense_runs = {dense(0, 1.5, 50), dense(36.81, 0.0, 50), dense(1060.37, 0.0, 50)};
   EXPECT_EQ(find(check_claims(e), 10).verdict, "not reproduced");
   EXPECT_NE(markdown(check_claims(e), "quick").find("| 10 |"), std::string::npos);
+  EXPECT_EQ(markdown(check_claims(e), "quick").rfind("# The seed's claims at profile `quick`\n", 0), 0u);
+  EXPECT_EQ(markdown(check_claims(e), "quick", "Claims on a wider ladder").rfind("# Claims on a wider ladder\n", 0), 0u);
 }
 
 TEST(Claims, ShearThinningAndMergingAtHighCa) {
