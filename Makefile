@@ -127,10 +127,12 @@ $(RUNS)/%.mk: study/%.toml $(PROFILE_FILE) $(wildcard $(SEEDS_FILE)) | build
 
 # Points whose finished seeds disagree beyond the profile's target get more seeds
 # (study/top_up.hpp); the next `make figures` or `make validate` runs only those. Studies in
-# turn, so one writer at a time.
+# turn, so one writer at a time. TOP_UP_STUDIES=adhesion-range tops up that study's points
+# instead (then `make adhesion-range` runs them).
+TOP_UP_STUDIES ?= $(FIGURE_STUDIES)
 top-up: | build
 	@mkdir -p $(RUNS)
-	@for s in $(FIGURE_STUDIES); do \
+	@for s in $(TOP_UP_STUDIES); do \
 	  $(BIN)/rbc-study study/$$s.toml --profile $(PROFILE_FILE) --runs $(RUNS) --seeds $(SEEDS_FILE) --top-up || exit 1; \
 	done
 

@@ -194,7 +194,7 @@ Study expand(const std::string& study_path, const std::string& profile_path, con
   if (const auto* meta = study["study"].as_table()) {
     for (auto&& [key, node] : *meta) {
       const std::string k(key.str());
-      if (k != "name" && k != "description" && k != "cases_of" && k != "replicated")
+      if (k != "name" && k != "description" && k != "cases_of" && k != "extends" && k != "replicated")
         fail(study_path + ": unknown key study." + k);
       if (k == "replicated" ? !node.is_boolean() : !node.is_string())
         fail(study_path + ": study." + k + (k == "replicated" ? " must be true or false" : " must be a string"));
@@ -203,8 +203,10 @@ Study expand(const std::string& study_path, const std::string& profile_path, con
     out.description = (*meta)["description"].value_or(std::string());
   }
   if (out.name.empty()) fail(study_path + ": study.name is missing");
+  const auto extends = study["study"]["extends"].value<std::string>();
   if (const auto of = study["study"]["cases_of"].value<std::string>()) {
     if (*of == out.name) fail(study_path + ": cases_of names the study itself");
+    if (extends) fail(study_path + ": give study.cases_of or study.extends, not both");
     Study selected = select_cases(study, study_path, *of, profile_path, extra);
     selected.name = out.name;
     selected.description = out.description;
@@ -213,6 +215,20 @@ Study expand(const std::string& study_path, const std::string& profile_path, con
   if (study.contains("select")) fail(study_path + ": [select] needs study.cases_of");
   out.replicated = study["study"]["replicated"].value_or(false);
   if (!out.replicated) seeds = 1;
+  std::set<std::string> names;
+  // A study that extends another runs that study's cases as it runs them (the same directories),
+  // then the points of its own sweep that are new.
+  if (extends) {
+    if (*extends == out.name) fail(study_path + ": extends names the study itself");
+    const std::filesystem::path other = std::filesystem::path(study_path).parent_path() / (*extends + ".toml");
+    if (!std::filesystem::exists(other))
+      fail(study_path + ": extends names " + *extends + ", but " + other.string() + " does not exist");
+    const toml::table other_study = parse_file(other.string());
+    if (other_study["study"]["cases_of"] || other_study["study"]["extends"])
+      fail(study_path + ": extends must name a study with its own sweep only, and " + *extends + " has cases_of or extends itself");
+    for (Case& c : expand(other.string(), profile_path, extra).cases)
+      if (names.insert(c.name).second) out.cases.push_back(std::move(c));
+  }
 
   toml::table defaults = toml::parse(units::to_toml(units::Scene{}));
   toml::table reference_table = defaults;
@@ -231,7 +247,6 @@ Study expand(const std::string& study_path, const std::string& profile_path, con
   if (const auto* list = study["sweep"].as_array())
     for (auto& g : *list) groups.push_back(*g.as_table());
   if (groups.empty()) groups.emplace_back();
-  std::set<std::string> names;
   for (const toml::table& sweep : groups) {
     std::vector<std::pair<std::string, std::vector<const toml::node*>>> axes;
     for (auto&& [key, node] : sweep) {

@@ -17,6 +17,11 @@
 // The other study is study/<cases_of>.toml beside this file, expanded under the same profile;
 // its cases keep their directories (a directory is named by the parameters), so no run is
 // repeated.
+// A study that adds points to another study's names it and sweeps only what it adds:
+//     [study]  name = "...", description = "...", extends = "<other study's name>"
+//     [base.<section>] ..., [[sweep]] ...       (as above; the other's [base] is not inherited)
+// Its cases are the other study's, as that study runs them (same scenes, same directories),
+// then the points of its own sweep that are not among them.
 // Replicas: a study whose points are averages read as functions of the parameters (fits,
 // curves) says `replicated = true` in [study]; the profile's
 //     [replicas]  seeds = N          (default 1)

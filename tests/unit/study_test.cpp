@@ -142,6 +142,60 @@ cases_of = "all"
   EXPECT_EQ(expand(every, profile).cases.size(), all.cases.size());
 }
 
+// A study that extends another: that study's cases unchanged (so the same runs), then the new
+// points of its own sweep; a point both name is one case.
+TEST(Study, ExtendingAStudyAddsItsNewPointsToThatStudysCases) {
+  Files f;
+  f.write("ladder.toml", R"([study]
+name = "ladder"
+replicated = true
+[base.flow]
+reynolds = 1.0
+[[sweep]]
+"flow.capillary" = [25.0]
+"adhesion.energy" = [0.0, 36.81]
+"cells.hematocrit" = [0.1, 0.4]
+[[sweep]]
+"flow.capillary" = [0.9]
+"flow.reynolds" = [0.4]
+"adhesion.energy" = [220.91]
+"cells.hematocrit" = [0.1]
+)");
+  const auto profile = f.write("p.toml", "[run]\nstrain = 2.0\n[replicas]\nseeds = 2\n");
+  const auto longer = f.write("longer.toml", R"([study]
+name = "longer"
+extends = "ladder"
+replicated = true
+[base.flow]
+reynolds = 1.0
+[[sweep]]
+"flow.capillary" = [25.0]
+"adhesion.energy" = [36.81, 441.82]
+"cells.hematocrit" = [0.1, 0.4]
+)");
+  const Study ladder = expand((f.dir / "ladder.toml").string(), profile);
+  const Study s = expand(longer, profile);
+  EXPECT_EQ(s.name, "longer");
+  ASSERT_EQ(ladder.cases.size(), 10u);  // 5 points x 2 seeds
+  ASSERT_EQ(s.cases.size(), ladder.cases.size() + 4);  // 441.82 at two phi, two seeds each
+  for (std::size_t i = 0; i < ladder.cases.size(); ++i) {
+    EXPECT_EQ(s.cases[i].name, ladder.cases[i].name);
+    EXPECT_EQ(s.cases[i].scene_text, ladder.cases[i].scene_text);
+  }
+  for (std::size_t i = ladder.cases.size(); i < s.cases.size(); ++i) {
+    EXPECT_DOUBLE_EQ(s.cases[i].scene.adhesion.energy, 441.82) << s.cases[i].name;
+    EXPECT_DOUBLE_EQ(s.cases[i].scene.flow.reynolds, 1.0);
+  }
+  const auto self = f.write("self.toml", "[study]\nname = \"self\"\nextends = \"self\"\n");
+  EXPECT_THROW(expand(self, profile), std::invalid_argument);
+  const auto none = f.write("none.toml", "[study]\nname = \"none\"\nextends = \"nowhere\"\n");
+  EXPECT_THROW(expand(none, profile), std::invalid_argument);
+  const auto both = f.write("both.toml", "[study]\nname = \"both\"\nextends = \"ladder\"\ncases_of = \"ladder\"\n");
+  EXPECT_THROW(expand(both, profile), std::invalid_argument);
+  const auto chained = f.write("chained.toml", "[study]\nname = \"chained\"\nextends = \"longer\"\n");
+  EXPECT_THROW(expand(chained, profile), std::invalid_argument);
+}
+
 // Replicas: the profile's seeds per point for a replicated study, each a case (and directory)
 // of its own; studies that are not replicated, and cases_of selections that are not, get the
 // first seed only.
