@@ -52,6 +52,26 @@ std::map<double, std::map<double, const json*>> by_ca_eps(const json& fit) {
 double span(const json& avg) { return avg["strain"].get<double>() - avg["steady_from"].get<double>(); }
 constexpr double min_span = 20.0;
 
+// An optimum that the data show, not only the fitted curve: the group's fit has an interior
+// extreme and some point of its data lies significantly beyond both end points (above them
+// for a maximum, kind = +1; below them for a minimum, kind = -1). A quadratic in ln eps_bar
+// puts its vertex inside the range whenever it curves the right way, even over data that only
+// rise: at Ca = 0.9 and phi = 0.46 [eta] goes 2.66, 2.87, ..., 4.69 over eps_bar = 5.2 ... 220.91
+// (make adhesion-range, quick) and the vertex falls at 8.5, next to the first point.
+bool shown_by_data(const json& group, const std::string& value, int kind) {
+  if (group["shape"] != "interior" || !group.contains("data")) return false;
+  const json& d = group["data"];
+  const auto at = [&](const json& p) { return Value{p[value].get<double>(), p["stderr"].get<double>()}; };
+  for (std::size_t i = 1; i + 1 < d.size(); ++i)
+    if (kind * compare(at(d[i]), at(d.front())) > 0 && kind * compare(at(d[i]), at(d.back())) > 0) return true;
+  return false;
+}
+
+std::string shape_of(const json& group, bool shown) {
+  const std::string shape = group["shape"].get<std::string>();
+  return shape == "interior" && !shown ? "interior fit, not shown by the data" : shape;
+}
+
 Verdict missing(int claim, const std::string& statement, const std::string& what) {
   return {claim, statement, "no data: " + what, "", not_resolved};
 }
@@ -90,14 +110,16 @@ Verdict claim3(const Evidence& e) {
   const json* g = groups(e.adhesion_fit);
   if (!g || g->empty()) return missing(3, s, "no optimal-adhesion fit");
   std::vector<std::pair<double, Value>> stars;
-  int interior = 0;
+  int interior = 0, vertices = 0;  // optima the data show; fits with any interior vertex
   std::string measured;
   for (const json& x : *g) {
     const double ca = x["case"]["capillary"].get<double>();
     const Value v = value(x["adhesion_energy_star"]);
-    interior += x["shape"] == "interior";
-    if (v.ok()) stars.emplace_back(ca, v);
-    measured += fmt::format("{}Ca {}: {} ({})", measured.empty() ? "" : "; ", ca, show(v), x["shape"].get<std::string>());
+    const bool shown = shown_by_data(x, "max_flux_ratio", +1);
+    interior += shown;
+    vertices += x["shape"] == "interior";
+    if (shown && v.ok()) stars.emplace_back(ca, v);
+    measured += fmt::format("{}Ca {}: {} ({})", measured.empty() ? "" : "; ", ca, show(v), shape_of(x, shown));
   }
   std::sort(stars.begin(), stars.end(), [](auto& a, auto& b) { return a.first < b.first; });
   bool grows = stars.size() >= 2, falls = false;
@@ -109,8 +131,8 @@ Verdict claim3(const Evidence& e) {
   const bool rising = grows && stars.size() >= 2 && compare(stars.back().second, stars.front().second) > 0;
   const bool all = interior == static_cast<int>(g->size());
   return {3, s, "eps_bar*: " + measured,
-          "reproduced if every Ca has an interior eps_bar* and eps_bar* rises significantly from the lowest to the highest Ca without a significant fall",
-          all && rising ? reproduced : (interior == 0 || falls) && g->size() >= 2 ? not_reproduced : not_resolved};
+          "reproduced if every Ca has an interior eps_bar* that its data show (a point significantly above both ends of the eps_bar range) and eps_bar* rises significantly from the lowest to the highest Ca without a significant fall; not reproduced if no Ca's fit has an interior maximum, or eps_bar* falls significantly from one Ca to the next",
+          all && rising ? reproduced : (vertices == 0 || falls) && g->size() >= 2 ? not_reproduced : not_resolved};
 }
 
 Verdict claim4(const Evidence& e) {
@@ -175,7 +197,8 @@ Verdict claim6(const Evidence& e) {
     for (const json& x : *g) {
       if (std::abs(x["case"]["hematocrit"].get<double>() - 0.46) > 0.01) continue;
       ++count;
-      interior += x["shape"] == "interior";
+      const bool shown = shown_by_data(x, "normalized_viscosity", -1);
+      interior += shown;
       if ((x["shape"] == "rising" || x["shape"] == "falling") && x["data"].size() >= 2) {
         const json& d = x["data"];
         const Value first{d.front()["normalized_viscosity"].get<double>(), d.front()["stderr"].get<double>()};
@@ -183,15 +206,15 @@ Verdict claim6(const Evidence& e) {
         resolved_monotonic += compare(first, last) != 0;
       }
       const Value v = value(x["adhesion_energy_star"]);
-      if (v.ok()) minima.emplace_back(x["case"]["capillary"].get<double>(), v);
-      measured += fmt::format("{}Ca {}: {} ({})", measured.empty() ? "" : "; ", x["case"]["capillary"].get<double>(), show(v), x["shape"].get<std::string>());
+      if (shown && v.ok()) minima.emplace_back(x["case"]["capillary"].get<double>(), v);
+      measured += fmt::format("{}Ca {}: {} ({})", measured.empty() ? "" : "; ", x["case"]["capillary"].get<double>(), show(v), shape_of(x, shown));
     }
   if (count == 0) return missing(6, s, "a minimal-viscosity fit at phi = 0.46");
   bool differs = false;
   for (std::size_t a = 0; a < minima.size(); ++a)
     for (std::size_t b = a + 1; b < minima.size(); ++b) differs = differs || compare(minima[a].second, minima[b].second) != 0;
   return {6, s, "eps_bar of minimal [eta]: " + measured,
-          "reproduced if every Ca has an interior minimum and two of them differ significantly; not reproduced if every Ca's [eta] is monotonic in eps_bar with its end values significantly apart",
+          "reproduced if every Ca has an interior minimum that its data show (a point significantly below both ends of the eps_bar range) and two of them differ significantly; not reproduced if every Ca's [eta] is monotonic in eps_bar with its end values significantly apart",
           interior == count && differs ? reproduced : resolved_monotonic == count ? not_reproduced : not_resolved};
 }
 

@@ -85,6 +85,51 @@ TEST(Claims, ShearThinningAndMergingAtHighCa) {
   EXPECT_EQ(find(check_claims(e), 7).verdict, "not resolved");  // no lambda = 10 sweep
 }
 
+// A group of rbc-fit adhesion (value "max_flux_ratio") or viscosity ("normalized_viscosity", at
+// phi = 0.46): its fitted shape and optimum, and its data as (eps_bar, value), errors 0.005
+// (flux) or 0.05 ([eta]).
+json optimum(double ca, const char* shape, double star, double star_err, const char* value,
+             std::vector<std::pair<double, double>> data) {
+  json g{{"case", {{"capillary", ca}, {"hematocrit", 0.46}}}, {"shape", shape}, {"data", json::array()}};
+  g["adhesion_energy_star"] = std::string(shape) == "interior" ? estimate(star, star_err) : json(nullptr);
+  const double err = std::string(value) == "max_flux_ratio" ? 0.005 : 0.05;
+  for (const auto& [eps, y] : data) g["data"].push_back({{"adhesion_energy", eps}, {value, y}, {"stderr", err}});
+  return g;
+}
+
+// Claim 3 needs an optimum at every Ca that the data show, not only the quadratic's vertex,
+// and eps_bar* growing with Ca.
+TEST(Claims, OptimalAdhesionMustBeShownByTheDataAndGrowWithCa) {
+  const auto peaked = [](double ca, double star, double err) {
+    return optimum(ca, "interior", star, err, "max_flux_ratio", {{0.5 * star, 0.28}, {star, 0.30}, {4 * star, 0.27}});
+  };
+  Evidence e;
+  e.adhesion_fit = {{"groups", {peaked(9, 60, 10), peaked(25, 140, 20), peaked(90, 500, 100)}}};
+  EXPECT_EQ(find(check_claims(e), 3).verdict, "reproduced");
+  // Ca = 90's flux only rises (by less than its errors): its vertex is the fit's, not the data's.
+  e.adhesion_fit["groups"][2] = optimum(90, "interior", 500, 100, "max_flux_ratio", {{132, 0.27}, {530, 0.275}, {4241, 0.28}});
+  EXPECT_EQ(find(check_claims(e), 3).verdict, "not resolved");
+  EXPECT_NE(find(check_claims(e), 3).measured.find("not shown by the data"), std::string::npos);
+  // An optimum that moves to lower eps_bar as Ca grows.
+  e.adhesion_fit["groups"][2] = peaked(90, 30, 5);
+  EXPECT_EQ(find(check_claims(e), 3).verdict, "not reproduced");
+  // No fit has an interior maximum.
+  e.adhesion_fit = {{"groups", {optimum(9, "falling", 0, 0, "max_flux_ratio", {{27.5, 0.3}, {158, 0.2}}),
+                                optimum(25, "rising", 0, 0, "max_flux_ratio", {{36.81, 0.2}, {220.91, 0.3}})}}};
+  EXPECT_EQ(find(check_claims(e), 3).verdict, "not reproduced");
+}
+
+// Claim 6 likewise: a minimum of [eta] at phi = 0.46 that the data show, at two Ca that differ.
+TEST(Claims, ViscosityMinimumMustBeShownByTheData) {
+  Evidence e;
+  e.viscosity_fit = {{"groups", {optimum(9, "interior", 50, 10, "normalized_viscosity", {{27.5, 2.3}, {53, 2.1}, {158, 2.7}}),
+                                 optimum(25, "interior", 140, 20, "normalized_viscosity", {{36.81, 2.5}, {147, 2.0}, {883, 3.1}})}}};
+  EXPECT_EQ(find(check_claims(e), 6).verdict, "reproduced");
+  // Rising [eta] whose quadratic puts its vertex next to the first point.
+  e.viscosity_fit["groups"][0] = optimum(9, "interior", 8, 3, "normalized_viscosity", {{5.2, 2.1}, {15.1, 2.3}, {158, 2.7}});
+  EXPECT_EQ(find(check_claims(e), 6).verdict, "not resolved");
+}
+
 // Replicas are pooled before judging: two seeds that agree change nothing; two whose lambda = 10
 // values at Ca = 90 lie 0.3 apart leave their mean (2.30) within its error of the other curve's.
 TEST(Claims, ReplicasArePooledBeforeJudging) {
