@@ -86,12 +86,13 @@ TEST(MakeFigures, TheSmokeProfileMakesEveryFigureAndTheClaimsTable) {
   }
   EXPECT_FALSE(any_checkpoint(runs)) << "a checkpoint outlived its finished run";
   // Beyond the seed: `make adhesion-range` shares flux-hematocrit's runs (the same scenes) and
-  // runs only the 70 of its extended ladder (7 energies x 5 phi x 2 seeds).
+  // runs only the 70 of its extended ladder (7 energies x 5 phi x 2 seeds), less the two that
+  // viscosity-capillary has made already (Ca = 0.9, eps_bar = 36.81, phi = 0.4).
   const auto validated = finished_runs(runs);
   ASSERT_EQ(std::system((make + "adhesion-range > '" + (work / "range.log").string() + "' 2>&1").c_str()), 0)
       << read(work / "range.log");
   const auto ranged = finished_runs(runs);
-  EXPECT_EQ(ranged.size(), validated.size() + 70);
+  EXPECT_EQ(ranged.size(), validated.size() + 68);
   for (const auto& [raw, time] : validated)
     EXPECT_TRUE(ranged.contains(raw) && ranged.at(raw) == time) << raw << " was redone";
   const std::string range_claims = read(work / "figures" / "adhesion-range.md");
