@@ -1,6 +1,7 @@
-// The shipped profiles against the shipped figure studies: every case `make figures` runs under
-// smoke, quick or paper derives to lattice parameters (Mach, tau, cells: units::derive refuses
-// the impossible), and its membrane springs stay within the stiffness that was measured stable
+// The shipped profiles against the shipped figure studies (and adhesion-range, beyond the seed's
+// figures): every case `make figures` or `make adhesion-range` runs under smoke, quick or paper
+// derives to lattice parameters (Mach, tau, cells: units::derive refuses the impossible), and
+// its membrane springs stay within the stiffness that was measured stable
 // at its resolution. The explicit coupling bounds k_l / nu0 (units/lattice_parameters.hpp):
 // dense adhesive suspensions at R0 = 5 went unstable from 1.75 (docs/validation.md); at R0 = 6
 // (smoke) 1.45 held and 2.9 did not (make reynolds PROFILE=smoke); at R0 = 8 (quick) and 15
@@ -27,8 +28,9 @@ namespace fs = std::filesystem;
 /// Re = 0.8 from R0 = 8).
 double measured_stable_spring_ratio(double radius_lattice) { return radius_lattice < 8 ? 1.46 : 2.91; }
 
-/// The studies `make figures` runs: all but table1 (no runs) and the three measurements of
-/// numerical knobs (tradeoff, extremes, reynolds), which probe the limits on purpose.
+/// The studies of `make figures` and `make adhesion-range`: all but table1 (no runs) and the
+/// three measurements of numerical knobs (tradeoff, extremes, reynolds), which probe the limits
+/// on purpose.
 std::vector<fs::path> figure_studies() {
   const std::set<std::string> measurements{"table1", "tradeoff", "extremes", "reynolds"};
   std::vector<fs::path> out;
