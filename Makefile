@@ -18,6 +18,8 @@
 #   make adhesion-range beyond the seed: its adhesion ladder extended (study/adhesion-range.toml) and
 #                       claims 1-6 judged on it: figures/adhesion-range.md, .pdf (70 runs beyond
 #                       flux-hematocrit's)
+#   make shear-thinning beyond the seed: claim 7 at lambda = 1 and R0 = 15
+#                       (study/shear-thinning.toml): figures/shear-thinning.md (24 runs, 4.2 CPU h at quick)
 #   make top-up         after the runs: more seeds for the points whose seeds disagree beyond the
 #                       profile's [replicas] target_error (up to max_seeds; runs/PROFILE/seeds.json)
 #   make adaptive       make validate and make top-up in turn until no point needs more seeds
@@ -45,10 +47,11 @@ PROFILE_FILE := study/profiles/$(PROFILE).toml
 # Seeds beyond the profile's, per point (written by `make top-up`, read by every expansion).
 SEEDS_FILE := $(RUNS)/seeds.json
 # Every study but table1 (which has no runs); a figure's runs are those of its study. The
-# tradeoff, extremes, reynolds and adhesion-range studies are not a figure's: `make tradeoff`,
-# `make extremes`, `make reynolds` and `make adhesion-range` run them.
+# tradeoff, extremes, reynolds, adhesion-range and shear-thinning studies are not a figure's:
+# `make tradeoff`, `make extremes`, `make reynolds`, `make adhesion-range` and
+# `make shear-thinning` run them.
 STUDIES := $(filter-out table1,$(basename $(notdir $(wildcard study/*.toml))))
-FIGURE_STUDIES := $(filter-out tradeoff extremes reynolds adhesion-range,$(STUDIES))
+FIGURE_STUDIES := $(filter-out tradeoff extremes reynolds adhesion-range shear-thinning,$(STUDIES))
 # The seed's figures 1-15 in its order, then the two validation figures.
 FIGURES := snapshots-lambda1 snapshots-lambda10 flux-hematocrit-lambda10 flux-hematocrit \
            flux-adhesion snapshots-ca0.9 snapshots-ca9 streamlines concentration-dense \
@@ -60,7 +63,7 @@ PACKAGES := cmake g++ make libeigen3-dev libhdf5-dev libgsl-dev gnuplot-nox libc
             libtomlplusplus-dev nlohmann-json3-dev libfmt-dev libgtest-dev libgmock-dev \
             libbenchmark-dev
 
-.PHONY: all build deps test test-sanitize test-float tradeoff extremes reynolds adhesion-range figures fits validate top-up adaptive submit bench clean clean-runs $(FIGURES:%=figure-%)
+.PHONY: all build deps test test-sanitize test-float tradeoff extremes reynolds adhesion-range shear-thinning figures fits validate top-up adaptive submit bench clean clean-runs $(FIGURES:%=figure-%)
 .DELETE_ON_ERROR:
 # Keep every run file: init.h5 and raw.h5 are intermediate to Make but are results to us.
 .SECONDARY:
@@ -117,7 +120,7 @@ figures: $(FIGURES:%=figure-%)
 
 # The studies' case lists; rebuilt (with their scene files) when a study or the profile
 # changes. Only read when a goal needs runs, so `make test` does not expand studies.
-ifneq ($(filter figures figure-% validate fits/% tradeoff extremes reynolds adhesion-range submit,$(MAKECMDGOALS)),)
+ifneq ($(filter figures figure-% validate fits/% tradeoff extremes reynolds adhesion-range shear-thinning submit,$(MAKECMDGOALS)),)
 include $(STUDIES:%=$(RUNS)/%.mk)
 endif
 
@@ -258,6 +261,14 @@ $(FIG_DIR)/adhesion-range.pdf: $(FITS_DIR)/adhesion-range-hematocrit.json $(FITS
     figures/adhesion-range.gp figures/flux-adhesion.gp | build
 	@mkdir -p $(FIG_DIR)
 	$(BIN)/rbc-plot adhesion-range $(filter %.json,$^) --script figures/adhesion-range.gp -o $@ --overwrite
+# Beyond the seed: claim 7 (shear thinning) judged on its lambda = 1 curves at R0 = 15,
+# where the quick profile's R0 = 8 finds a rise (its lambda = 10 part needs the whole Ca sweep).
+shear-thinning: $(FIG_DIR)/shear-thinning.md
+$(FIG_DIR)/shear-thinning.md: $(shear-thinning_CASES:%=%/avg.json) | build
+	@mkdir -p $(FIG_DIR)
+	$(BIN)/rbc-validate --profile $(PROFILE) -o $@ --overwrite --claims 7 \
+	  --title "Claim 7 at lambda = 1 and R0 = 15 (study/shear-thinning.toml), profile \`$(PROFILE)\`" \
+	  --capillary-runs $(filter %.json,$^)
 
 # The profile's runs on SLURM: one job array, a task per case (make of its avg.json: init, run,
 # averages; one CPU each), then one job, once the whole array has ended, that makes the fits,

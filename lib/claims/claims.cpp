@@ -233,7 +233,9 @@ std::map<double, std::map<double, std::map<double, Value>>> relative_viscosity_b
 Verdict claim7(const Evidence& e) {
   const std::string s = "Shear thinning: eta_eff falls with Ca; at lambda = 1 the curves for different eps_bar merge at high Ca, at lambda = 10 they do not";
   const auto m = relative_viscosity_by_lambda(e.capillary_runs);
-  if (!m.count(1.0) || !m.count(10.0)) return missing(7, s, "the Ca sweep at phi = 0.4 for lambda = 1 and 10");
+  // Without lambda = 10 (make shear-thinning runs lambda = 1 only) the thinning and the merging
+  // at lambda = 1 are still judged: a curve that rises refutes the claim by itself.
+  if (!m.count(1.0)) return missing(7, s, "the Ca sweep at phi = 0.4 for lambda = 1");
   int curves = 0, thinning = 0, thickening = 0;
   std::map<double, bool> apart;  // lambda -> some eps_bar pair significantly apart at the largest Ca
   std::string measured;
@@ -241,6 +243,7 @@ Verdict claim7(const Evidence& e) {
     double top = 0;
     for (const auto& [eps, by_ca] : by_eps) top = std::max(top, by_ca.rbegin()->first);
     std::vector<std::pair<double, Value>> at_top;
+    std::string values;
     for (const auto& [eps, by_ca] : by_eps) {
       if (by_ca.size() < 2) continue;
       ++curves;
@@ -248,19 +251,19 @@ Verdict claim7(const Evidence& e) {
       thinning += c > 0;
       thickening += c < 0;
       if (by_ca.rbegin()->first == top) at_top.emplace_back(eps, by_ca.rbegin()->second);
+      values += fmt::format("{}eps_bar {}: {} at Ca = {} to {} at Ca = {}", values.empty() ? "" : ", ", eps,
+                            show(by_ca.begin()->second), by_ca.begin()->first, show(by_ca.rbegin()->second), by_ca.rbegin()->first);
     }
     apart[lambda] = false;
-    std::string values;
-    for (std::size_t a = 0; a < at_top.size(); ++a) {
-      values += fmt::format("{}{} (eps_bar {})", values.empty() ? "" : ", ", show(at_top[a].second), at_top[a].first);
+    for (std::size_t a = 0; a < at_top.size(); ++a)
       for (std::size_t b = a + 1; b < at_top.size(); ++b)
         apart[lambda] = apart[lambda] || compare(at_top[a].second, at_top[b].second) != 0;
-    }
-    measured += fmt::format("{}lambda = {}: eta_eff/eta0 at Ca = {}: {}", measured.empty() ? "" : "; ", lambda, top, values);
+    measured += fmt::format("{}lambda = {}, eta_eff/eta0: {}", measured.empty() ? "" : "; ", lambda, values);
   }
+  if (!m.count(10.0)) measured += "; lambda = 10 not run";
   measured = fmt::format("{} of {} (lambda, eps_bar) curves fall significantly from the smallest to the largest Ca, {} rise; ",
                          thinning, curves, thickening) + measured;
-  const bool merged1 = !apart[1.0], apart10 = apart[10.0];
+  const bool merged1 = !apart[1.0], apart10 = m.count(10.0) && apart[10.0];
   return {7, s, measured,
           "reproduced if every curve falls significantly from the smallest to the largest Ca, no two eps_bar differ significantly at the largest Ca at lambda = 1, and two do at lambda = 10; not reproduced if a curve rises significantly or two eps_bar differ significantly at the largest Ca at lambda = 1",
           thinning == curves && merged1 && apart10 ? reproduced : thickening > 0 || !merged1 ? not_reproduced : not_resolved};

@@ -194,10 +194,14 @@ Study expand(const std::string& study_path, const std::string& profile_path, con
   if (const auto* meta = study["study"].as_table()) {
     for (auto&& [key, node] : *meta) {
       const std::string k(key.str());
-      if (k != "name" && k != "description" && k != "cases_of" && k != "extends" && k != "replicated")
+      if (k != "name" && k != "description" && k != "cases_of" && k != "extends" && k != "replicated" && k != "seeds")
         fail(study_path + ": unknown key study." + k);
-      if (k == "replicated" ? !node.is_boolean() : !node.is_string())
+      if (k == "seeds") {
+        const auto n = node.value<std::int64_t>();
+        if (!node.is_integer() || !n || *n < 1 || *n > 100) fail(study_path + ": study.seeds must be an integer from 1 to 100");
+      } else if (k == "replicated" ? !node.is_boolean() : !node.is_string()) {
         fail(study_path + ": study." + k + (k == "replicated" ? " must be true or false" : " must be a string"));
+      }
     }
     out.name = (*meta)["name"].value_or(std::string());
     out.description = (*meta)["description"].value_or(std::string());
@@ -215,6 +219,14 @@ Study expand(const std::string& study_path, const std::string& profile_path, con
   if (study.contains("select")) fail(study_path + ": [select] needs study.cases_of");
   out.replicated = study["study"]["replicated"].value_or(false);
   if (!out.replicated) seeds = 1;
+  // A study whose observable scatters more between realisations than the profile's seeds
+  // resolve asks for more (never fewer); a top-up may still go beyond them.
+  if (const auto own = study["study"]["seeds"].value<std::int64_t>()) {
+    if (!out.replicated) fail(study_path + ": study.seeds needs replicated = true");
+    seeds = std::max(seeds, static_cast<int>(*own));
+    out.replicas.seeds = seeds;
+    out.replicas.max_seeds = std::max(out.replicas.max_seeds, seeds);
+  }
   std::set<std::string> names;
   // A study that extends another runs that study's cases as it runs them (the same directories),
   // then the points of its own sweep that are new.

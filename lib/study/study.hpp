@@ -30,7 +30,8 @@
 // and the spread of the realisations is 10-15x the block-averaging error of one run
 // (docs/accuracy.md); the fits and figures pool the replicas (run/replicas.hpp). A study that
 // is not replicated, or takes cases_of one without being replicated itself, gets each point's
-// first seed only (a snapshot shows one realisation).
+// first seed only (a snapshot shows one realisation). A replicated study may ask for more:
+//     [study]  seeds = N             (at least N per point; the profile's if that is more)
 // Top-up: where a point's seeds disagree, more of them (study/top_up.hpp). The profile bounds it,
 //     [replicas]  seeds = N, max_seeds = M, target_error = e
 // and runs/<profile>/seeds.json (written by `rbc-study --top-up`, read through `extra`) names

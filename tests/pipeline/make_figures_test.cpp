@@ -144,4 +144,43 @@ TEST(MakeFigures, TheSmokeProfileMakesEveryFigureAndTheClaimsTable) {
   fs::remove_all(work);
 }
 
+// `make shear-thinning` runs its study at R0 = 15 and Re = 1 whatever the profile (pinned), then
+// judges claim 7 on those runs alone. Its 24 runs are ~12 s each at smoke (R0 = 15: 38 000 steps a
+// strain unit), minutes under the sanitizers, so this checks the wiring by a dry run; the
+// judging of lambda = 1 alone is Claims.ShearThinningAndMergingAtHighCa.
+TEST(MakeFigures, ShearThinningRunsItsStudyAtRadiusFifteenAndJudgesClaimSevenOnIt) {
+  const fs::path work = fs::temp_directory_path() / "rbc_make_shear_thinning";
+  fs::remove_all(work);
+  fs::create_directories(work);
+  const std::string make = "env -u MAKEFLAGS -u MFLAGS -u MAKELEVEL make -C '" RBC_SOURCE_DIR "' --no-print-directory PROFILE=smoke JOBS=2 SKIP_BUILD=1 WORK='" +
+                           work.string() + "' BUILD='" RBC_BUILD_DIR "' ";
+  ASSERT_EQ(std::system((make + "-n shear-thinning > '" + (work / "plan.log").string() + "' 2>&1").c_str()), 0)
+      << read(work / "plan.log");
+  std::istringstream plan(read(work / "plan.log"));
+  int simulations = 0, at_fifteen = 0, judged = 0;
+  for (std::string line; std::getline(plan, line);) {
+    if (line.find("bin/rbc-simulate ") != std::string::npos) {
+      ++simulations;
+      at_fifteen += line.find("_reynolds1_radius_lattice15/") != std::string::npos;
+    }
+    if (line.find("bin/rbc-validate ") != std::string::npos) {
+      ++judged;
+      EXPECT_NE(line.find("--claims 7 "), std::string::npos) << line;
+    }
+  }
+  // Ca 0.9, 9, 25, 90 without adhesion and Ca 0.9, 90 at eps_bar = 36.81, four seeds each (the
+  // study's own, above smoke's two).
+  EXPECT_EQ(simulations, 24);
+  EXPECT_EQ(at_fifteen, 24);
+  EXPECT_EQ(judged, 1);
+  const std::string runs_of_claim = read(work / "plan.log");
+  const std::size_t from = runs_of_claim.find("--capillary-runs");
+  ASSERT_NE(from, std::string::npos);
+  std::size_t listed = 0;
+  for (std::size_t at = runs_of_claim.find("/avg.json", from); at != std::string::npos; at = runs_of_claim.find("/avg.json", at + 1))
+    ++listed;
+  EXPECT_EQ(listed, 24u);
+  fs::remove_all(work);
+}
+
 }  // namespace

@@ -81,8 +81,23 @@ TEST(Claims, ShearThinningAndMergingAtHighCa) {
   EXPECT_EQ(find(check_claims(e), 7).verdict, "not reproduced");  // lambda 1 stays apart
   e.capillary_runs = capillary_sweep(1.7, 1.81, 2.6, 2.45);
   EXPECT_EQ(find(check_claims(e), 7).verdict, "not reproduced");  // thickens
+  // lambda = 1 only (make shear-thinning): a rising curve still refutes the claim, thinning
+  // curves that merge leave it open (its lambda = 10 part is not judged).
   e.capillary_runs.resize(4);
-  EXPECT_EQ(find(check_claims(e), 7).verdict, "not resolved");  // no lambda = 10 sweep
+  const Verdict thickens = find(check_claims(e), 7);
+  EXPECT_EQ(thickens.verdict, "not reproduced");
+  EXPECT_NE(thickens.measured.find("1 of 2 (lambda, eps_bar) curves fall significantly from the smallest to the largest Ca, 1 rise"), std::string::npos);
+  EXPECT_NE(thickens.measured.find("eps_bar 220.91: 1.7 ± 0.01 at Ca = 0.9 to 1.81 ± 0.01 at Ca = 90"), std::string::npos);
+  EXPECT_NE(thickens.measured.find("lambda = 10 not run"), std::string::npos);
+  e.capillary_runs = capillary_sweep(2.3, 1.81, 2.6, 2.45);
+  e.capillary_runs.resize(4);
+  EXPECT_EQ(find(check_claims(e), 7).verdict, "not resolved");
+  e.capillary_runs.resize(2);  // the one curve without adhesion
+  EXPECT_EQ(find(check_claims(e), 7).verdict, "not resolved");
+  e.capillary_runs = {sweep_point(1, 0, 0.9, 1.8), sweep_point(1, 0, 90, 1.9)};
+  EXPECT_EQ(find(check_claims(e), 7).verdict, "not reproduced");
+  e.capillary_runs = {sweep_point(10, 0, 0.9, 2.4), sweep_point(10, 0, 90, 2.3)};
+  EXPECT_EQ(find(check_claims(e), 7).verdict, "not resolved");  // no lambda = 1 sweep
 }
 
 // A group of rbc-fit adhesion (value "max_flux_ratio") or viscosity ("normalized_viscosity", at

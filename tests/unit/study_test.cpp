@@ -238,6 +238,18 @@ replicated = true
         << bad;
   EXPECT_THROW(expand(f.write("b.toml", "[study]\nname = \"b\"\nreplicated = \"yes\"\n"), profile),
                std::invalid_argument);
+
+  // A study's own seeds: at least that many per point, the profile's where it has more.
+  const auto more = f.write("more.toml", "[study]\nname = \"more\"\nreplicated = true\nseeds = 4\n[sweep]\n\"cells.hematocrit\" = [0.1, 0.2]\n");
+  const Study four = expand(more, profile);
+  EXPECT_EQ(four.cases.size(), 8u);
+  EXPECT_EQ(four.replicas.seeds, 4);
+  EXPECT_EQ(four.replicas.max_seeds, 4);
+  EXPECT_EQ(four.cases.back().scene.cells.seed, 4);
+  EXPECT_EQ(expand(more, f.write("five.toml", "[replicas]\nseeds = 5\n")).cases.size(), 10u);
+  for (const char* bad : {"seeds = 0\nreplicated = true\n", "seeds = 2.5\nreplicated = true\n", "seeds = \"4\"\nreplicated = true\n", "seeds = 4\n"})
+    EXPECT_THROW(expand(f.write("bad.toml", std::string("[study]\nname = \"bad\"\n") + bad), profile), std::invalid_argument)
+        << bad;
 }
 
 TEST(Study, BadSelectionsAreRefused) {
