@@ -52,13 +52,24 @@ bool any_checkpoint(const fs::path& runs) {
   return false;
 }
 
-TEST(MakeFigures, TheSmokeProfileMakesEveryFigureAndTheClaimsTable) {
-  const fs::path work = fs::temp_directory_path() / "rbc_make_figures_smoke";
+/// An empty WORK directory of this name under the temporary directory.
+fs::path fresh_work(const std::string& name) {
+  const fs::path work = fs::temp_directory_path() / name;
   fs::remove_all(work);
   fs::create_directories(work);
-  // A clean make (not a sub-make of `make test`: its jobserver is not ours).
-  const std::string make = "env -u MAKEFLAGS -u MFLAGS -u MAKELEVEL make -C '" RBC_SOURCE_DIR "' --no-print-directory PROFILE=smoke JOBS=2 SKIP_BUILD=1 WORK='" +
-                           work.string() + "' BUILD='" RBC_BUILD_DIR "' ";
+  return work;
+}
+
+/// `make` at the smoke profile into `work`, followed by its goals. A clean make (not a sub-make
+/// of `make test`: its jobserver is not ours).
+std::string smoke_make(const fs::path& work) {
+  return "env -u MAKEFLAGS -u MFLAGS -u MAKELEVEL make -C '" RBC_SOURCE_DIR "' --no-print-directory PROFILE=smoke JOBS=2 SKIP_BUILD=1 WORK='" +
+         work.string() + "' BUILD='" RBC_BUILD_DIR "' ";
+}
+
+TEST(MakeFigures, TheSmokeProfileMakesEveryFigureAndTheClaimsTable) {
+  const fs::path work = fresh_work("rbc_make_figures_smoke");
+  const std::string make = smoke_make(work);
   // Interrupted once a few runs are done.
   const pid_t pid = fork();
   if (pid == 0) {
@@ -149,11 +160,8 @@ TEST(MakeFigures, TheSmokeProfileMakesEveryFigureAndTheClaimsTable) {
 // strain unit), minutes under the sanitizers, so this checks the wiring by a dry run; the
 // judging of lambda = 1 alone is Claims.ShearThinningAndMergingAtHighCa.
 TEST(MakeFigures, ShearThinningRunsItsStudyAtRadiusFifteenAndJudgesClaimSevenOnIt) {
-  const fs::path work = fs::temp_directory_path() / "rbc_make_shear_thinning";
-  fs::remove_all(work);
-  fs::create_directories(work);
-  const std::string make = "env -u MAKEFLAGS -u MFLAGS -u MAKELEVEL make -C '" RBC_SOURCE_DIR "' --no-print-directory PROFILE=smoke JOBS=2 SKIP_BUILD=1 WORK='" +
-                           work.string() + "' BUILD='" RBC_BUILD_DIR "' ";
+  const fs::path work = fresh_work("rbc_make_shear_thinning");
+  const std::string make = smoke_make(work);
   ASSERT_EQ(std::system((make + "-n shear-thinning > '" + (work / "plan.log").string() + "' 2>&1").c_str()), 0)
       << read(work / "plan.log");
   std::istringstream plan(read(work / "plan.log"));
