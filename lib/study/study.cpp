@@ -211,6 +211,7 @@ Study expand(const std::string& study_path, const std::string& profile_path, con
   if (const auto of = study["study"]["cases_of"].value<std::string>()) {
     if (*of == out.name) fail(study_path + ": cases_of names the study itself");
     if (extends) fail(study_path + ": give study.cases_of or study.extends, not both");
+    if (study["study"]["seeds"]) fail(study_path + ": study.seeds belongs in the study whose cases cases_of takes");
     Study selected = select_cases(study, study_path, *of, profile_path, extra);
     selected.name = out.name;
     selected.description = out.description;
@@ -288,7 +289,7 @@ Study expand(const std::string& study_path, const std::string& profile_path, con
       const std::string point_name = case_name(scene, reference);
       int point_seeds = seeds;
       if (const auto more = extra.find(point_name); out.replicated && more != extra.end())
-        point_seeds = std::clamp(more->second, seeds, replicas.max_seeds);
+        point_seeds = std::clamp(more->second, seeds, out.replicas.max_seeds);
       for (int r = 0; r < point_seeds; ++r) {
         Case c;
         c.scene = scene;

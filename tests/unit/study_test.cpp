@@ -247,6 +247,13 @@ replicated = true
   EXPECT_EQ(four.replicas.max_seeds, 4);
   EXPECT_EQ(four.cases.back().scene.cells.seed, 4);
   EXPECT_EQ(expand(more, f.write("five.toml", "[replicas]\nseeds = 5\n")).cases.size(), 10u);
+  // A top-up's seeds for one of its points, bounded by the study's seeds where the profile's
+  // max_seeds is lower.
+  const Study topped = expand(more, profile, {{"ca25_lam1_eps0_phi0.1", 6}});
+  EXPECT_EQ(topped.cases.size(), 8u);
+  EXPECT_EQ(expand(more, f.write("wide.toml", "[replicas]\nseeds = 2\nmax_seeds = 8\ntarget_error = 0.05\n"),
+                   {{"ca25_lam1_eps0_phi0.1", 6}}).cases.size(), 10u);
+  EXPECT_THROW(expand(f.write("of.toml", "[study]\nname = \"of\"\ncases_of = \"more\"\nseeds = 4\n"), profile), std::invalid_argument);
   for (const char* bad : {"seeds = 0\nreplicated = true\n", "seeds = 2.5\nreplicated = true\n", "seeds = \"4\"\nreplicated = true\n", "seeds = 4\n"})
     EXPECT_THROW(expand(f.write("bad.toml", std::string("[study]\nname = \"bad\"\n") + bad), profile), std::invalid_argument)
         << bad;
