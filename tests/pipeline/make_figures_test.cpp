@@ -156,9 +156,9 @@ TEST(MakeFigures, TheSmokeProfileMakesEveryFigureAndTheClaimsTable) {
 }
 
 // `make shear-thinning` runs its study at R0 = 15 and Re = 1 whatever the profile (pinned), then
-// judges claim 7 on those runs alone. Its 24 runs are ~12 s each at smoke (R0 = 15: 38 000 steps a
+// judges claim 7 on those runs alone. Its 40 runs are ~12 s each at smoke (R0 = 15: 38 000 steps a
 // strain unit), minutes under the sanitizers, so this checks the wiring by a dry run; the
-// judging of lambda = 1 alone is Claims.ShearThinningAndMergingAtHighCa.
+// judging is Claims.ShearThinningAndMergingAtHighCa.
 TEST(MakeFigures, ShearThinningRunsItsStudyAtRadiusFifteenAndJudgesClaimSevenOnIt) {
   const fs::path work = fresh_work("rbc_make_shear_thinning");
   const std::string make = smoke_make(work);
@@ -176,10 +176,10 @@ TEST(MakeFigures, ShearThinningRunsItsStudyAtRadiusFifteenAndJudgesClaimSevenOnI
       EXPECT_NE(line.find("--claims 7 "), std::string::npos) << line;
     }
   }
-  // Ca 0.9, 9, 25, 90 without adhesion and Ca 0.9, 90 at eps_bar = 36.81, four seeds each (the
-  // study's own, above smoke's two).
-  EXPECT_EQ(simulations, 24);
-  EXPECT_EQ(at_fifteen, 24);
+  // lambda = 1: Ca 0.9, 9, 25, 90 without adhesion and Ca 0.9, 90 at eps_bar = 36.81; lambda = 10:
+  // Ca 0.9, 90 at eps_bar = 0 and 36.81; four seeds each (the study's own, above smoke's two).
+  EXPECT_EQ(simulations, 40);
+  EXPECT_EQ(at_fifteen, 40);
   EXPECT_EQ(judged, 1);
   const std::string runs_of_claim = read(work / "plan.log");
   const std::size_t from = runs_of_claim.find("--capillary-runs");
@@ -187,7 +187,7 @@ TEST(MakeFigures, ShearThinningRunsItsStudyAtRadiusFifteenAndJudgesClaimSevenOnI
   std::size_t listed = 0;
   for (std::size_t at = runs_of_claim.find("/avg.json", from); at != std::string::npos; at = runs_of_claim.find("/avg.json", at + 1))
     ++listed;
-  EXPECT_EQ(listed, 24u);
+  EXPECT_EQ(listed, 40u);
   fs::remove_all(work);
 }
 
