@@ -261,13 +261,13 @@ $(FIG_DIR)/adhesion-range.pdf: $(FITS_DIR)/adhesion-range-hematocrit.json $(FITS
     figures/adhesion-range.gp figures/flux-adhesion.gp | build
 	@mkdir -p $(FIG_DIR)
 	$(BIN)/rbc-plot adhesion-range $(filter %.json,$^) --script figures/adhesion-range.gp -o $@ --overwrite
-# Beyond the seed: claim 7 (shear thinning) judged on its lambda = 1 curves at R0 = 15,
-# where the quick profile's R0 = 8 finds a rise (its lambda = 10 part needs the whole Ca sweep).
+# Beyond the seed: claim 7 (shear thinning) judged at R0 = 15, where the quick profile's R0 = 8
+# finds a rise without adhesion; lambda = 10 at the ends of the Ca range only.
 shear-thinning: $(FIG_DIR)/shear-thinning.md
 $(FIG_DIR)/shear-thinning.md: $(shear-thinning_CASES:%=%/avg.json) | build
 	@mkdir -p $(FIG_DIR)
 	$(BIN)/rbc-validate --profile $(PROFILE) -o $@ --overwrite --claims 7 \
-	  --title "Claim 7 at lambda = 1 and R0 = 15 (study/shear-thinning.toml), profile \`$(PROFILE)\`" \
+	  --title "Claim 7 at R0 = 15 (study/shear-thinning.toml), profile \`$(PROFILE)\`" \
 	  --capillary-runs $(filter %.json,$^)
 
 # The profile's runs on SLURM: one job array, a task per case (make of its avg.json: init, run,
