@@ -230,7 +230,37 @@ std::map<double, std::map<double, std::map<double, Value>>> relative_viscosity_b
   return m;
 }
 
-Verdict claim7(const Evidence& e) {
+// How each seed's eta_eff/eta0 falls from Ca = low to high on the (lambda, eps_bar) curve, from
+// the runs before pooling; empty below two seeds with both ends. Seed k starts every Ca from the
+// same arrangement (the placement depends on the seed and the channel alone:
+// Placement.DeterministicFromTheSeedAloneAndOrientationsAreRandom), and the seeds' spread at one
+// Ca carries over to the next (at R0 = 15 the same seed is the most viscous at every Ca), so the
+// seeds' own falls say more than the pooled ends. Reported beside the verdict, which compares the
+// pooled ends as independent: the cautious reading, and the criterion fixed before the runs.
+std::string paired_by_seed(const std::vector<json>& runs, double lambda, double eps, double low, double high) {
+  std::map<int, std::pair<Value, Value>> ends;
+  for (const json& r : runs) {
+    const json& c = r["case"];
+    if (c["viscosity_contrast"].get<double>() != lambda || c["adhesion_energy"].get<double>() != eps) continue;
+    const double ca = c["capillary"].get<double>();
+    if (ca != low && ca != high) continue;
+    auto& [at_low, at_high] = ends[c.value("seed", 1)];
+    (ca == low ? at_low : at_high) = value(r["relative_viscosity"]);
+  }
+  std::vector<double> falls;
+  for (const auto& [seed, v] : ends)
+    if (v.first.ok() && v.second.ok()) falls.push_back(v.first.mean - v.second.mean);
+  if (falls.size() < 2) return "";
+  const double n = static_cast<double>(falls.size());
+  double mean = 0, var = 0;
+  for (const double d : falls) mean += d / n;
+  for (const double d : falls) var += (d - mean) * (d - mean) / (n - 1);
+  return fmt::format(" (paired by seed: {} of {} fall, by {} on average)",
+                     std::count_if(falls.begin(), falls.end(), [](double d) { return d > 0; }), falls.size(),
+                     show({mean, std::sqrt(var / n)}));
+}
+
+Verdict claim7(const Evidence& e, const std::vector<json>& unpooled_runs) {
   const std::string s = "Shear thinning: eta_eff falls with Ca; at lambda = 1 the curves for different eps_bar merge at high Ca, at lambda = 10 they do not";
   const auto m = relative_viscosity_by_lambda(e.capillary_runs);
   // Without lambda = 10 (make shear-thinning runs lambda = 1 only) the thinning and the merging
@@ -251,8 +281,9 @@ Verdict claim7(const Evidence& e) {
       thinning += c > 0;
       thickening += c < 0;
       if (by_ca.rbegin()->first == top) at_top.emplace_back(eps, by_ca.rbegin()->second);
-      values += fmt::format("{}eps_bar {}: {} at Ca = {} to {} at Ca = {}", values.empty() ? "" : ", ", eps,
-                            show(by_ca.begin()->second), by_ca.begin()->first, show(by_ca.rbegin()->second), by_ca.rbegin()->first);
+      values += fmt::format("{}eps_bar {}: {} at Ca = {} to {} at Ca = {}{}", values.empty() ? "" : ", ", eps,
+                            show(by_ca.begin()->second), by_ca.begin()->first, show(by_ca.rbegin()->second), by_ca.rbegin()->first,
+                            paired_by_seed(unpooled_runs, lambda, eps, by_ca.begin()->first, by_ca.rbegin()->first));
     }
     apart[lambda] = false;
     for (std::size_t a = 0; a < at_top.size(); ++a)
@@ -376,7 +407,7 @@ std::vector<Verdict> check_claims(const Evidence& runs) {
   for (std::vector<json>* r : {&e.flux_runs, &e.lambda10_runs, &e.dense_runs, &e.capillary_runs})
     *r = analysis::pool_replicas(*r);
   return {claim1(e), claim2(e), claim3(e), claim4(e), claim5(e),
-          claim6(e), claim7(e), claim8(e), claim9(e), claim10(e)};
+          claim6(e), claim7(e, runs.capillary_runs), claim8(e), claim9(e), claim10(e)};
 }
 
 std::string markdown(const std::vector<Verdict>& verdicts, const std::string& profile, const std::string& title) {

@@ -98,6 +98,19 @@ TEST(Claims, ShearThinningAndMergingAtHighCa) {
   EXPECT_EQ(find(check_claims(e), 7).verdict, "not reproduced");
   e.capillary_runs = {sweep_point(10, 0, 0.9, 2.4), sweep_point(10, 0, 90, 2.3)};
   EXPECT_EQ(find(check_claims(e), 7).verdict, "not resolved");  // no lambda = 1 sweep
+  // Two seeds that each fall while their pooled ends (2.0 ± 0.1, 1.875 ± 0.075) do not differ
+  // significantly: the fall paired by seed is reported, and the verdict stays the pooled one.
+  e.capillary_runs = {sweep_point(1, 0, 0.9, 1.9, 1), sweep_point(1, 0, 90, 1.8, 1),
+                      sweep_point(1, 0, 0.9, 2.1, 2), sweep_point(1, 0, 90, 1.95, 2)};
+  const Verdict paired = find(check_claims(e), 7);
+  EXPECT_EQ(paired.verdict, "not resolved");
+  EXPECT_NE(paired.measured.find("eps_bar 0: 2 ± 0.1 at Ca = 0.9 to 1.88 ± 0.075 at Ca = 90 (paired by seed: 2 of 2 fall, by 0.125 ± 0.025 on average)"),
+            std::string::npos) << paired.measured;
+  e.capillary_runs[3] = sweep_point(1, 0, 90, 2.15, 2);  // seed 2 rises: one of two falls
+  EXPECT_NE(find(check_claims(e), 7).measured.find("(paired by seed: 1 of 2 fall, by 0.025 ± 0.075 on average)"), std::string::npos)
+      << find(check_claims(e), 7).measured;
+  e.capillary_runs.resize(3);  // seed 2 without its Ca = 90: one pair, nothing paired to report
+  EXPECT_EQ(find(check_claims(e), 7).measured.find("paired"), std::string::npos);
 }
 
 // A group of rbc-fit adhesion (value "max_flux_ratio") or viscosity ("normalized_viscosity", at

@@ -51,11 +51,19 @@ TEST(Placement, ReachesEveryHematocritOfTheSeedWithClearances) {
   }
 }
 
-TEST(Placement, DeterministicFromTheSeedAndOrientationsAreRandom) {
+TEST(Placement, DeterministicFromTheSeedAloneAndOrientationsAreRandom) {
   units::Scene s = seed_channel(0.2);
   const units::LatticeParameters p = units::derive(s);
   const auto a = initial_cells(s, p), b = initial_cells(s, p);
   EXPECT_EQ(a, b);
+  // Nor on the flow, the contrast or the adhesion: seed k of a Ca sweep starts every Ca from
+  // the same arrangement, which claim 7's comparison paired by seed relies on.
+  units::Scene other = s;
+  other.flow.capillary = 0.9;
+  other.flow.reynolds = 2.0;
+  other.cells.viscosity_contrast = 10.0;
+  other.adhesion.energy = 36.81;
+  EXPECT_EQ(initial_cells(other, units::derive(other)), a);
   s.cells.seed = 2;
   EXPECT_NE(initial_cells(s, p), a);
   const auto n = static_cast<std::size_t>(p.nodes_per_cell);
