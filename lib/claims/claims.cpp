@@ -263,8 +263,8 @@ std::string paired_by_seed(const std::vector<json>& runs, double lambda, double 
 Verdict claim7(const Evidence& e, const std::vector<json>& unpooled_runs) {
   const std::string s = "Shear thinning: eta_eff falls with Ca; at lambda = 1 the curves for different eps_bar merge at high Ca, at lambda = 10 they do not";
   const auto m = relative_viscosity_by_lambda(e.capillary_runs);
-  // Without lambda = 10 (make shear-thinning runs lambda = 1 only) the thinning and the merging
-  // at lambda = 1 are still judged: a curve that rises refutes the claim by itself.
+  // Without lambda = 10 (a study of lambda = 1 alone) the thinning and the merging at lambda = 1
+  // are still judged: a curve that rises refutes the claim by itself.
   if (!m.count(1.0)) return missing(7, s, "the Ca sweep at phi = 0.4 for lambda = 1");
   int curves = 0, thinning = 0, thickening = 0;
   std::map<double, bool> apart;  // lambda -> some eps_bar pair significantly apart at the largest Ca
