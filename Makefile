@@ -65,8 +65,6 @@ PACKAGES := cmake g++ make libeigen3-dev libhdf5-dev libgsl-dev gnuplot-nox libc
 
 .PHONY: all build deps test test-sanitize test-float tradeoff extremes reynolds adhesion-range shear-thinning figures fits validate top-up adaptive submit bench clean clean-runs $(FIGURES:%=figure-%)
 .DELETE_ON_ERROR:
-# Keep every run file: init.h5 and raw.h5 are intermediate to Make but are results to us.
-.SECONDARY:
 
 all: build
 
@@ -122,6 +120,18 @@ figures: $(FIGURES:%=figure-%)
 # changes. Only read when a goal needs runs, so `make test` does not expand studies.
 ifneq ($(filter figures figure-% validate fits/% tradeoff extremes reynolds adhesion-range shear-thinning submit,$(MAKECMDGOALS)),)
 include $(STUDIES:%=$(RUNS)/%.mk)
+endif
+
+# Keep every run's init.h5 and raw.h5: intermediate to Make (reached through the stage chain
+# below), results to us. Named run by run, not by a bare `.SECONDARY:`, which would make every
+# file secondary, avg.json included, and a run whose avg.json and raw.h5 are deleted would not
+# be redone while the figures made from it stand. So: a deleted avg.json is remade (from raw.h5,
+# or by rerunning the case if raw.h5 is gone too); a deleted raw.h5 alone (to save disk) leaves
+# its avg.json, and what was made from it, standing. Only when the studies are read: an empty
+# list would be the bare form.
+RUN_DIRS = $(sort $(foreach s,$(STUDIES),$($(s)_CASES)))
+ifneq ($(strip $(RUN_DIRS)),)
+.SECONDARY: $(RUN_DIRS:%=%/init.h5) $(RUN_DIRS:%=%/raw.h5)
 endif
 
 $(RUNS)/%.mk: study/%.toml $(PROFILE_FILE) $(wildcard $(SEEDS_FILE)) | build

@@ -20,7 +20,9 @@
 #include <map>
 #include <set>
 #include <sstream>
+#include <string>
 #include <thread>
+#include <vector>
 
 #include <nlohmann/json.hpp>
 
@@ -152,11 +154,28 @@ TEST(MakeFigures, TheSmokeProfileMakesEveryFigureAndTheClaimsTable) {
   EXPECT_EQ(read(work / "adaptive.log").find("rbc-simulate"), std::string::npos) << read(work / "adaptive.log");
   EXPECT_EQ(read(work / "runs" / "smoke" / "seeds.json"), "{\n  \"seeds\": {}\n}\n");
   EXPECT_EQ(std::system((make + "validate --question > /dev/null 2>&1").c_str()), 0);
+  // Deleted results: a raw.h5 alone (to save disk) leaves its avg.json and what was made from it
+  // standing; a run whose avg.json and raw.h5 are both gone is run again, that run alone, though
+  // the figures made from it are newer than its init.h5.
+  fs::remove(runs / "ca25_lam1_eps36.81_phi0.3_seed2_reynolds1" / "raw.h5");
+  EXPECT_EQ(std::system((make + "validate --question > /dev/null 2>&1").c_str()), 0)
+      << "a raw.h5 deleted beside its avg.json would be remade";
+  const fs::path gone = runs / "ca25_lam1_eps0_phi0.3_seed2_reynolds1";
+  fs::remove(gone / "avg.json");
+  fs::remove(gone / "raw.h5");
+  ASSERT_EQ(std::system((make + "-n validate > '" + (work / "redo.log").string() + "' 2>&1").c_str()), 0)
+      << read(work / "redo.log");
+  std::istringstream redo(read(work / "redo.log"));
+  std::vector<std::string> reruns;
+  for (std::string line; std::getline(redo, line);)
+    if (line.find("bin/rbc-simulate ") != std::string::npos) reruns.push_back(line);
+  ASSERT_EQ(reruns.size(), 1u) << read(work / "redo.log");
+  EXPECT_NE(reruns[0].find((gone / "init.h5").string()), std::string::npos) << reruns[0];
   fs::remove_all(work);
 }
 
 // `make shear-thinning` runs its study at R0 = 15 and Re = 1 whatever the profile (pinned), then
-// judges claim 7 on those runs alone. Its 40 runs are ~12 s each at smoke (R0 = 15: 38 000 steps a
+// judges claim 7 on those runs alone. Its 48 runs are ~12 s each at smoke (R0 = 15: 38 000 steps a
 // strain unit), minutes under the sanitizers, so this checks the wiring by a dry run; the
 // judging is Claims.ShearThinningAndMergingAtHighCa.
 TEST(MakeFigures, ShearThinningRunsItsStudyAtRadiusFifteenAndJudgesClaimSevenOnIt) {
@@ -165,11 +184,13 @@ TEST(MakeFigures, ShearThinningRunsItsStudyAtRadiusFifteenAndJudgesClaimSevenOnI
   ASSERT_EQ(std::system((make + "-n shear-thinning > '" + (work / "plan.log").string() + "' 2>&1").c_str()), 0)
       << read(work / "plan.log");
   std::istringstream plan(read(work / "plan.log"));
-  int simulations = 0, at_fifteen = 0, judged = 0;
+  int simulations = 0, at_fifteen = 0, at_low_reynolds = 0, judged = 0;
   for (std::string line; std::getline(plan, line);) {
     if (line.find("bin/rbc-simulate ") != std::string::npos) {
       ++simulations;
       at_fifteen += line.find("_reynolds1_radius_lattice15/") != std::string::npos;
+      at_low_reynolds += line.find("_eps220.91_phi0.4_") != std::string::npos &&
+                         line.find("_reynolds0.4_radius_lattice15/") != std::string::npos;
     }
     if (line.find("bin/rbc-validate ") != std::string::npos) {
       ++judged;
@@ -177,9 +198,11 @@ TEST(MakeFigures, ShearThinningRunsItsStudyAtRadiusFifteenAndJudgesClaimSevenOnI
     }
   }
   // lambda = 1: Ca 0.9, 9, 25, 90 without adhesion and Ca 0.9, 90 at eps_bar = 36.81; lambda = 10:
-  // Ca 0.9, 90 at eps_bar = 0 and 36.81; four seeds each (the study's own, above smoke's two).
-  EXPECT_EQ(simulations, 40);
-  EXPECT_EQ(at_fifteen, 40);
+  // Ca 0.9, 90 at eps_bar = 0, 36.81 and 220.91 (Re = 0.4 where Ca = 0.9 meets 220.91); four
+  // seeds each (the study's own, above smoke's two).
+  EXPECT_EQ(simulations, 48);
+  EXPECT_EQ(at_fifteen, 44);
+  EXPECT_EQ(at_low_reynolds, 4);
   EXPECT_EQ(judged, 1);
   const std::string runs_of_claim = read(work / "plan.log");
   const std::size_t from = runs_of_claim.find("--capillary-runs");
@@ -187,7 +210,7 @@ TEST(MakeFigures, ShearThinningRunsItsStudyAtRadiusFifteenAndJudgesClaimSevenOnI
   std::size_t listed = 0;
   for (std::size_t at = runs_of_claim.find("/avg.json", from); at != std::string::npos; at = runs_of_claim.find("/avg.json", at + 1))
     ++listed;
-  EXPECT_EQ(listed, 40u);
+  EXPECT_EQ(listed, 48u);
   fs::remove_all(work);
 }
 
