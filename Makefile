@@ -123,16 +123,15 @@ include $(STUDIES:%=$(RUNS)/%.mk)
 endif
 
 # Keep every run's init.h5 and raw.h5: intermediate to Make (reached through the stage chain
-# below), results to us. Named run by run, not by a bare `.SECONDARY:`, which would make every
-# file secondary, avg.json included, and a run whose avg.json and raw.h5 are deleted would not
-# be redone while the figures made from it stand. So: a deleted avg.json is remade (from raw.h5,
-# or by rerunning the case if raw.h5 is gone too); a deleted raw.h5 alone (to save disk) leaves
-# its avg.json, and what was made from it, standing. Only when the studies are read: an empty
-# list would be the bare form.
-RUN_DIRS = $(sort $(foreach s,$(STUDIES),$($(s)_CASES)))
-ifneq ($(strip $(RUN_DIRS)),)
-.SECONDARY: $(RUN_DIRS:%=%/init.h5) $(RUN_DIRS:%=%/raw.h5)
-endif
+# below), results to us. A pattern, so that it holds whether or not the studies were read (a
+# SLURM array task makes one avg.json as its goal), and only these two: a bare `.SECONDARY:`
+# made every file secondary, avg.json included, and a run whose avg.json and raw.h5 were
+# deleted was not redone while the figures made from it stood. Now a deleted avg.json is
+# remade (from raw.h5, or by rerunning the case if raw.h5 is gone too), and a raw.h5 deleted
+# alone (to save disk) leaves its avg.json standing. Precious also means Make never deletes
+# them on an error or interrupt; it need not, since every stage writes <file>.partial and
+# renames it when complete (lib/io/output_file.hpp).
+.PRECIOUS: $(RUNS)/%/init.h5 $(RUNS)/%/raw.h5
 
 $(RUNS)/%.mk: study/%.toml $(PROFILE_FILE) $(wildcard $(SEEDS_FILE)) | build
 	@mkdir -p $(RUNS)

@@ -171,6 +171,11 @@ TEST(MakeFigures, TheSmokeProfileMakesEveryFigureAndTheClaimsTable) {
     if (line.find("bin/rbc-simulate ") != std::string::npos) reruns.push_back(line);
   ASSERT_EQ(reruns.size(), 1u) << read(work / "redo.log");
   EXPECT_NE(reruns[0].find((gone / "init.h5").string()), std::string::npos) << reruns[0];
+  // Made as a SLURM array task makes it (its avg.json the goal, no study read), the run keeps
+  // its init.h5 and raw.h5, which Make would otherwise delete as intermediate.
+  ASSERT_EQ(std::system((make + "'" + (gone / "avg.json").string() + "' > '" + (work / "one.log").string() + "' 2>&1").c_str()), 0)
+      << read(work / "one.log");
+  for (const char* kept : {"init.h5", "raw.h5", "avg.json"}) EXPECT_TRUE(fs::exists(gone / kept)) << kept;
   fs::remove_all(work);
 }
 
