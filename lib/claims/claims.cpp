@@ -230,34 +230,61 @@ std::map<double, std::map<double, std::map<double, Value>>> relative_viscosity_b
   return m;
 }
 
-// How each seed's eta_eff/eta0 falls from Ca = low to high on the (lambda, eps_bar) curve, from
-// the runs before pooling; empty below two seeds with both ends. Seed k starts every Ca from the
-// same arrangement (the placement depends on the seed and the channel alone:
+// A point of the Ca sweep: (lambda, eps_bar, Ca).
+struct SweepPoint {
+  double lambda, eps, ca;
+};
+
+// eta_eff/eta0 at a minus at b, seed by seed, from the runs before pooling: one difference per
+// seed that has both points. Seed k starts every point of the sweep from the same arrangement
+// (the placement depends on the seed and the channel alone:
 // Placement.DeterministicFromTheSeedAloneAndOrientationsAreRandom), and the seeds' spread at one
-// Ca carries over to the next (at R0 = 15 the same seed is the most viscous at every Ca), so the
-// seeds' own falls say more than the pooled ends. Reported beside the verdict, which compares the
-// pooled ends as independent: the cautious reading, and the criterion fixed before the runs.
-std::string paired_by_seed(const std::vector<json>& runs, double lambda, double eps, double low, double high) {
-  std::map<int, std::pair<Value, Value>> ends;
+// point carries over to the next (at R0 = 15 the same seed is the most viscous at every Ca), so
+// the seeds' own differences say more than the pooled ends. Reported beside the verdict, which
+// compares the pooled values as independent: the cautious reading, and the criterion fixed
+// before the runs.
+std::vector<double> seed_differences(const std::vector<json>& runs, SweepPoint a, SweepPoint b) {
+  std::map<int, std::pair<Value, Value>> pairs;
   for (const json& r : runs) {
     const json& c = r["case"];
-    if (c["viscosity_contrast"].get<double>() != lambda || c["adhesion_energy"].get<double>() != eps) continue;
-    const double ca = c["capillary"].get<double>();
-    if (ca != low && ca != high) continue;
-    auto& [at_low, at_high] = ends[c.value("seed", 1)];
-    (ca == low ? at_low : at_high) = value(r["relative_viscosity"]);
+    const double lambda = c["viscosity_contrast"].get<double>(), eps = c["adhesion_energy"].get<double>(),
+                 ca = c["capillary"].get<double>();
+    const bool is_a = lambda == a.lambda && eps == a.eps && ca == a.ca;
+    if (!is_a && !(lambda == b.lambda && eps == b.eps && ca == b.ca)) continue;
+    auto& [at_a, at_b] = pairs[c.contains("seed") ? c["seed"].get<int>() : 1];
+    (is_a ? at_a : at_b) = value(r["relative_viscosity"]);
   }
-  std::vector<double> falls;
-  for (const auto& [seed, v] : ends)
-    if (v.first.ok() && v.second.ok()) falls.push_back(v.first.mean - v.second.mean);
-  if (falls.size() < 2) return "";
-  const double n = static_cast<double>(falls.size());
+  std::vector<double> d;
+  for (const auto& [seed, v] : pairs)
+    if (v.first.ok() && v.second.ok()) d.push_back(v.first.mean - v.second.mean);
+  return d;
+}
+
+// The mean of the differences with its standard error.
+Value mean_difference(const std::vector<double>& d) {
+  const double n = static_cast<double>(d.size());
   double mean = 0, var = 0;
-  for (const double d : falls) mean += d / n;
-  for (const double d : falls) var += (d - mean) * (d - mean) / (n - 1);
+  for (const double x : d) mean += x / n;
+  for (const double x : d) var += (x - mean) * (x - mean) / (n - 1);
+  return {mean, std::sqrt(var / n)};
+}
+
+// How the seeds' eta_eff/eta0 falls from Ca = low to high on the (lambda, eps_bar) curve; empty
+// below two seeds with both ends.
+std::string paired_by_seed(const std::vector<json>& runs, double lambda, double eps, double low, double high) {
+  const std::vector<double> falls = seed_differences(runs, {lambda, eps, low}, {lambda, eps, high});
+  if (falls.size() < 2) return "";
   return fmt::format(" (paired by seed: {} of {} fall, by {} on average)",
                      std::count_if(falls.begin(), falls.end(), [](double d) { return d > 0; }), falls.size(),
-                     show({mean, std::sqrt(var / n)}));
+                     show(mean_difference(falls)));
+}
+
+// How far the curve of eps_bar lies above the one without adhesion at Ca, seed by seed (the
+// merging half of the claim); empty below two seeds with both.
+std::string apart_by_seed(const std::vector<json>& runs, double lambda, double eps, double ca) {
+  const std::vector<double> d = seed_differences(runs, {lambda, eps, ca}, {lambda, 0.0, ca});
+  if (d.size() < 2) return "";
+  return fmt::format(" (at Ca = {}, minus eps_bar 0 paired by seed: {} over {} seeds)", ca, show(mean_difference(d)), d.size());
 }
 
 Verdict claim7(const Evidence& e, const std::vector<json>& unpooled_runs) {
@@ -281,9 +308,10 @@ Verdict claim7(const Evidence& e, const std::vector<json>& unpooled_runs) {
       thinning += c > 0;
       thickening += c < 0;
       if (by_ca.rbegin()->first == top) at_top.emplace_back(eps, by_ca.rbegin()->second);
-      values += fmt::format("{}eps_bar {}: {} at Ca = {} to {} at Ca = {}{}", values.empty() ? "" : ", ", eps,
+      values += fmt::format("{}eps_bar {}: {} at Ca = {} to {} at Ca = {}{}{}", values.empty() ? "" : ", ", eps,
                             show(by_ca.begin()->second), by_ca.begin()->first, show(by_ca.rbegin()->second), by_ca.rbegin()->first,
-                            paired_by_seed(unpooled_runs, lambda, eps, by_ca.begin()->first, by_ca.rbegin()->first));
+                            paired_by_seed(unpooled_runs, lambda, eps, by_ca.begin()->first, by_ca.rbegin()->first),
+                            eps > 0 && by_ca.rbegin()->first == top ? apart_by_seed(unpooled_runs, lambda, eps, top) : "");
     }
     apart[lambda] = false;
     for (std::size_t a = 0; a < at_top.size(); ++a)

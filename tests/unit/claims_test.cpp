@@ -111,6 +111,18 @@ TEST(Claims, ShearThinningAndMergingAtHighCa) {
       << find(check_claims(e), 7).measured;
   e.capillary_runs.resize(3);  // seed 2 without its Ca = 90: one pair, nothing paired to report
   EXPECT_EQ(find(check_claims(e), 7).measured.find("paired"), std::string::npos);
+  // The merging half paired by seed too: at Ca = 90, lambda = 10's eps_bar 220.91 lies 0.05 and
+  // 0.15 above eps_bar 0 for seeds 1 and 2 (0.1 ± 0.05); the curve without adhesion gets none.
+  e.capillary_runs = capillary_sweep(2.3, 1.81, 2.6, 2.35, 1);
+  for (const json& r : capillary_sweep(2.3, 1.81, 2.6, 2.45, 2)) e.capillary_runs.push_back(r);
+  const Verdict merging = find(check_claims(e), 7);
+  EXPECT_NE(merging.measured.find("eps_bar 220.91: 2.6 ± 0.0071 at Ca = 0.9 to 2.4 ± 0.05 at Ca = 90 (paired by seed: 2 of 2 fall, by 0.2 ± 0.05 on average)"
+                                  " (at Ca = 90, minus eps_bar 0 paired by seed: 0.1 ± 0.05 over 2 seeds)"),
+            std::string::npos) << merging.measured;
+  const std::size_t without = merging.measured.find("lambda = 10, eta_eff/eta0: eps_bar 0:");
+  ASSERT_NE(without, std::string::npos);
+  const std::string without_adhesion = merging.measured.substr(without, merging.measured.find("eps_bar 220.91", without) - without);
+  EXPECT_EQ(without_adhesion.find("minus"), std::string::npos) << without_adhesion;
 }
 
 // A group of rbc-fit adhesion (value "max_flux_ratio") or viscosity ("normalized_viscosity", at
