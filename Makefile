@@ -19,7 +19,7 @@
 #                       claims 1-6 judged on it: figures/adhesion-range.md, .pdf (70 runs beyond
 #                       flux-hematocrit's)
 #   make shear-thinning beyond the seed: claim 7 at R0 = 15 (study/shear-thinning.toml):
-#                       figures/shear-thinning.md (40 runs, ~7 CPU h at quick)
+#                       figures/shear-thinning.md (48 runs, ~10 CPU h at quick)
 #   make top-up         after the runs: more seeds for the points whose seeds disagree beyond the
 #                       profile's [replicas] target_error (up to max_seeds; runs/PROFILE/seeds.json)
 #   make adaptive       make validate and make top-up in turn until no point needs more seeds
