@@ -20,6 +20,8 @@
 #                       flux-hematocrit's)
 #   make shear-thinning beyond the seed: claim 7 at R0 = 15 (study/shear-thinning.toml):
 #                       figures/shear-thinning.md (48 runs, ~10 CPU h at quick)
+#   make reversibility  beyond the seed: claim 10 at R0 = 15 (study/reversibility.toml):
+#                       figures/reversibility.md (8 runs)
 #   make top-up         after the runs: more seeds for the points whose seeds disagree beyond the
 #                       profile's [replicas] target_error (up to max_seeds; runs/PROFILE/seeds.json)
 #   make adaptive       make validate and make top-up in turn until no point needs more seeds
@@ -47,11 +49,11 @@ PROFILE_FILE := study/profiles/$(PROFILE).toml
 # Seeds beyond the profile's, per point (written by `make top-up`, read by every expansion).
 SEEDS_FILE := $(RUNS)/seeds.json
 # Every study but table1 (which has no runs); a figure's runs are those of its study. The
-# tradeoff, extremes, reynolds, adhesion-range and shear-thinning studies are not a figure's:
-# `make tradeoff`, `make extremes`, `make reynolds`, `make adhesion-range` and
-# `make shear-thinning` run them.
+# tradeoff, extremes, reynolds, adhesion-range, shear-thinning and reversibility studies are not
+# a figure's: `make tradeoff`, `make extremes`, `make reynolds`, `make adhesion-range`,
+# `make shear-thinning` and `make reversibility` run them.
 STUDIES := $(filter-out table1,$(basename $(notdir $(wildcard study/*.toml))))
-FIGURE_STUDIES := $(filter-out tradeoff extremes reynolds adhesion-range shear-thinning,$(STUDIES))
+FIGURE_STUDIES := $(filter-out tradeoff extremes reynolds adhesion-range shear-thinning reversibility,$(STUDIES))
 # The seed's figures 1-15 in its order, then the two validation figures.
 FIGURES := snapshots-lambda1 snapshots-lambda10 flux-hematocrit-lambda10 flux-hematocrit \
            flux-adhesion snapshots-ca0.9 snapshots-ca9 streamlines concentration-dense \
@@ -63,7 +65,7 @@ PACKAGES := cmake g++ make libeigen3-dev libhdf5-dev libgsl-dev gnuplot-nox libc
             libtomlplusplus-dev nlohmann-json3-dev libfmt-dev libgtest-dev libgmock-dev \
             libbenchmark-dev
 
-.PHONY: all build deps test test-sanitize test-float tradeoff extremes reynolds adhesion-range shear-thinning figures fits validate top-up adaptive submit bench clean clean-runs $(FIGURES:%=figure-%)
+.PHONY: all build deps test test-sanitize test-float tradeoff extremes reynolds adhesion-range shear-thinning reversibility figures fits validate top-up adaptive submit bench clean clean-runs $(FIGURES:%=figure-%)
 .DELETE_ON_ERROR:
 
 all: build
@@ -118,7 +120,7 @@ figures: $(FIGURES:%=figure-%)
 
 # The studies' case lists; rebuilt (with their scene files) when a study or the profile
 # changes. Only read when a goal needs runs, so `make test` does not expand studies.
-ifneq ($(filter figures figure-% validate fits/% tradeoff extremes reynolds adhesion-range shear-thinning submit,$(MAKECMDGOALS)),)
+ifneq ($(filter figures figure-% validate fits/% tradeoff extremes reynolds adhesion-range shear-thinning reversibility submit,$(MAKECMDGOALS)),)
 include $(STUDIES:%=$(RUNS)/%.mk)
 endif
 
@@ -278,6 +280,15 @@ $(FIG_DIR)/shear-thinning.md: $(shear-thinning_CASES:%=%/avg.json) | build
 	$(BIN)/rbc-validate --profile $(PROFILE) -o $@ --overwrite --claims 7 \
 	  --title "Claim 7 at R0 = 15 (study/shear-thinning.toml), profile \`$(PROFILE)\`" \
 	  --capillary-runs $(filter %.json,$^)
+# Beyond the seed: claim 10 (reversible aggregation at physiological adhesion, irreversible at
+# large) judged at R0 = 15 on four seeds, where quick's two seeds put the break-up rate on the
+# criterion's threshold.
+reversibility: $(FIG_DIR)/reversibility.md
+$(FIG_DIR)/reversibility.md: $(reversibility_CASES:%=%/avg.json) | build
+	@mkdir -p $(FIG_DIR)
+	$(BIN)/rbc-validate --profile $(PROFILE) -o $@ --overwrite --claims 10 \
+	  --title "Claim 10 at R0 = 15 (study/reversibility.toml), profile \`$(PROFILE)\`" \
+	  --dense-runs $(filter %.json,$^)
 
 # The profile's runs on SLURM: one job array, a task per case (make of its avg.json: init, run,
 # averages; one CPU each), then one job, once the whole array has ended, that makes the fits,

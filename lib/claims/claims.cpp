@@ -403,28 +403,72 @@ Verdict claim9(const Evidence& e) {
           p0 == 3 && p1 < p0 && c1 > c0 ? reproduced : p0 != 3 ? not_resolved : not_reproduced};
 }
 
-Verdict claim10(const Evidence& e) {
-  const std::string s = "At lambda = 1 aggregation is reversible for physiological eps_bar and irreversible for large eps_bar";
-  double physiological = NAN, large = NAN, largest_eps = 0, observed = 0;
-  for (const json& a : e.dense_runs) {
-    const double eps = a["case"]["adhesion_energy"].get<double>();
-    const json& b = a["aggregation"]["breakups_per_strain"];
-    if (!b.is_number()) continue;
-    if (std::abs(eps - 36.81) < 1e-6) {
-      physiological = b.get<double>();
-      observed = span(a);
-    }
-    if (eps > largest_eps) {
-      largest_eps = eps;
-      large = b.get<double>();
-    }
+// The break-up rate of the runs of one point (all its seeds): the mean of the runs' rates, with
+// the larger of the seeds' spread and the counting error. A run that broke up N times in S
+// steady strain units has the rate N/S and, as a Poisson count, the error sqrt(N)/S; no event
+// at all counts as the error of one (sqrt(1)/S: none in S strain units does not exclude a
+// rate of 1/S). Seeds are pooled as every other estimate (analysis::pool_estimate).
+struct BreakUps {
+  Value rate;
+  double events = 0, strain = 0, shortest = 1e300;
+  std::size_t runs = 0;
+};
+
+BreakUps breakups_of(const std::vector<const json*>& runs) {
+  BreakUps b;
+  std::vector<double> rates, errors;
+  for (const json* a : runs) {
+    const double S = span(*a), r = (*a)["aggregation"]["breakups_per_strain"].get<double>();
+    const double N = std::round(r * S);  // the run's rate is its count over S (run/average.cpp)
+    rates.push_back(r);
+    errors.push_back(std::sqrt(std::max(N, 1.0)) / S);
+    b.events += N;
+    b.strain += S;
+    b.shortest = std::min(b.shortest, S);
   }
-  if (!std::isfinite(physiological) || !std::isfinite(large)) return missing(10, s, "concentration-dense averages at eps_bar = 36.81 and a large eps_bar");
-  return {10, s, fmt::format("break-ups per strain unit at phi = 0.46, Ca = 25 over {:.3g} steady strain units: {:.3g} at eps_bar = 36.81, {:.3g} at eps_bar = {}", observed, physiological, large, largest_eps),
-          fmt::format("over at least {} steady strain units: reproduced if the physiological case breaks up at least 0.05 times per strain unit and the largest eps_bar at most a tenth as often; not reproduced if the physiological case breaks up less", min_span),
-          observed < min_span ? not_resolved
-          : physiological >= 0.05 && large <= 0.1 * physiological ? reproduced
-          : physiological < 0.05 ? not_reproduced : not_resolved};
+  b.runs = runs.size();
+  if (runs.size() == 1) b.rate = {rates[0], errors[0]};
+  else if (runs.size() > 1) {
+    const analysis::Pooled p = analysis::pool_estimate(rates, errors);
+    b.rate = {p.mean, p.error};
+  }
+  return b;
+}
+
+// Judged on the runs themselves, not their pooled means: a pooled point's rate would lose the
+// count it came from, and with it the counting error.
+Verdict claim10(const std::vector<json>& unpooled_runs) {
+  const std::string s = "At lambda = 1 aggregation is reversible for physiological eps_bar and irreversible for large eps_bar";
+  std::vector<const json*> physiological, large;
+  double largest_eps = 0;
+  for (const json& a : unpooled_runs) {
+    if (!a["aggregation"]["breakups_per_strain"].is_number()) continue;
+    const double eps = a["case"]["adhesion_energy"].get<double>();
+    if (std::abs(eps - 36.81) < 1e-6) physiological.push_back(&a);
+    if (eps > largest_eps + 1e-9) {
+      largest_eps = eps;
+      large.clear();
+    }
+    if (std::abs(eps - largest_eps) < 1e-9) large.push_back(&a);
+  }
+  if (physiological.empty() || large.empty() || largest_eps <= 36.81 + 1e-6)
+    return missing(10, s, "concentration-dense averages at eps_bar = 36.81 and a large eps_bar");
+  const BreakUps p = breakups_of(physiological), l = breakups_of(large);
+  const auto shown = [](const BreakUps& b) {
+    return fmt::format("{} ({} break-ups in {:.3g} strain units, {} runs)", show(b.rate), b.events, b.strain, b.runs);
+  };
+  constexpr double threshold = 0.05;
+  const bool long_enough = std::min(p.shortest, l.shortest) >= min_span;
+  const bool above = p.rate.mean - 2 * p.rate.err >= threshold, below = p.rate.mean + 2 * p.rate.err < threshold;
+  return {10, s, fmt::format("break-ups per strain unit at phi = 0.46, Ca = 25, over the runs' steady parts: {} at eps_bar = 36.81, {} at eps_bar = {}",
+                             shown(p), shown(l), largest_eps),
+          fmt::format("each run over at least {} steady strain units; the rates with the larger of the seeds' spread and the counting error (none counts as one): "
+                      "reproduced if the physiological case breaks up significantly more than {} times per strain unit and the largest eps_bar at most a tenth as often "
+                      "and significantly less; not reproduced if the physiological case breaks up significantly less than {} times",
+                      min_span, threshold, threshold),
+          !long_enough ? not_resolved
+          : above && l.rate.mean <= 0.1 * p.rate.mean && compare(p.rate, l.rate) > 0 ? reproduced
+          : below ? not_reproduced : not_resolved};
 }
 
 }  // namespace
@@ -435,7 +479,7 @@ std::vector<Verdict> check_claims(const Evidence& runs) {
   for (std::vector<json>* r : {&e.flux_runs, &e.lambda10_runs, &e.dense_runs, &e.capillary_runs})
     *r = analysis::pool_replicas(*r);
   return {claim1(e), claim2(e), claim3(e), claim4(e), claim5(e),
-          claim6(e), claim7(e, runs.capillary_runs), claim8(e), claim9(e), claim10(e)};
+          claim6(e), claim7(e, runs.capillary_runs), claim8(e), claim9(e), claim10(runs.dense_runs)};
 }
 
 std::string markdown(const std::vector<Verdict>& verdicts, const std::string& profile, const std::string& title) {

@@ -219,4 +219,37 @@ TEST(MakeFigures, ShearThinningRunsItsStudyAtRadiusFifteenAndJudgesClaimSevenOnI
   fs::remove_all(work);
 }
 
+// `make reversibility` runs its study at R0 = 15 and Re = 1 whatever the profile, then judges
+// claim 10 on those runs alone (a dry run, as above; the judging is Claims.BreakUpRates*).
+TEST(MakeFigures, ReversibilityRunsItsStudyAtRadiusFifteenAndJudgesClaimTenOnIt) {
+  const fs::path work = fresh_work("rbc_make_reversibility");
+  const std::string make = smoke_make(work);
+  ASSERT_EQ(std::system((make + "-n reversibility > '" + (work / "plan.log").string() + "' 2>&1").c_str()), 0)
+      << read(work / "plan.log");
+  std::istringstream plan(read(work / "plan.log"));
+  int simulations = 0, at_fifteen = 0, judged = 0;
+  for (std::string line; std::getline(plan, line);) {
+    if (line.find("bin/rbc-simulate ") != std::string::npos) {
+      ++simulations;
+      at_fifteen += line.find("ca25_lam1_eps") != std::string::npos && line.find("_phi0.46_") != std::string::npos &&
+                    line.find("_reynolds1_radius_lattice15/") != std::string::npos;
+    }
+    if (line.find("bin/rbc-validate ") != std::string::npos) {
+      ++judged;
+      EXPECT_NE(line.find("--claims 10 "), std::string::npos) << line;
+    }
+  }
+  // eps_bar = 36.81 and 1060.37 at phi = 0.46, Ca = 25, four seeds each (the study's own).
+  EXPECT_EQ(simulations, 8);
+  EXPECT_EQ(at_fifteen, 8);
+  EXPECT_EQ(judged, 1);
+  const std::string log = read(work / "plan.log");
+  const std::size_t from = log.find("--dense-runs");
+  ASSERT_NE(from, std::string::npos);
+  std::size_t listed = 0;
+  for (std::size_t at = log.find("/avg.json", from); at != std::string::npos; at = log.find("/avg.json", at + 1)) ++listed;
+  EXPECT_EQ(listed, 8u);
+  fs::remove_all(work);
+}
+
 }  // namespace

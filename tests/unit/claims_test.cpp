@@ -58,17 +58,59 @@ TEST(Claims, VerdictsFollowTheirCriteria) {
   EXPECT_EQ(find(w, 4).verdict, "not reproduced");  // adhesion lowers the maximum
 }
 
+json dense_seed(double eps, double breakups, double strain, int seed) {
+  json a = dense(eps, breakups, strain);
+  a["case"]["seed"] = seed;
+  return a;
+}
+
 TEST(Claims, BreakUpRatesNeedLongRuns) {
   Evidence e;
+  // 12 break-ups in 40 steady strain units: 0.3 +- 0.087, significantly above 0.05 and above
+  // the strong case's none (0 +- 0.025).
   e.dense_runs = {dense(0, 1.5, 50), dense(36.81, 0.3, 50), dense(1060.37, 0.0, 50)};
   EXPECT_EQ(find(check_claims(e), 10).verdict, "reproduced");
+  EXPECT_NE(find(check_claims(e), 10).measured.find("0.3 ± 0.087 (12 break-ups in 40 strain units, 1 runs)"), std::string::npos)
+      << find(check_claims(e), 10).measured;
   e.dense_runs = {dense(0, 1.5, 12), dense(36.81, 0.0, 12), dense(1060.37, 0.0, 12)};
   EXPECT_EQ(find(check_claims(e), 10).verdict, "not resolved");  // 2 steady strain units only
-  e.dense_runs = {dense(0, 1.5, 50), dense(36.81, 0.0, 50), dense(1060.37, 0.0, 50)};
+  // None in 100 strain units: 0 +- 0.01, significantly below 0.05.
+  e.dense_runs = {dense(0, 1.5, 110), dense(36.81, 0.0, 110), dense(1060.37, 0.0, 110)};
   EXPECT_EQ(find(check_claims(e), 10).verdict, "not reproduced");
+  // None in 40 does not exclude 0.05 (two expected, none seen one time in seven).
+  e.dense_runs = {dense(0, 1.5, 50), dense(36.81, 0.0, 50), dense(1060.37, 0.0, 50)};
+  EXPECT_EQ(find(check_claims(e), 10).verdict, "not resolved");
+  // The strong case breaking up more than a tenth as often is no irreversibility.
+  e.dense_runs = {dense(36.81, 0.3, 50), dense(1060.37, 0.05, 50)};
+  EXPECT_EQ(find(check_claims(e), 10).verdict, "not resolved");
   EXPECT_NE(markdown(check_claims(e), "quick").find("| 10 |"), std::string::npos);
   EXPECT_EQ(markdown(check_claims(e), "quick").rfind("# The seed's claims at profile `quick`\n", 0), 0u);
   EXPECT_EQ(markdown(check_claims(e), "quick", "Claims on a wider ladder").rfind("# Claims on a wider ladder\n", 0), 0u);
+}
+
+// The quick study's case (docs/claims.md): seed 1 broke up 3 times in 32 steady strain units,
+// seed 2 not once in 30. Their mean, 0.047, sits on the threshold with the seeds' spread as its
+// error (0.047): the rate is not placed on either side. Many seeds that agree place it.
+TEST(Claims, BreakUpRatesCarryTheSeedsSpreadAndTheCountingError) {
+  Evidence e;
+  e.dense_runs = {dense_seed(36.81, 3.0 / 32, 42, 1), dense_seed(36.81, 0.0, 40, 2),
+                  dense_seed(1060.37, 0.0, 42, 1), dense_seed(1060.37, 0.0, 40, 2)};
+  const Verdict quick = find(check_claims(e), 10);
+  EXPECT_EQ(quick.verdict, "not resolved") << quick.measured;
+  EXPECT_NE(quick.measured.find("0.0469 ± 0.047 (3 break-ups in 62 strain units, 2 runs)"), std::string::npos) << quick.measured;
+  e.dense_runs.clear();
+  for (int seed = 1; seed <= 4; ++seed) {
+    e.dense_runs.push_back(dense_seed(36.81, 0.2, 50, seed));  // 8 in 40 each
+    e.dense_runs.push_back(dense_seed(1060.37, 0.0, 50, seed));
+  }
+  EXPECT_EQ(find(check_claims(e), 10).verdict, "reproduced") << find(check_claims(e), 10).measured;
+  // Four seeds that disagree (16, 0, 0, 0 break-ups) leave the mean 0.1 +- 0.1: not placed.
+  e.dense_runs.clear();
+  for (int seed = 1; seed <= 4; ++seed) {
+    e.dense_runs.push_back(dense_seed(36.81, seed == 1 ? 0.4 : 0.0, 50, seed));
+    e.dense_runs.push_back(dense_seed(1060.37, 0.0, 50, seed));
+  }
+  EXPECT_EQ(find(check_claims(e), 10).verdict, "not resolved") << find(check_claims(e), 10).measured;
 }
 
 TEST(Claims, ShearThinningAndMergingAtHighCa) {

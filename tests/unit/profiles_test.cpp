@@ -1,6 +1,6 @@
-// The shipped profiles against the shipped figure studies (and adhesion-range and shear-thinning,
-// beyond the seed's figures): every case `make figures`, `make adhesion-range` or
-// `make shear-thinning` runs under smoke, quick or paper
+// The shipped profiles against the shipped figure studies (and adhesion-range, shear-thinning and
+// reversibility, beyond the seed's figures): every case `make figures`, `make adhesion-range`,
+// `make shear-thinning` or `make reversibility` runs under smoke, quick or paper
 // derives to lattice parameters (Mach, tau, cells: units::derive refuses the impossible), and
 // its membrane springs stay within the stiffness that was measured stable
 // at its resolution. The explicit coupling bounds k_l / nu0 (units/lattice_parameters.hpp):
@@ -29,7 +29,7 @@ namespace fs = std::filesystem;
 /// Re = 0.8 from R0 = 8).
 double measured_stable_spring_ratio(double radius_lattice) { return radius_lattice < 8 ? 1.46 : 2.91; }
 
-/// The studies of `make figures`, `make adhesion-range` and `make shear-thinning`: all but table1 (no runs) and the
+/// The studies of `make figures` and of the studies beyond the seed: all but table1 (no runs) and the
 /// three measurements of numerical knobs (tradeoff, extremes, reynolds), which probe the limits
 /// on purpose.
 std::vector<fs::path> figure_studies() {
