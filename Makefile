@@ -21,7 +21,7 @@
 #   make shear-thinning beyond the seed: claim 7 at R0 = 15 (study/shear-thinning.toml):
 #                       figures/shear-thinning.md (48 runs, ~10 CPU h at quick)
 #   make reversibility  beyond the seed: claim 10 at R0 = 15 (study/reversibility.toml):
-#                       figures/reversibility.md (8 runs)
+#                       figures/reversibility.md (16 runs, ~2.7 CPU h at quick)
 #   make top-up         after the runs: more seeds for the points whose seeds disagree beyond the
 #                       profile's [replicas] target_error (up to max_seeds; runs/PROFILE/seeds.json)
 #   make adaptive       make validate and make top-up in turn until no point needs more seeds
@@ -281,7 +281,7 @@ $(FIG_DIR)/shear-thinning.md: $(shear-thinning_CASES:%=%/avg.json) | build
 	  --title "Claim 7 at R0 = 15 (study/shear-thinning.toml), profile \`$(PROFILE)\`" \
 	  --capillary-runs $(filter %.json,$^)
 # Beyond the seed: claim 10 (reversible aggregation at physiological adhesion, irreversible at
-# large) judged at R0 = 15 on four seeds, where quick's two seeds put the break-up rate on the
+# large) judged at R0 = 15 on eight seeds, where quick's two seeds put the break-up rate on the
 # criterion's threshold.
 reversibility: $(FIG_DIR)/reversibility.md
 $(FIG_DIR)/reversibility.md: $(reversibility_CASES:%=%/avg.json) | build

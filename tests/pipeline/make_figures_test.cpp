@@ -239,16 +239,16 @@ TEST(MakeFigures, ReversibilityRunsItsStudyAtRadiusFifteenAndJudgesClaimTenOnIt)
       EXPECT_NE(line.find("--claims 10 "), std::string::npos) << line;
     }
   }
-  // eps_bar = 36.81 and 1060.37 at phi = 0.46, Ca = 25, four seeds each (the study's own).
-  EXPECT_EQ(simulations, 8);
-  EXPECT_EQ(at_fifteen, 8);
+  // eps_bar = 36.81 and 1060.37 at phi = 0.46, Ca = 25, eight seeds each (the study's own).
+  EXPECT_EQ(simulations, 16);
+  EXPECT_EQ(at_fifteen, 16);
   EXPECT_EQ(judged, 1);
   const std::string log = read(work / "plan.log");
   const std::size_t from = log.find("--dense-runs");
   ASSERT_NE(from, std::string::npos);
   std::size_t listed = 0;
   for (std::size_t at = log.find("/avg.json", from); at != std::string::npos; at = log.find("/avg.json", at + 1)) ++listed;
-  EXPECT_EQ(listed, 8u);
+  EXPECT_EQ(listed, 16u);
   fs::remove_all(work);
 }
 
