@@ -13,10 +13,12 @@
 #include <sys/wait.h>
 #include <unistd.h>
 
+#include <algorithm>
 #include <chrono>
 #include <cstdlib>
 #include <filesystem>
 #include <fstream>
+#include <initializer_list>
 #include <map>
 #include <set>
 #include <sstream>
@@ -67,6 +69,38 @@ fs::path fresh_work(const std::string& name) {
 std::string smoke_make(const fs::path& work) {
   return "env -u MAKEFLAGS -u MFLAGS -u MAKELEVEL make -C '" RBC_SOURCE_DIR "' --no-print-directory PROFILE=smoke JOBS=2 SKIP_BUILD=1 WORK='" +
          work.string() + "' BUILD='" RBC_BUILD_DIR "' ";
+}
+
+/// What `make -n GOAL` would do in `work`: the simulations it would run, the rbc-validate lines,
+/// and how many avg.json follow the last `runs_flag` (the runs the claims are judged on).
+struct Plan {
+  std::vector<std::string> simulations, validations;
+  std::size_t judged_runs = 0;
+  std::string log;
+};
+
+Plan dry_run(const fs::path& work, const std::string& goal, const std::string& runs_flag) {
+  Plan plan;
+  EXPECT_EQ(std::system((smoke_make(work) + "-n " + goal + " > '" + (work / "plan.log").string() + "' 2>&1").c_str()), 0)
+      << read(work / "plan.log");
+  plan.log = read(work / "plan.log");
+  std::istringstream lines(plan.log);
+  for (std::string line; std::getline(lines, line);) {
+    if (line.find("bin/rbc-simulate ") != std::string::npos) plan.simulations.push_back(line);
+    if (line.find("bin/rbc-validate ") != std::string::npos) plan.validations.push_back(line);
+  }
+  // The recipe's continuation lines are printed as written, so the runs follow the flag, not
+  // necessarily on the rbc-validate line itself.
+  if (const std::size_t from = plan.log.rfind(runs_flag); from != std::string::npos)
+    for (std::size_t at = plan.log.find("/avg.json", from); at != std::string::npos; at = plan.log.find("/avg.json", at + 1))
+      ++plan.judged_runs;
+  return plan;
+}
+
+std::size_t count_with(const std::vector<std::string>& lines, std::initializer_list<const char*> parts) {
+  return static_cast<std::size_t>(std::count_if(lines.begin(), lines.end(), [&](const std::string& line) {
+    return std::all_of(parts.begin(), parts.end(), [&](const char* part) { return line.find(part) != std::string::npos; });
+  }));
 }
 
 TEST(MakeFigures, TheSmokeProfileMakesEveryFigureAndTheClaimsTable) {
@@ -185,37 +219,16 @@ TEST(MakeFigures, TheSmokeProfileMakesEveryFigureAndTheClaimsTable) {
 // judging is Claims.ShearThinningAndMergingAtHighCa.
 TEST(MakeFigures, ShearThinningRunsItsStudyAtRadiusFifteenAndJudgesClaimSevenOnIt) {
   const fs::path work = fresh_work("rbc_make_shear_thinning");
-  const std::string make = smoke_make(work);
-  ASSERT_EQ(std::system((make + "-n shear-thinning > '" + (work / "plan.log").string() + "' 2>&1").c_str()), 0)
-      << read(work / "plan.log");
-  std::istringstream plan(read(work / "plan.log"));
-  int simulations = 0, at_fifteen = 0, at_low_reynolds = 0, judged = 0;
-  for (std::string line; std::getline(plan, line);) {
-    if (line.find("bin/rbc-simulate ") != std::string::npos) {
-      ++simulations;
-      at_fifteen += line.find("_reynolds1_radius_lattice15/") != std::string::npos;
-      at_low_reynolds += line.find("_eps220.91_phi0.4_") != std::string::npos &&
-                         line.find("_reynolds0.4_radius_lattice15/") != std::string::npos;
-    }
-    if (line.find("bin/rbc-validate ") != std::string::npos) {
-      ++judged;
-      EXPECT_NE(line.find("--claims 7 "), std::string::npos) << line;
-    }
-  }
+  const Plan plan = dry_run(work, "shear-thinning", "--capillary-runs");
   // lambda = 1: Ca 0.9, 9, 25, 90 without adhesion and Ca 0.9, 90 at eps_bar = 36.81; lambda = 10:
   // Ca 0.9, 90 at eps_bar = 0, 36.81 and 220.91 (Re = 0.4 where Ca = 0.9 meets 220.91); four
   // seeds each (the study's own, above smoke's two).
-  EXPECT_EQ(simulations, 48);
-  EXPECT_EQ(at_fifteen, 44);
-  EXPECT_EQ(at_low_reynolds, 4);
-  EXPECT_EQ(judged, 1);
-  const std::string runs_of_claim = read(work / "plan.log");
-  const std::size_t from = runs_of_claim.find("--capillary-runs");
-  ASSERT_NE(from, std::string::npos);
-  std::size_t listed = 0;
-  for (std::size_t at = runs_of_claim.find("/avg.json", from); at != std::string::npos; at = runs_of_claim.find("/avg.json", at + 1))
-    ++listed;
-  EXPECT_EQ(listed, 48u);
+  EXPECT_EQ(plan.simulations.size(), 48u);
+  EXPECT_EQ(count_with(plan.simulations, {"_reynolds1_radius_lattice15/"}), 44u);
+  EXPECT_EQ(count_with(plan.simulations, {"_eps220.91_phi0.4_", "_reynolds0.4_radius_lattice15/"}), 4u);
+  ASSERT_EQ(plan.validations.size(), 1u);
+  EXPECT_NE(plan.validations[0].find("--claims 7 "), std::string::npos) << plan.validations[0];
+  EXPECT_EQ(plan.judged_runs, 48u);
   fs::remove_all(work);
 }
 
@@ -223,32 +236,13 @@ TEST(MakeFigures, ShearThinningRunsItsStudyAtRadiusFifteenAndJudgesClaimSevenOnI
 // claim 10 on those runs alone (a dry run, as above; the judging is Claims.BreakUpRates*).
 TEST(MakeFigures, ReversibilityRunsItsStudyAtRadiusFifteenAndJudgesClaimTenOnIt) {
   const fs::path work = fresh_work("rbc_make_reversibility");
-  const std::string make = smoke_make(work);
-  ASSERT_EQ(std::system((make + "-n reversibility > '" + (work / "plan.log").string() + "' 2>&1").c_str()), 0)
-      << read(work / "plan.log");
-  std::istringstream plan(read(work / "plan.log"));
-  int simulations = 0, at_fifteen = 0, judged = 0;
-  for (std::string line; std::getline(plan, line);) {
-    if (line.find("bin/rbc-simulate ") != std::string::npos) {
-      ++simulations;
-      at_fifteen += line.find("ca25_lam1_eps") != std::string::npos && line.find("_phi0.46_") != std::string::npos &&
-                    line.find("_reynolds1_radius_lattice15/") != std::string::npos;
-    }
-    if (line.find("bin/rbc-validate ") != std::string::npos) {
-      ++judged;
-      EXPECT_NE(line.find("--claims 10 "), std::string::npos) << line;
-    }
-  }
+  const Plan plan = dry_run(work, "reversibility", "--dense-runs");
   // eps_bar = 36.81 and 1060.37 at phi = 0.46, Ca = 25, eight seeds each (the study's own).
-  EXPECT_EQ(simulations, 16);
-  EXPECT_EQ(at_fifteen, 16);
-  EXPECT_EQ(judged, 1);
-  const std::string log = read(work / "plan.log");
-  const std::size_t from = log.find("--dense-runs");
-  ASSERT_NE(from, std::string::npos);
-  std::size_t listed = 0;
-  for (std::size_t at = log.find("/avg.json", from); at != std::string::npos; at = log.find("/avg.json", at + 1)) ++listed;
-  EXPECT_EQ(listed, 16u);
+  EXPECT_EQ(plan.simulations.size(), 16u);
+  EXPECT_EQ(count_with(plan.simulations, {"ca25_lam1_eps", "_phi0.46_", "_reynolds1_radius_lattice15/"}), 16u);
+  ASSERT_EQ(plan.validations.size(), 1u);
+  EXPECT_NE(plan.validations[0].find("--claims 10 "), std::string::npos) << plan.validations[0];
+  EXPECT_EQ(plan.judged_runs, 16u);
   fs::remove_all(work);
 }
 
