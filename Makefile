@@ -22,6 +22,8 @@
 #                       figures/shear-thinning.md (48 runs, ~10 CPU h at quick)
 #   make reversibility  beyond the seed: claim 10 at R0 = 15 (study/reversibility.toml):
 #                       figures/reversibility.md (16 runs, ~2.7 CPU h at quick)
+#   make bond-range     beyond the seed: claim 10 at R0 = 15 with the adhesive range of R0 = 8
+#                       (study/bond-range.toml, sigma = 4 l0): figures/bond-range.md (16 runs)
 #   make top-up         after the runs: more seeds for the points whose seeds disagree beyond the
 #                       profile's [replicas] target_error (up to max_seeds; runs/PROFILE/seeds.json)
 #   make adaptive       make validate and make top-up in turn until no point needs more seeds
@@ -49,11 +51,11 @@ PROFILE_FILE := study/profiles/$(PROFILE).toml
 # Seeds beyond the profile's, per point (written by `make top-up`, read by every expansion).
 SEEDS_FILE := $(RUNS)/seeds.json
 # Every study but table1 (which has no runs); a figure's runs are those of its study. The
-# tradeoff, extremes, reynolds, adhesion-range, shear-thinning and reversibility studies are not
-# a figure's: `make tradeoff`, `make extremes`, `make reynolds`, `make adhesion-range`,
-# `make shear-thinning` and `make reversibility` run them.
+# tradeoff, extremes, reynolds, adhesion-range, shear-thinning, reversibility and bond-range
+# studies are not a figure's: `make tradeoff`, `make extremes`, `make reynolds`,
+# `make adhesion-range`, `make shear-thinning`, `make reversibility` and `make bond-range` run them.
 STUDIES := $(filter-out table1,$(basename $(notdir $(wildcard study/*.toml))))
-FIGURE_STUDIES := $(filter-out tradeoff extremes reynolds adhesion-range shear-thinning reversibility,$(STUDIES))
+FIGURE_STUDIES := $(filter-out tradeoff extremes reynolds adhesion-range shear-thinning reversibility bond-range,$(STUDIES))
 # The seed's figures 1-15 in its order, then the two validation figures.
 FIGURES := snapshots-lambda1 snapshots-lambda10 flux-hematocrit-lambda10 flux-hematocrit \
            flux-adhesion snapshots-ca0.9 snapshots-ca9 streamlines concentration-dense \
@@ -65,7 +67,7 @@ PACKAGES := cmake g++ make libeigen3-dev libhdf5-dev libgsl-dev gnuplot-nox libc
             libtomlplusplus-dev nlohmann-json3-dev libfmt-dev libgtest-dev libgmock-dev \
             libbenchmark-dev
 
-.PHONY: all build deps test test-sanitize test-float tradeoff extremes reynolds adhesion-range shear-thinning reversibility figures fits validate top-up adaptive submit bench clean clean-runs $(FIGURES:%=figure-%)
+.PHONY: all build deps test test-sanitize test-float tradeoff extremes reynolds adhesion-range shear-thinning reversibility bond-range figures fits validate top-up adaptive submit bench clean clean-runs $(FIGURES:%=figure-%)
 .DELETE_ON_ERROR:
 
 all: build
@@ -120,7 +122,7 @@ figures: $(FIGURES:%=figure-%)
 
 # The studies' case lists; rebuilt (with their scene files) when a study or the profile
 # changes. Only read when a goal needs runs, so `make test` does not expand studies.
-ifneq ($(filter figures figure-% validate fits/% tradeoff extremes reynolds adhesion-range shear-thinning reversibility submit,$(MAKECMDGOALS)),)
+ifneq ($(filter figures figure-% validate fits/% tradeoff extremes reynolds adhesion-range shear-thinning reversibility bond-range submit,$(MAKECMDGOALS)),)
 include $(STUDIES:%=$(RUNS)/%.mk)
 endif
 
@@ -288,6 +290,14 @@ $(FIG_DIR)/reversibility.md: $(reversibility_CASES:%=%/avg.json) | build
 	@mkdir -p $(FIG_DIR)
 	$(BIN)/rbc-validate --profile $(PROFILE) -o $@ --overwrite --claims 10 \
 	  --title "Claim 10 at R0 = 15 (study/reversibility.toml), profile \`$(PROFILE)\`" \
+	  --dense-runs $(filter %.json,$^)
+# Beyond the seed: claim 10 again at R0 = 15, with sigma = 4 l0 (quick's range against the
+# cell): whether the adhesive range or the membrane resolution makes quick's verdict differ.
+bond-range: $(FIG_DIR)/bond-range.md
+$(FIG_DIR)/bond-range.md: $(bond-range_CASES:%=%/avg.json) | build
+	@mkdir -p $(FIG_DIR)
+	$(BIN)/rbc-validate --profile $(PROFILE) -o $@ --overwrite --claims 10 \
+	  --title "Claim 10 at R0 = 15 with sigma = 4 l0 (study/bond-range.toml), profile \`$(PROFILE)\`" \
 	  --dense-runs $(filter %.json,$^)
 
 # The profile's runs on SLURM: one job array, a task per case (make of its avg.json: init, run,

@@ -246,4 +246,21 @@ TEST(MakeFigures, ReversibilityRunsItsStudyAtRadiusFifteenAndJudgesClaimTenOnIt)
   fs::remove_all(work);
 }
 
+// `make bond-range` is reversibility with the adhesive range pinned at sigma = 4 l0: its runs
+// are not reversibility's (the range is in their names and their scenes), and claim 10 is
+// judged on them alone.
+TEST(MakeFigures, BondRangeRunsReversibilityWithTheWiderRangeAndJudgesClaimTenOnIt) {
+  const fs::path work = fresh_work("rbc_make_bond_range");
+  const Plan plan = dry_run(work, "bond-range", "--dense-runs");
+  EXPECT_EQ(plan.simulations.size(), 16u);
+  EXPECT_EQ(count_with(plan.simulations, {"ca25_lam1_eps", "_phi0.46_sigma4_", "_reynolds1_radius_lattice15/"}), 16u);
+  const std::string scene =
+      read(work / "runs" / "smoke" / "ca25_lam1_eps36.81_phi0.46_sigma4_seed8_reynolds1_radius_lattice15" / "scene.toml");
+  EXPECT_NE(scene.find("sigma = 4.0"), std::string::npos) << scene;
+  ASSERT_EQ(plan.validations.size(), 1u);
+  EXPECT_NE(plan.validations[0].find("--claims 10 "), std::string::npos) << plan.validations[0];
+  EXPECT_EQ(plan.judged_runs, 16u);
+  fs::remove_all(work);
+}
+
 }  // namespace
