@@ -131,15 +131,19 @@ Pooled pool_estimate(const std::vector<double>& means, const std::vector<double>
   return {mean, std::sqrt(std::max(between, within) / n), std::sqrt(between), typical};
 }
 
+std::string point_key(const json& average) {
+  json point = average.contains("case") ? average["case"] : json::object();
+  point.erase("seed");
+  // The cell count fixes the achieved hematocrit; both, as files from before either exist.
+  for (const char* k : {"hematocrit", "cells"}) point[std::string("@") + k] = average.contains(k) ? average[k] : json();
+  return point.dump();
+}
+
 std::vector<json> pool_replicas(const std::vector<json>& averages) {
   std::vector<std::string> order;
   std::map<std::string, Runs> points;
   for (const json& a : averages) {
-    json point = a.contains("case") ? a["case"] : json::object();
-    point.erase("seed");
-    // The cell count fixes the achieved hematocrit; both, as files from before either exist.
-    for (const char* k : {"hematocrit", "cells"}) point[std::string("@") + k] = a.contains(k) ? a[k] : json();
-    const std::string key = point.dump();
+    const std::string key = point_key(a);
     if (!points.contains(key)) order.push_back(key);
     points[key].push_back(&a);
   }

@@ -16,6 +16,7 @@
 // worst (largest drift, fewest blocks, trusted only if all are), the rest their mean (equal
 // values stay as they are).
 #include <nlohmann/json.hpp>
+#include <string>
 #include <vector>
 
 namespace rbc::analysis {
@@ -29,6 +30,10 @@ struct Pooled {
 };
 /// Throws std::invalid_argument for fewer than two means or sizes that differ.
 Pooled pool_estimate(const std::vector<double>& means, const std::vector<double>& errors);
+
+/// The point a run belongs to: its case without the seed, with the hematocrit and cell count it
+/// reached. Runs with equal keys are replicas of one point.
+std::string point_key(const nlohmann::json& average);
 
 /// One record per point (case without its seed, hematocrit and cell count), in the order of each point's
 /// first run; "seeds" lists the placement seeds pooled (case.seed is removed: the point is all

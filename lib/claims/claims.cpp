@@ -328,18 +328,68 @@ Verdict claim7(const Evidence& e, const std::vector<json>& unpooled_runs) {
           thinning == curves && merged1 && apart10 ? reproduced : thickening > 0 || !merged1 ? not_reproduced : not_resolved};
 }
 
-Verdict claim8(const Evidence& e) {
+// Claim 10 calls aggregation reversible where aggregates break up at least this often a strain
+// unit; claim 8's "do not break up" is its complement, significantly below it.
+constexpr double reversible_rate = 0.05;
+
+// The break-up rate of the runs of one point (all its seeds): the mean of the runs' rates, with
+// the larger of the seeds' spread and the counting error. A run that broke up N times in S
+// steady strain units has the rate N/S and, as a Poisson count, the error sqrt(N)/S; no event
+// at all counts as the error of one (sqrt(1)/S: none in S strain units does not exclude a
+// rate of 1/S). Seeds are pooled as every other estimate (analysis::pool_estimate).
+struct BreakUps {
+  Value rate;
+  double events = 0, strain = 0, shortest = 1e300;
+  std::size_t runs = 0;
+};
+
+BreakUps breakups_of(const std::vector<const json*>& runs) {
+  BreakUps b;
+  std::vector<double> rates, errors;
+  for (const json* a : runs) {
+    const double S = span(*a), r = (*a)["aggregation"]["breakups_per_strain"].get<double>();
+    const double N = std::round(r * S);  // the run's rate is its count over S (run/average.cpp)
+    rates.push_back(r);
+    errors.push_back(std::sqrt(std::max(N, 1.0)) / S);
+    b.events += N;
+    b.strain += S;
+    b.shortest = std::min(b.shortest, S);
+  }
+  b.runs = runs.size();
+  if (runs.size() == 1) b.rate = {rates[0], errors[0]};
+  else if (runs.size() > 1) {
+    const analysis::Pooled p = analysis::pool_estimate(rates, errors);
+    b.rate = {p.mean, p.error};
+  }
+  return b;
+}
+
+// Judged point by point (Ca, eps_bar, phi) on the runs themselves, each point's seeds pooled by
+// breakups_of, so that a rate carries its counting error: "do not break up" needs every
+// adhesive point significantly below the rate claim 10 calls reversible, and one point
+// significantly above it refutes the claim.
+Verdict claim8(const Evidence& e, const std::vector<json>& unpooled_lambda10) {
   const std::string s = "At lambda = 10 aggregates do not break up, even at physiological eps_bar, and the cell flux drops sharply";
   const auto l10 = by_ca_eps(e.lambda10_fit), l1 = by_ca_eps(e.flux_fit);
-  double breakups = 0, shortest = 1e300;
-  int adhesive = 0;
-  for (const json& a : e.lambda10_runs)
-    if (a["case"]["adhesion_energy"].get<double>() > 0 && a["aggregation"]["breakups_per_strain"].is_number()) {
-      breakups = std::max(breakups, a["aggregation"]["breakups_per_strain"].get<double>());
-      shortest = std::min(shortest, span(a));
-      ++adhesive;
+  std::map<std::string, std::vector<const json*>> points;
+  for (const json& a : unpooled_lambda10)
+    if (a["case"]["adhesion_energy"].get<double>() > 0 && a["aggregation"]["breakups_per_strain"].is_number())
+      points[analysis::point_key(a)].push_back(&a);
+  if (!l10.count(25.0) || !l1.count(25.0) || points.empty()) return missing(8, s, "lambda = 10 runs and fits at Ca = 25");
+  int below = 0, above = 0;
+  double shortest = 1e300;
+  BreakUps most;
+  const json* most_at = nullptr;
+  for (const auto& [key, runs] : points) {
+    const BreakUps b = breakups_of(runs);
+    shortest = std::min(shortest, b.shortest);
+    below += b.rate.mean + 2 * b.rate.err < reversible_rate;
+    above += b.rate.mean - 2 * b.rate.err > reversible_rate;
+    if (!most_at || b.rate.mean > most.rate.mean) {
+      most = b;
+      most_at = runs.front();
     }
-  if (!l10.count(25.0) || !l1.count(25.0) || adhesive == 0) return missing(8, s, "lambda = 10 runs and fits at Ca = 25");
+  }
   int lower = 0, higher = 0, pairs = 0;
   for (const auto& [eps, g] : l10.at(25.0)) {
     if (!l1.at(25.0).count(eps)) continue;
@@ -349,13 +399,22 @@ Verdict claim8(const Evidence& e) {
     lower += compare(a, b) < 0;
     higher += compare(a, b) > 0;
   }
+  const auto n = static_cast<int>(points.size());
   const bool long_enough = shortest >= min_span;
-  return {8, s, fmt::format("largest break-up rate at lambda = 10 with adhesion {:.3g} per strain unit (shortest steady part {:.3g} strain units); max Qc/Q0 at lambda = 10 significantly below lambda = 1 for {} of {} eps_bar (above for {})",
-                            breakups, shortest, lower, pairs, higher),
-          fmt::format("reproduced if, over steady parts of at least {} strain units, no adhesive lambda = 10 run breaks up more than 0.05 times per strain unit and max Qc/Q0 is significantly lower at lambda = 10 for most eps_bar", min_span),
+  return {8, s, fmt::format("{} of {} adhesive lambda = 10 points break up significantly less than {} times per strain unit, {} significantly more; "
+                            "the most: {} ({} break-ups in {:.3g} strain units, {} runs) at Ca = {}, eps_bar = {}, phi = {:.2f} (shortest steady part {:.3g} strain units); "
+                            "max Qc/Q0 at lambda = 10 significantly below lambda = 1 for {} of {} eps_bar (above for {})",
+                            below, n, reversible_rate, above, show(most.rate), most.events, most.strain, most.runs,
+                            (*most_at)["case"]["capillary"].get<double>(), (*most_at)["case"]["adhesion_energy"].get<double>(),
+                            (*most_at)["hematocrit"].get<double>(), shortest, lower, pairs, higher),
+          fmt::format("each run over at least {} steady strain units; each point's rate with the larger of its seeds' spread and the counting error (none counts as one): "
+                      "reproduced if every adhesive lambda = 10 point breaks up significantly less than {} times per strain unit (claim 10's reversible rate) "
+                      "and max Qc/Q0 is significantly lower at lambda = 10 for most eps_bar; not reproduced if a point breaks up significantly more "
+                      "or max Qc/Q0 is significantly higher at lambda = 10 for some eps_bar",
+                      min_span, reversible_rate),
           !long_enough ? not_resolved
-          : breakups <= 0.05 && 2 * lower > pairs ? reproduced
-          : higher > 0 || breakups > 0.5 ? not_reproduced : not_resolved};
+          : below == n && 2 * lower > pairs ? reproduced
+          : above > 0 || higher > 0 ? not_reproduced : not_resolved};
 }
 
 int peaks(const json& profile) {
@@ -403,38 +462,6 @@ Verdict claim9(const Evidence& e) {
           p0 == 3 && p1 < p0 && c1 > c0 ? reproduced : p0 != 3 ? not_resolved : not_reproduced};
 }
 
-// The break-up rate of the runs of one point (all its seeds): the mean of the runs' rates, with
-// the larger of the seeds' spread and the counting error. A run that broke up N times in S
-// steady strain units has the rate N/S and, as a Poisson count, the error sqrt(N)/S; no event
-// at all counts as the error of one (sqrt(1)/S: none in S strain units does not exclude a
-// rate of 1/S). Seeds are pooled as every other estimate (analysis::pool_estimate).
-struct BreakUps {
-  Value rate;
-  double events = 0, strain = 0, shortest = 1e300;
-  std::size_t runs = 0;
-};
-
-BreakUps breakups_of(const std::vector<const json*>& runs) {
-  BreakUps b;
-  std::vector<double> rates, errors;
-  for (const json* a : runs) {
-    const double S = span(*a), r = (*a)["aggregation"]["breakups_per_strain"].get<double>();
-    const double N = std::round(r * S);  // the run's rate is its count over S (run/average.cpp)
-    rates.push_back(r);
-    errors.push_back(std::sqrt(std::max(N, 1.0)) / S);
-    b.events += N;
-    b.strain += S;
-    b.shortest = std::min(b.shortest, S);
-  }
-  b.runs = runs.size();
-  if (runs.size() == 1) b.rate = {rates[0], errors[0]};
-  else if (runs.size() > 1) {
-    const analysis::Pooled p = analysis::pool_estimate(rates, errors);
-    b.rate = {p.mean, p.error};
-  }
-  return b;
-}
-
 // Judged on the runs themselves, not their pooled means: a pooled point's rate would lose the
 // count it came from, and with it the counting error.
 Verdict claim10(const std::vector<json>& unpooled_runs) {
@@ -457,15 +484,14 @@ Verdict claim10(const std::vector<json>& unpooled_runs) {
   const auto shown = [](const BreakUps& b) {
     return fmt::format("{} ({} break-ups in {:.3g} strain units, {} runs)", show(b.rate), b.events, b.strain, b.runs);
   };
-  constexpr double threshold = 0.05;
   const bool long_enough = std::min(p.shortest, l.shortest) >= min_span;
-  const bool above = p.rate.mean - 2 * p.rate.err >= threshold, below = p.rate.mean + 2 * p.rate.err < threshold;
+  const bool above = p.rate.mean - 2 * p.rate.err >= reversible_rate, below = p.rate.mean + 2 * p.rate.err < reversible_rate;
   return {10, s, fmt::format("break-ups per strain unit at phi = 0.46, Ca = 25, over the runs' steady parts: {} at eps_bar = 36.81, {} at eps_bar = {}",
                              shown(p), shown(l), largest_eps),
           fmt::format("each run over at least {} steady strain units; the rates with the larger of the seeds' spread and the counting error (none counts as one): "
                       "reproduced if the physiological case breaks up significantly more than {} times per strain unit and the largest eps_bar at most a tenth as often "
                       "and significantly less; not reproduced if the physiological case breaks up significantly less than {} times",
-                      min_span, threshold, threshold),
+                      min_span, reversible_rate, reversible_rate),
           !long_enough ? not_resolved
           : above && l.rate.mean <= 0.1 * p.rate.mean && compare(p.rate, l.rate) > 0 ? reproduced
           : below ? not_reproduced : not_resolved};
@@ -479,7 +505,7 @@ std::vector<Verdict> check_claims(const Evidence& runs) {
   for (std::vector<json>* r : {&e.flux_runs, &e.lambda10_runs, &e.dense_runs, &e.capillary_runs})
     *r = analysis::pool_replicas(*r);
   return {claim1(e), claim2(e), claim3(e), claim4(e), claim5(e),
-          claim6(e), claim7(e, runs.capillary_runs), claim8(e), claim9(e), claim10(runs.dense_runs)};
+          claim6(e), claim7(e, runs.capillary_runs), claim8(e, runs.lambda10_runs), claim9(e), claim10(runs.dense_runs)};
 }
 
 std::string markdown(const std::vector<Verdict>& verdicts, const std::string& profile, const std::string& title) {

@@ -113,6 +113,62 @@ TEST(Claims, BreakUpRatesCarryTheSeedsSpreadAndTheCountingError) {
   EXPECT_EQ(find(check_claims(e), 10).verdict, "not resolved") << find(check_claims(e), 10).measured;
 }
 
+// A lambda = 10 run of flux-hematocrit-lambda10 at Ca = 25: its rate over strain - 10 steady
+// strain units.
+json lambda10_run(double eps, double phi, double breakups, double strain, int seed) {
+  return {{"case", {{"adhesion_energy", eps}, {"capillary", 25.0}, {"viscosity_contrast", 10.0}, {"seed", seed}}},
+          {"hematocrit", phi},
+          {"strain", strain},
+          {"steady_from", 10.0},
+          {"aggregation", {{"breakups_per_strain", breakups}}}};
+}
+
+// Claim 8 judges each adhesive lambda = 10 point's rate with its counting error against claim
+// 10's reversible rate (0.05), beside the flux at lambda = 10 against lambda = 1.
+TEST(Claims, LambdaTenAggregatesMustBreakUpSignificantlyLessThanReversibleOnes) {
+  Evidence e;
+  e.flux_fit = {{"groups", {group(25, 36.81, "interior", 0.35, 0.30), group(25, 220.91, "interior", 0.35, 0.31)}}};
+  e.lambda10_fit = {{"groups", {group(25, 36.81, "interior", 0.35, 0.26), group(25, 220.91, "interior", 0.35, 0.27)}}};
+  const auto runs = [](double rate, double strain, int seeds) {
+    std::vector<json> r;
+    for (double eps : {36.81, 220.91})
+      for (double phi : {0.2, 0.46})
+        for (int seed = 1; seed <= seeds; ++seed) r.push_back(lambda10_run(eps, phi, rate, strain, seed));
+    return r;
+  };
+  // None in 40 steady strain units, two seeds: 0 +- 0.018 at each point, below 0.05.
+  e.lambda10_runs = runs(0.0, 50, 2);
+  const Verdict held = find(check_claims(e), 8);
+  EXPECT_EQ(held.verdict, "reproduced") << held.measured;
+  EXPECT_NE(held.measured.find("4 of 4 adhesive lambda = 10 points break up significantly less than 0.05 times per strain unit, 0 significantly more"),
+            std::string::npos) << held.measured;
+  // One seed: none in 40 strain units does not exclude 0.05 (0 +- 0.025).
+  e.lambda10_runs = runs(0.0, 50, 1);
+  EXPECT_EQ(find(check_claims(e), 8).verdict, "not resolved") << find(check_claims(e), 8).measured;
+  // The seeds of one point are pooled, not the points: one point whose two seeds break up 3
+  // times in 30 strain units each (0.1 +- 0.041) is placed on neither side.
+  e.lambda10_runs = runs(0.0, 50, 2);
+  e.lambda10_runs[2] = lambda10_run(36.81, 0.46, 0.1, 40, 1);
+  e.lambda10_runs[3] = lambda10_run(36.81, 0.46, 0.1, 40, 2);
+  const Verdict marginal = find(check_claims(e), 8);
+  EXPECT_EQ(marginal.verdict, "not resolved") << marginal.measured;
+  EXPECT_NE(marginal.measured.find("the most: 0.1 ± 0.041 (6 break-ups in 60 strain units, 2 runs) at Ca = 25, eps_bar = 36.81, phi = 0.46"),
+            std::string::npos) << marginal.measured;
+  // 12 break-ups in 40 strain units at that point (0.3 +- 0.061): reversible, so refuted.
+  e.lambda10_runs[2] = lambda10_run(36.81, 0.46, 0.3, 50, 1);
+  e.lambda10_runs[3] = lambda10_run(36.81, 0.46, 0.3, 50, 2);
+  EXPECT_EQ(find(check_claims(e), 8).verdict, "not reproduced");
+  // Runs too short to count: not resolved whatever they show.
+  e.lambda10_runs = runs(0.0, 25, 2);
+  EXPECT_EQ(find(check_claims(e), 8).verdict, "not resolved");
+  // Robust aggregates but a flux that does not drop at lambda = 10.
+  e.lambda10_runs = runs(0.0, 50, 2);
+  e.lambda10_fit["groups"][1] = group(25, 220.91, "interior", 0.35, 0.33);
+  EXPECT_EQ(find(check_claims(e), 8).verdict, "not reproduced");
+  e.lambda10_fit["groups"][1] = group(25, 220.91, "interior", 0.35, 0.31);  // equal: one of two lower
+  EXPECT_EQ(find(check_claims(e), 8).verdict, "not resolved");
+}
+
 TEST(Claims, ShearThinningAndMergingAtHighCa) {
   Evidence e;
   e.capillary_runs = capillary_sweep(2.3, 1.81, 2.6, 2.45);
