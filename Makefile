@@ -277,28 +277,27 @@ $(FIG_DIR)/adhesion-range.pdf: $(FITS_DIR)/adhesion-range-hematocrit.json $(FITS
 # Beyond the seed: claim 7 (shear thinning) judged at R0 = 15, where the quick profile's R0 = 8
 # finds a rise without adhesion; lambda = 10 at the ends of the Ca range only.
 shear-thinning: $(FIG_DIR)/shear-thinning.md
-$(FIG_DIR)/shear-thinning.md: $(shear-thinning_CASES:%=%/avg.json) | build
+# The recipe of a study beyond the seed judged on its own runs (rbc-validate on the target's
+# avg.json prerequisites): $(call claims_table,CLAIMS,TITLE,RUNS_FLAG); TITLE without commas.
+define claims_table
 	@mkdir -p $(FIG_DIR)
-	$(BIN)/rbc-validate --profile $(PROFILE) -o $@ --overwrite --claims 7 \
-	  --title "Claim 7 at R0 = 15 (study/shear-thinning.toml), profile \`$(PROFILE)\`" \
-	  --capillary-runs $(filter %.json,$^)
+	$(BIN)/rbc-validate --profile $(PROFILE) -o $@ --overwrite --claims $(1) \
+	  --title "$(2), profile \`$(PROFILE)\`" \
+	  $(3) $(filter %.json,$^)
+endef
+$(FIG_DIR)/shear-thinning.md: $(shear-thinning_CASES:%=%/avg.json) | build
+	$(call claims_table,7,Claim 7 at R0 = 15 (study/shear-thinning.toml),--capillary-runs)
 # Beyond the seed: claim 10 (reversible aggregation at physiological adhesion, irreversible at
 # large) judged at R0 = 15 on eight seeds, where quick's two seeds put the break-up rate on the
 # criterion's threshold.
 reversibility: $(FIG_DIR)/reversibility.md
 $(FIG_DIR)/reversibility.md: $(reversibility_CASES:%=%/avg.json) | build
-	@mkdir -p $(FIG_DIR)
-	$(BIN)/rbc-validate --profile $(PROFILE) -o $@ --overwrite --claims 10 \
-	  --title "Claim 10 at R0 = 15 (study/reversibility.toml), profile \`$(PROFILE)\`" \
-	  --dense-runs $(filter %.json,$^)
+	$(call claims_table,10,Claim 10 at R0 = 15 (study/reversibility.toml),--dense-runs)
 # Beyond the seed: claim 10 again at R0 = 15, with sigma = 4 l0 (quick's range against the
 # cell): whether the adhesive range or the membrane resolution makes quick's verdict differ.
 bond-range: $(FIG_DIR)/bond-range.md
 $(FIG_DIR)/bond-range.md: $(bond-range_CASES:%=%/avg.json) | build
-	@mkdir -p $(FIG_DIR)
-	$(BIN)/rbc-validate --profile $(PROFILE) -o $@ --overwrite --claims 10 \
-	  --title "Claim 10 at R0 = 15 with sigma = 4 l0 (study/bond-range.toml), profile \`$(PROFILE)\`" \
-	  --dense-runs $(filter %.json,$^)
+	$(call claims_table,10,Claim 10 at R0 = 15 with sigma = 4 l0 (study/bond-range.toml),--dense-runs)
 
 # The profile's runs on SLURM: one job array, a task per case (make of its avg.json: init, run,
 # averages; one CPU each), then one job, once the whole array has ended, that makes the fits,
