@@ -379,15 +379,17 @@ Verdict claim8(const Evidence& e, const std::vector<json>& unpooled_lambda10) {
   int below = 0, above = 0;
   double shortest = 1e300;
   BreakUps most;
-  const json* most_at = nullptr;
+  json most_at;  // the case and hematocrit of the point that breaks up most
   for (const auto& [key, runs] : points) {
     const BreakUps b = breakups_of(runs);
     shortest = std::min(shortest, b.shortest);
     below += b.rate.mean + 2 * b.rate.err < reversible_rate;
     above += b.rate.mean - 2 * b.rate.err > reversible_rate;
-    if (!most_at || b.rate.mean > most.rate.mean) {
+    if (most_at.is_null() || b.rate.mean > most.rate.mean) {
       most = b;
-      most_at = runs.front();
+      const json& first = *runs.front();
+      most_at = {{"capillary", first["case"]["capillary"]}, {"adhesion_energy", first["case"]["adhesion_energy"]},
+                 {"hematocrit", first.contains("hematocrit") ? first["hematocrit"] : json(NAN)}};
     }
   }
   int lower = 0, higher = 0, pairs = 0;
@@ -405,8 +407,8 @@ Verdict claim8(const Evidence& e, const std::vector<json>& unpooled_lambda10) {
                             "the most: {} ({} break-ups in {:.3g} strain units, {} runs) at Ca = {}, eps_bar = {}, phi = {:.2f} (shortest steady part {:.3g} strain units); "
                             "max Qc/Q0 at lambda = 10 significantly below lambda = 1 for {} of {} eps_bar (above for {})",
                             below, n, reversible_rate, above, show(most.rate), most.events, most.strain, most.runs,
-                            (*most_at)["case"]["capillary"].get<double>(), (*most_at)["case"]["adhesion_energy"].get<double>(),
-                            (*most_at)["hematocrit"].get<double>(), shortest, lower, pairs, higher),
+                            most_at["capillary"].get<double>(), most_at["adhesion_energy"].get<double>(),
+                            most_at["hematocrit"].get<double>(), shortest, lower, pairs, higher),
           fmt::format("each run over at least {} steady strain units; each point's rate with the larger of its seeds' spread and the counting error (none counts as one): "
                       "reproduced if every adhesive lambda = 10 point breaks up significantly less than {} times per strain unit (claim 10's reversible rate) "
                       "and max Qc/Q0 is significantly lower at lambda = 10 for most eps_bar; not reproduced if a point breaks up significantly more "
