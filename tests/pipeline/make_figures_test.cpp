@@ -103,6 +103,14 @@ std::size_t count_with(const std::vector<std::string>& lines, std::initializer_l
   }));
 }
 
+// A study judged on its own runs: one rbc-validate, checking only `claims`, reading each of
+// the study's runs.
+void expect_judged_alone(const Plan& plan, const std::string& claims, std::size_t runs) {
+  ASSERT_EQ(plan.validations.size(), 1u);
+  EXPECT_NE(plan.validations[0].find("--claims " + claims + " "), std::string::npos) << plan.validations[0];
+  EXPECT_EQ(plan.judged_runs, runs);
+}
+
 TEST(MakeFigures, TheSmokeProfileMakesEveryFigureAndTheClaimsTable) {
   const fs::path work = fresh_work("rbc_make_figures_smoke");
   const std::string make = smoke_make(work);
@@ -226,9 +234,7 @@ TEST(MakeFigures, ShearThinningRunsItsStudyAtRadiusFifteenAndJudgesClaimSevenOnI
   EXPECT_EQ(plan.simulations.size(), 48u);
   EXPECT_EQ(count_with(plan.simulations, {"_reynolds1_radius_lattice15/"}), 44u);
   EXPECT_EQ(count_with(plan.simulations, {"_eps220.91_phi0.4_", "_reynolds0.4_radius_lattice15/"}), 4u);
-  ASSERT_EQ(plan.validations.size(), 1u);
-  EXPECT_NE(plan.validations[0].find("--claims 7 "), std::string::npos) << plan.validations[0];
-  EXPECT_EQ(plan.judged_runs, 48u);
+  expect_judged_alone(plan, "7", 48);
   fs::remove_all(work);
 }
 
@@ -240,9 +246,7 @@ TEST(MakeFigures, ReversibilityRunsItsStudyAtRadiusFifteenAndJudgesClaimTenOnIt)
   // eps_bar = 36.81 and 1060.37 at phi = 0.46, Ca = 25, eight seeds each (the study's own).
   EXPECT_EQ(plan.simulations.size(), 16u);
   EXPECT_EQ(count_with(plan.simulations, {"ca25_lam1_eps", "_phi0.46_", "_reynolds1_radius_lattice15/"}), 16u);
-  ASSERT_EQ(plan.validations.size(), 1u);
-  EXPECT_NE(plan.validations[0].find("--claims 10 "), std::string::npos) << plan.validations[0];
-  EXPECT_EQ(plan.judged_runs, 16u);
+  expect_judged_alone(plan, "10", 16);
   fs::remove_all(work);
 }
 
@@ -257,9 +261,7 @@ TEST(MakeFigures, BondRangeRunsReversibilityWithTheWiderRangeAndJudgesClaimTenOn
   const std::string scene =
       read(work / "runs" / "smoke" / "ca25_lam1_eps36.81_phi0.46_sigma4_seed8_reynolds1_radius_lattice15" / "scene.toml");
   EXPECT_NE(scene.find("sigma = 4.0"), std::string::npos) << scene;
-  ASSERT_EQ(plan.validations.size(), 1u);
-  EXPECT_NE(plan.validations[0].find("--claims 10 "), std::string::npos) << plan.validations[0];
-  EXPECT_EQ(plan.judged_runs, 16u);
+  expect_judged_alone(plan, "10", 16);
   fs::remove_all(work);
 }
 
