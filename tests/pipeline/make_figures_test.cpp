@@ -246,22 +246,24 @@ TEST(MakeFigures, ReversibilityRunsItsStudyAtRadiusFifteenAndJudgesClaimTenOnIt)
   // eps_bar = 36.81 and 1060.37 at phi = 0.46, Ca = 25, eight seeds each (the study's own).
   EXPECT_EQ(plan.simulations.size(), 16u);
   EXPECT_EQ(count_with(plan.simulations, {"ca25_lam1_eps", "_phi0.46_", "_reynolds1_radius_lattice15/"}), 16u);
-  expect_judged_alone(plan, "10", 16);
+  expect_judged_alone(plan, "10", 24);
   fs::remove_all(work);
 }
 
 // `make bond-range` is reversibility with the adhesive range pinned at sigma = 4 l0: its runs
 // are not reversibility's (the range is in their names and their scenes), and claim 10 is
 // judged on them alone.
-TEST(MakeFigures, BondRangeRunsReversibilityWithTheWiderRangeAndJudgesClaimTenOnIt) {
+TEST(MakeFigures, BondRangeRunsReversibilityWithTheWiderRangeAndABaselineAndJudgesClaimTenOnIt) {
   const fs::path work = fresh_work("rbc_make_bond_range");
   const Plan plan = dry_run(work, "bond-range", "--dense-runs");
-  EXPECT_EQ(plan.simulations.size(), 16u);
-  EXPECT_EQ(count_with(plan.simulations, {"ca25_lam1_eps", "_phi0.46_sigma4_", "_reynolds1_radius_lattice15/"}), 16u);
+  EXPECT_EQ(plan.simulations.size(), 24u);
+  EXPECT_EQ(count_with(plan.simulations, {"ca25_lam1_eps", "_phi0.46_sigma4_", "_reynolds1_radius_lattice15/"}), 24u);
+  // The baseline without adhesion: the cluster sizes that the wider threshold alone gives.
+  EXPECT_EQ(count_with(plan.simulations, {"ca25_lam1_eps0_phi0.46_sigma4_"}), 8u);
   const std::string scene =
       read(work / "runs" / "smoke" / "ca25_lam1_eps36.81_phi0.46_sigma4_seed8_reynolds1_radius_lattice15" / "scene.toml");
   EXPECT_NE(scene.find("sigma = 4.0"), std::string::npos) << scene;
-  expect_judged_alone(plan, "10", 16);
+  expect_judged_alone(plan, "10", 24);
   fs::remove_all(work);
 }
 
