@@ -23,7 +23,7 @@
 #   make reversibility  beyond the seed: claim 10 at R0 = 15 (study/reversibility.toml):
 #                       figures/reversibility.md (16 runs, ~2.7 CPU h at quick)
 #   make bond-range     beyond the seed: claim 10 at R0 = 15 with the adhesive range of R0 = 8
-#                       (study/bond-range.toml, sigma = 4 l0): figures/bond-range.md (16 runs, ~3.2 CPU h)
+#                       (study/bond-range.toml, sigma = 4 l0): figures/bond-range.md (24 runs, ~4.4 CPU h)
 #   make top-up         after the runs: more seeds for the points whose seeds disagree beyond the
 #                       profile's [replicas] target_error (up to max_seeds; runs/PROFILE/seeds.json)
 #   make adaptive       make validate and make top-up in turn until no point needs more seeds
