@@ -246,7 +246,7 @@ TEST(MakeFigures, ReversibilityRunsItsStudyAtRadiusFifteenAndJudgesClaimTenOnIt)
   // eps_bar = 36.81 and 1060.37 at phi = 0.46, Ca = 25, eight seeds each (the study's own).
   EXPECT_EQ(plan.simulations.size(), 16u);
   EXPECT_EQ(count_with(plan.simulations, {"ca25_lam1_eps", "_phi0.46_", "_reynolds1_radius_lattice15/"}), 16u);
-  expect_judged_alone(plan, "10", 24);
+  expect_judged_alone(plan, "10", 16);
   fs::remove_all(work);
 }
 
