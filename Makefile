@@ -21,7 +21,7 @@
 #   make shear-thinning beyond the seed: claim 7 at R0 = 15 (study/shear-thinning.toml):
 #                       figures/shear-thinning.md (48 runs, ~10 CPU h at quick)
 #   make reversibility  beyond the seed: claim 10 at R0 = 15 (study/reversibility.toml):
-#                       figures/reversibility.md (16 runs, ~2.7 CPU h at quick)
+#                       figures/reversibility.md (24 runs, ~4.0 CPU h at quick)
 #   make bond-range     beyond the seed: claim 10 at R0 = 15 with the adhesive range of R0 = 8
 #                       (study/bond-range.toml, sigma = 4 l0): figures/bond-range.md (24 runs, ~4.4 CPU h)
 #   make top-up         after the runs: more seeds for the points whose seeds disagree beyond the

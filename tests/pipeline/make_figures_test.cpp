@@ -243,10 +243,12 @@ TEST(MakeFigures, ShearThinningRunsItsStudyAtRadiusFifteenAndJudgesClaimSevenOnI
 TEST(MakeFigures, ReversibilityRunsItsStudyAtRadiusFifteenAndJudgesClaimTenOnIt) {
   const fs::path work = fresh_work("rbc_make_reversibility");
   const Plan plan = dry_run(work, "reversibility", "--dense-runs");
-  // eps_bar = 36.81 and 1060.37 at phi = 0.46, Ca = 25, eight seeds each (the study's own).
-  EXPECT_EQ(plan.simulations.size(), 16u);
-  EXPECT_EQ(count_with(plan.simulations, {"ca25_lam1_eps", "_phi0.46_", "_reynolds1_radius_lattice15/"}), 16u);
-  expect_judged_alone(plan, "10", 16);
+  // eps_bar = 0, 36.81 and 1060.37 at phi = 0.46, Ca = 25, eight seeds each (the study's own).
+  EXPECT_EQ(plan.simulations.size(), 24u);
+  EXPECT_EQ(count_with(plan.simulations, {"ca25_lam1_eps", "_phi0.46_", "_reynolds1_radius_lattice15/"}), 24u);
+  // The baseline without adhesion, at this study's range (no sigma in its name: the default).
+  EXPECT_EQ(count_with(plan.simulations, {"ca25_lam1_eps0_phi0.46_", "_reynolds1_radius_lattice15/"}), 8u);
+  expect_judged_alone(plan, "10", 24);
   fs::remove_all(work);
 }
 
