@@ -16,6 +16,8 @@
 #   make bench          run the benchmarks (build/bin/rbc-bench)
 #   make tradeoff       the speed-accuracy table and figure: figures/PROFILE/tradeoff.md, .pdf (2.6 CPU h at quick)
 #   make extremes       the study's extremes at R0 = 8, 10, 15, 20: figures/PROFILE/extremes.md (5.9 CPU h at quick)
+#   make profile-choice candidate numerics (R0, Re, tau_out, stiffnesses) against R0 = 20, Re = 1 at the
+#                       centre and corners: figures/PROFILE/profile-choice.md (~3.4 CPU h)
 #   make reynolds       Re = 2 against 1 in dense suspensions at every Ca: figures/PROFILE/reynolds.md (1.2 CPU h at quick;
 #                       at smoke's R0 = 6 its two Re = 0.8 runs go unstable and stop it, a result)
 #   make adhesion-range beyond the seed: its adhesion ladder extended (study/adhesion-range.toml) and
@@ -66,7 +68,7 @@ SEEDS_FILE := $(RUNS)/seeds.json
 # studies are not a figure's: `make tradeoff`, `make extremes`, `make reynolds`,
 # `make adhesion-range`, `make shear-thinning`, `make reversibility` and `make bond-range` run them.
 STUDIES := $(filter-out table1,$(basename $(notdir $(wildcard study/*.toml))))
-FIGURE_STUDIES := $(filter-out tradeoff extremes reynolds adhesion-range shear-thinning reversibility bond-range,$(STUDIES))
+FIGURE_STUDIES := $(filter-out tradeoff extremes reynolds profile-choice adhesion-range shear-thinning reversibility bond-range,$(STUDIES))
 # The seed's figures 1-15 in its order, then the two validation figures.
 FIGURES := snapshots-lambda1 snapshots-lambda10 flux-hematocrit-lambda10 flux-hematocrit \
            flux-adhesion snapshots-ca0.9 snapshots-ca9 streamlines concentration-dense \
@@ -84,7 +86,7 @@ PACKAGES := cmake g++ make libeigen3-dev libhdf5-dev libgsl-dev gnuplot-nox libc
             libtomlplusplus-dev nlohmann-json3-dev libfmt-dev libgtest-dev libgmock-dev \
             libbenchmark-dev
 
-.PHONY: help archive verify all build deps test test-sanitize test-float tradeoff extremes reynolds adhesion-range shear-thinning reversibility bond-range figures fits validate top-up adaptive submit bench clean clean-runs $(FIGURES:%=figure-%)
+.PHONY: help archive verify all build deps test test-sanitize test-float tradeoff extremes reynolds profile-choice adhesion-range shear-thinning reversibility bond-range figures fits validate top-up adaptive submit bench clean clean-runs $(FIGURES:%=figure-%)
 .DELETE_ON_ERROR:
 
 all: build
@@ -92,7 +94,7 @@ all: build
 # What there is to make, read from the files: profiles, figures, studies.
 help:
 	@echo "targets:  build test figures figure-NAME validate fits archive verify bench top-up adaptive submit"
-	@echo "          and the studies beyond the figures: tradeoff extremes reynolds adhesion-range shear-thinning reversibility bond-range"
+	@echo "          and the studies beyond the figures: tradeoff extremes reynolds profile-choice adhesion-range shear-thinning reversibility bond-range"
 	@echo "knobs:    PROFILE (default quick) JOBS (default: cores) LAUNCH (a prefix for each simulation) WORK (where runs go)"
 	@echo "          VERBOSE=1 (show the commands) PROGRESS=SECONDS (each run's progress lines)"
 	@echo "profiles: $(basename $(notdir $(wildcard study/profiles/*.toml)))"
@@ -157,7 +159,7 @@ figures: $(FIGURES:%=figure-%)
 
 # The studies' case lists; rebuilt (with their scene files) when a study or the profile
 # changes. Only read when a goal needs runs, so `make test` does not expand studies.
-ifneq ($(filter figures figure-% validate archive fits/% tradeoff extremes reynolds adhesion-range shear-thinning reversibility bond-range submit,$(MAKECMDGOALS)),)
+ifneq ($(filter figures figure-% validate archive fits/% tradeoff extremes reynolds profile-choice adhesion-range shear-thinning reversibility bond-range submit,$(MAKECMDGOALS)),)
 include $(STUDIES:%=$(RUNS)/%.mk)
 endif
 
@@ -321,6 +323,17 @@ reynolds: $(FIG_DIR)/reynolds.md
 $(FIG_DIR)/reynolds.md: $(reynolds_CASES:%=%/avg.json) | build
 	@mkdir -p $(FITS_DIR) $(FIG_DIR)
 	$(Q)$(BIN)/rbc-fit tradeoff $(filter %.json,$^) -o $(FITS_DIR)/reynolds.json --table $@ --overwrite
+# Candidate numerics against the finest at the study's centre and corners, with their cost
+# (lib/fit/profile_choice.hpp). A run that stops on a guard is a result too, read from its
+# raw.h5.failed: `make -k profile-choice` runs what runs, and a second `make profile-choice`
+# writes the table from the finished and the failed (delete a raw.h5.failed to retry its run).
+# Costs are also stated against quick's numerics (R0 8, Re 2, tau_out 1).
+PC_FAILED = $(wildcard $(profile-choice_CASES:%=%/raw.h5.failed))
+profile-choice: $(FIG_DIR)/profile-choice.md
+$(FIG_DIR)/profile-choice.md: $(addsuffix /avg.json,$(filter-out $(PC_FAILED:%/raw.h5.failed=%),$(profile-choice_CASES))) | build
+	@mkdir -p $(FIG_DIR)
+	$(Q)$(BIN)/rbc-fit profile-choice $(filter %.json,$^) $(if $(PC_FAILED),--failed $(PC_FAILED)) \
+	  --baseline 8 2 1 -o $@ --overwrite
 # Beyond the seed: flux-hematocrit's adhesion ladder extended (its own runs shared), the claims
 # that rest on that ladder (1-6) judged on the whole of it, and seed Fig. 5 over it.
 adhesion-range: $(FIG_DIR)/adhesion-range.md $(FIG_DIR)/adhesion-range.pdf

@@ -6,12 +6,19 @@
 //   table1      the seed's Table 1 (TOML) -> eps_bar against the measured adhesion energy
 //   tradeoff    avg.json of study tradeoff -> each numerical knob's effect and cost
 //               (lib/fit/tradeoff.hpp; --table also writes it as Markdown)
+//   profile-choice  avg.json of study profile-choice (and --failed runs' reasons) -> each
+//               candidate's numerics against the finest, as Markdown in -o
+//               (lib/fit/profile_choice.hpp); the numerics are read from scene.toml beside each
 #include <toml++/toml.h>
 
+#include <filesystem>
 #include <fstream>
+#include <optional>
 #include <sstream>
 
 #include "fit/optima.hpp"
+#include "fit/profile_choice.hpp"
+#include "fit/profile_choice_table.hpp"
 #include "fit/table_one.hpp"
 #include "fit/tradeoff.hpp"
 #include "io/json_file.hpp"
@@ -19,6 +26,7 @@
 #include "io/provenance.hpp"
 #include "run/average.hpp"
 #include "run/stage.hpp"
+#include "units/scene.hpp"
 
 namespace {
 
@@ -47,6 +55,48 @@ nlohmann::json table_one(const std::string& path, double tolerance) {
   return rbc::fit::table_one_fit(rows, *radius, tolerance);
 }
 
+// A run of the profile choice from its case directory: the point and numerics from its scene,
+// the rest from its avg.json or, for a run that stopped, the reason it left.
+rbc::fit::ChoiceRun choice_run(const std::filesystem::path& file, const nlohmann::json* avg) {
+  const std::filesystem::path dir = file.parent_path();
+  const rbc::units::Scene s = rbc::units::read_scene_file((dir / "scene.toml").string());
+  rbc::fit::ChoiceRun r;
+  r.name = dir.filename().string();
+  r.point = {s.flow.capillary, s.cells.viscosity_contrast, s.adhesion.energy, s.cells.hematocrit, s.cells.seed};
+  r.numerics = {s.numerics.radius_lattice, s.flow.reynolds, s.numerics.tau_out, s.numerics.stretching,
+                s.numerics.area, s.numerics.collision, s.numerics.kernel, s.channel.length};
+  if (!avg) {
+    std::ifstream in(file);
+    std::string reason;
+    std::getline(in, reason);
+    if (reason.empty()) throw std::invalid_argument(file.string() + ": empty (a failed run's reason was expected)");
+    r.failure = reason;
+    return r;
+  }
+  const auto estimate = [&](const char* key) {
+    const nlohmann::json& e = (*avg)[key];
+    return rbc::analysis::Estimate{e["mean"].get<double>(), e["stderr"].get<double>()};
+  };
+  r.flux_ratio = estimate("flux_ratio");
+  r.viscosity = estimate("normalized_viscosity");
+  r.strain = (*avg)["strain"].get<double>();
+  r.cpu_seconds = (*avg)["cost"]["cpu_seconds"].get<double>();
+  const nlohmann::json& q = (*avg)["quality"];
+  r.area_drift = q["area_drift"].get<double>();
+  r.perimeter_drift = q["perimeter_drift"].get<double>();
+  r.max_mach = q["max_mach"].get<double>();
+  return r;
+}
+
+std::string profile_choice(const std::vector<std::string>& averages, const std::vector<std::string>& failed,
+                           const rbc::fit::Tolerances& tolerances, const std::optional<rbc::fit::Numerics>& baseline) {
+  std::vector<rbc::fit::ChoiceRun> runs;
+  const std::vector<nlohmann::json> avg = rbc::run::read_averages(averages);
+  for (std::size_t k = 0; k < averages.size(); ++k) runs.push_back(choice_run(averages[k], &avg[k]));
+  for (const std::string& f : failed) runs.push_back(choice_run(f, nullptr));
+  return rbc::fit::profile_choice_markdown(rbc::fit::compare_candidates(runs, tolerances, baseline));
+}
+
 }  // namespace
 
 int main(int argc, char** argv) {
@@ -55,19 +105,44 @@ int main(int argc, char** argv) {
   std::vector<std::string> inputs;
   double tolerance = 0.1;
   bool overwrite = false;
-  app.add_option("kind", kind, "hematocrit | adhesion | viscosity | table1 | tradeoff")
+  app.add_option("kind", kind, "hematocrit | adhesion | viscosity | table1 | tradeoff | profile-choice")
       ->required()
-      ->check(CLI::IsMember({"hematocrit", "adhesion", "viscosity", "table1", "tradeoff"}));
+      ->check(CLI::IsMember({"hematocrit", "adhesion", "viscosity", "table1", "tradeoff", "profile-choice"}));
   app.add_option("inputs", inputs, "avg.json files (hematocrit, viscosity), one hematocrit fit "
                                    "(adhesion) or the table's TOML file (table1)")
       ->required()
       ->check(CLI::ExistingFile);
-  app.add_option("-o,--output", out, "fit JSON to write")->required();
+  app.add_option("-o,--output", out, "fit JSON to write (profile-choice: its Markdown table)")->required();
+  std::vector<std::string> failed;
+  app.add_option("--failed", failed, "profile-choice: raw.h5.failed files of the runs that stopped")
+      ->check(CLI::ExistingFile);
+  rbc::fit::Tolerances tolerances;
+  app.add_option("--flux-tolerance", tolerances.flux_ratio, "profile-choice: relative change of Qc/Q0 allowed")
+      ->capture_default_str()->check(CLI::PositiveNumber);
+  app.add_option("--viscosity-tolerance", tolerances.viscosity, "profile-choice: relative change of [eta] allowed")
+      ->capture_default_str()->check(CLI::PositiveNumber);
+  std::vector<double> baseline_knobs;
+  app.add_option("--baseline", baseline_knobs, "profile-choice: R0 Re tau_out of the numerics costs are also "
+                 "stated against (default membrane, TRT, peskin4, L/W 4)")->expected(3);
   app.add_option("--tolerance", tolerance, "table1: relative residual that flags a row")
       ->check(CLI::PositiveNumber);
   app.add_option("--table", table, "tradeoff: also write the Markdown table here");
   app.add_flag("--overwrite", overwrite, "replace an existing output");
   return rbc::run::stage_main("rbc-fit", argc, argv, app, [&] {
+    if (kind == "profile-choice") {
+      std::optional<rbc::fit::Numerics> baseline;
+      if (!baseline_knobs.empty()) {
+        const rbc::units::Scene defaults;
+        baseline = rbc::fit::Numerics{baseline_knobs[0], baseline_knobs[1], baseline_knobs[2],
+                                      defaults.numerics.stretching, defaults.numerics.area,
+                                      defaults.numerics.collision, defaults.numerics.kernel, defaults.channel.length};
+      }
+      const std::string md = profile_choice(inputs, failed, tolerances, baseline);
+      rbc::io::OutputFile output(out, overwrite);
+      std::ofstream(output.partial()) << md;
+      output.commit();
+      return;
+    }
     if ((kind == "adhesion" || kind == "table1") && inputs.size() != 1)
       throw std::invalid_argument("rbc-fit " + kind + " takes exactly one input");
     nlohmann::json fit;

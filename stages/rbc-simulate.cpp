@@ -3,6 +3,8 @@
 // SIGTERM, SIGUSR1 or SIGINT (a batch system's time limit, Ctrl-C), after which the run exits
 // with status 75; `--resume` goes on from it, giving the raw.h5 of a run that never stopped.
 // Beside raw.h5 goes raw.xdmf, which opens the fields and membranes in ParaView (io/xdmf.hpp).
+// A run that stops on a guard leaves its one-line reason in raw.h5.failed (a result too: the
+// profile choice reads where numerics break); a later success removes it.
 #include <csignal>
 #include <filesystem>
 #include <fstream>
@@ -85,8 +87,16 @@ int main(int argc, char** argv) {
     };
     checkpoints.stop = &stop_requested;
     for (const int s : {SIGTERM, SIGUSR1, SIGINT}) std::signal(s, request_stop);
-    const rbc::io::RawSeries series = rbc::run::simulate(
-        header, nodes, options, checkpoints, resumed ? &*resumed : nullptr, std::cerr);
+    const std::string failed = out + ".failed";
+    fs::remove(failed);
+    const rbc::io::RawSeries series = [&] {
+      try {
+        return rbc::run::simulate(header, nodes, options, checkpoints, resumed ? &*resumed : nullptr, std::cerr);
+      } catch (const rbc::run::RunFailure& e) {
+        std::ofstream(failed) << e.what() << "\n";
+        throw;
+      }
+    }();
     rbc::io::write_raw(output.partial(), series, provenance);
     if (!(std::ofstream(sidecar.partial()) << rbc::io::xdmf_text(series, fs::path(out).filename().string())))
       throw std::runtime_error(sidecar.partial() + ": cannot write");
