@@ -3,11 +3,14 @@
 #include <fmt/format.h>
 
 #include <algorithm>
+#include <cmath>
 #include <filesystem>
 #include <set>
 #include <sstream>
 #include <stdexcept>
 #include <toml++/toml.h>
+
+#include "study/stability_bound.hpp"
 
 namespace rbc::study {
 namespace {
@@ -183,6 +186,18 @@ Study expand(const std::string& study_path, const std::string& profile_path, con
   }
   // [accuracy] is the judge's (study/profile_accuracy.hpp), not the runs'.
   profile.erase("accuracy");
+  // [stability] bounds each case's Re (study/stability_bound.hpp).
+  StabilityBound bound;
+  if (profile.contains("stability")) {
+    const toml::table* t = profile["stability"].as_table();
+    if (!t) fail(profile_path + ": stability must be a table");
+    for (auto&& [key, node] : *t)
+      if (key.str() != "max_spring_ratio") fail(profile_path + ": unknown key stability." + std::string(key.str()));
+    const auto x = (*t)["max_spring_ratio"].value<double>();
+    if (!x || !(*x > 0) || !std::isfinite(*x)) fail(profile_path + ": stability.max_spring_ratio must be a positive number");
+    bound.max_spring_ratio = *x;
+    profile.erase("stability");
+  }
   int seeds = replicas.seeds;
   Study out;
   out.replicas = replicas;
@@ -285,9 +300,14 @@ Study expand(const std::string& study_path, const std::string& profile_path, con
         section->insert_or_assign(key.substr(dot + 1), *axes[a].second[at[a]]);
       }
       const std::string origin = study_path + " (case " + std::to_string(out.cases.size() + 1) + ")";
-      const units::Scene scene = units::parse_scene(text_of(point), origin);
+      units::Scene scene = units::parse_scene(text_of(point), origin);
       if (scene.cells.count && scene.cells.hematocrit > 0)
         fail(origin + ": give cells.hematocrit or cells.count, not both");
+      try {
+        scene = within_stability(scene, bound);
+      } catch (const std::invalid_argument& e) {
+        fail(origin + ": " + e.what());
+      }
       const std::string point_name = case_name(scene, reference);
       int point_seeds = seeds;
       if (const auto more = extra.find(point_name); out.replicated && more != extra.end())

@@ -1,0 +1,78 @@
+// The profile's stability bound (study/stability_bound.hpp): a case whose springs are stiffer
+// than k_l / nu0 allows gets the largest two-digit Re that holds it, a softer case keeps its
+// own, and the bound reaches every study the profile expands.
+#include <gtest/gtest.h>
+
+#include <cmath>
+
+#include "study/stability_bound.hpp"
+#include "study/study.hpp"
+#include "temp_files.hpp"
+
+namespace rbc::study {
+namespace {
+
+units::Scene stiff_case(double reynolds) {
+  units::Scene s;
+  s.flow.capillary = 0.9;
+  s.adhesion.energy = 220.91;  // force scale eps_bar / 40 = 6.1 Ca
+  s.cells.hematocrit = 0.2;
+  s.flow.reynolds = reynolds;
+  return s;
+}
+
+TEST(StabilityBound, SpringRatioGrowsAsReTimesNu0) {
+  units::Scene a = stiff_case(1.0);
+  const double r1 = spring_ratio(a);
+  a.flow.reynolds = 2.0;
+  EXPECT_NEAR(spring_ratio(a) / r1, 2.0, 1e-9);
+  a.numerics.tau_out = 1.5;  // nu0 doubles from 1/6 to 1/3
+  EXPECT_NEAR(spring_ratio(a) / r1, 4.0, 1e-9);
+}
+
+TEST(StabilityBound, AStiffCaseGetsTheLargestTwoDigitReThatHoldsTheBound) {
+  const units::Scene s = stiff_case(1.0);
+  const double bound = 0.5 * spring_ratio(s);  // Re 0.5 would sit on it
+  const units::Scene capped = within_stability(s, {bound * 0.999});
+  EXPECT_DOUBLE_EQ(capped.flow.reynolds, 0.49);
+  EXPECT_LE(spring_ratio(capped), bound * 0.999);
+  units::Scene up = capped;
+  up.flow.reynolds = 0.50;
+  EXPECT_GT(spring_ratio(up), bound * 0.999);  // the next two-digit Re breaks it
+  EXPECT_DOUBLE_EQ(within_stability(s, {bound}).flow.reynolds, 0.5);
+}
+
+TEST(StabilityBound, ASofterCaseOrNoBoundKeepsItsRe) {
+  const units::Scene s = stiff_case(0.4);
+  EXPECT_DOUBLE_EQ(within_stability(s, {2 * spring_ratio(s)}).flow.reynolds, 0.4);
+  EXPECT_DOUBLE_EQ(within_stability(s, {}).flow.reynolds, 0.4);
+}
+
+TEST(StabilityBound, TheProfilesBoundLowersEveryStudysStiffCasesAndNamesTheirRe) {
+  rbc::testing::TempFiles f;
+  const auto study = f.write("s.toml", R"([study]
+name = "fig"
+[base.cells]
+hematocrit = 0.2
+[[sweep]]
+"flow.capillary" = [0.9]
+"adhesion.energy" = [0.0, 220.91]
+)");
+  // A bound of 0.326 times the stiff case's k_l / nu0 at Re = 1: above the soft case's (its force
+  // scale is 1/0.9 against 220.91/40/0.9, a 5.52th), so only the stiff one is lowered, to 0.32.
+  const double bound = 0.326 * spring_ratio(stiff_case(1.0));
+  const auto profile = f.write("p.toml", "[flow]\nreynolds = 1.0\n[stability]\nmax_spring_ratio = " +
+                                             std::to_string(bound) + "\n");
+  const Study s = expand(study, profile);
+  ASSERT_EQ(s.cases.size(), 2u);
+  EXPECT_EQ(s.cases[0].name, "ca0.9_lam1_eps0_phi0.2");  // soft: the profile's Re 1
+  EXPECT_DOUBLE_EQ(s.cases[0].scene.flow.reynolds, 1.0);
+  EXPECT_DOUBLE_EQ(s.cases[1].scene.flow.reynolds, 0.32);
+  EXPECT_EQ(s.cases[1].name, "ca0.9_lam1_eps220.91_phi0.2_reynolds0.32");
+  for (const char* bad : {"[stability]\nmax_spring_ratio = 0.0\n", "[stability]\nmax_spring = 2.9\n",
+                          "stability = 3\n"})
+    EXPECT_THROW(expand(study, f.write("bad.toml", bad)), std::invalid_argument) << bad;
+}
+
+}  // namespace
+}  // namespace rbc::study
