@@ -172,7 +172,7 @@ endif
 # alone (to save disk) leaves its avg.json standing. Precious also means Make never deletes
 # them on an error or interrupt; it need not, since every stage writes <file>.partial and
 # renames it when complete (lib/io/output_file.hpp).
-.PRECIOUS: $(RUNS)/%/init.h5 $(RUNS)/%/raw.h5
+.PRECIOUS: $(RUNS)/%/init.h5 $(RUNS)/%/raw.h5 $(RUNS)/%/extract.h5
 
 $(RUNS)/%.mk: study/%.toml $(PROFILE_FILE) $(wildcard $(SEEDS_FILE)) | build
 	@mkdir -p $(RUNS)
@@ -220,6 +220,13 @@ $(RUNS)/%/avg.json: $(ARCHIVE)/%/avg.json $(RUNS)/%/scene.toml | build
 $(RUNS)/%/avg.json: $(RUNS)/%/raw.h5 | build
 	$(Q)$(BIN)/rbc-average $< -o $@ --overwrite
 
+# What the membrane and field figures read of a run (lib/io/figure_extract.hpp): from the
+# archive where it holds one (checked by the average beside it), else from the run.
+$(RUNS)/%/extract.h5: $(ARCHIVE)/%/extract.h5 $(RUNS)/%/scene.toml | build
+	@$(BIN)/rbc-archive restore $< --scene $(RUNS)/$*/scene.toml -o $@ --overwrite
+$(RUNS)/%/extract.h5: $(RUNS)/%/raw.h5 | build
+	$(Q)$(BIN)/rbc-archive extract $< -o $@ --overwrite
+
 # [k/n] CASE  its time  ETA: the runs this make has finished of those it has to make, this one's
 # wall time, and the time the rest would take at this make's pace so far (a shell command, in
 # the raw.h5 recipe after t0 was set).
@@ -228,7 +235,7 @@ run_done = k=$$(( $$(ls $(GOAL_CASES:%=%/raw.h5) 2>/dev/null | wc -l) - $(RAW_AT
 	  printf '[%s/%s] %s  %s s  ETA %s min\n' "$$k" "$$n" "$(1)" "$$(( now - t0 ))" \
 	    "$$(( ((now - $(MAKE_START)) * left / (k > 0 ? k : 1) + 59) / 60 ))"
 
-# Figures by what rbc-plot reads: membranes and fields (raw.h5), averages (avg.json), or
+# Figures by what rbc-plot reads: membranes and fields (extract.h5), averages (avg.json), or
 # averages with the study's fits. Each depends on its runs, its script and the shared body
 # it loads.
 RAW_FIGURES := snapshots-lambda1 snapshots-lambda10 snapshots-ca0.9 snapshots-ca9 snapshots-dense \
@@ -239,7 +246,7 @@ shared_gp = $(if $(filter snapshots-%,$1),figures/snapshots.gp,$(if $(filter flu
 
 $(FIGURES:%=figure-%): figure-%: $(FIG_DIR)/%.pdf
 
-$(RAW_FIGURES:%=$(FIG_DIR)/%.pdf): $(FIG_DIR)/%.pdf: $$(addsuffix /raw.h5,$$($$*_CASES)) \
+$(RAW_FIGURES:%=$(FIG_DIR)/%.pdf): $(FIG_DIR)/%.pdf: $$(addsuffix /extract.h5,$$($$*_CASES)) \
     figures/%.gp $$(call shared_gp,$$*) | build
 	@mkdir -p $(FIG_DIR)
 	$(Q)$(BIN)/rbc-plot $* $(filter %.h5,$^) --script figures/$*.gp -o $@ --overwrite

@@ -1,9 +1,12 @@
 // rbc-archive: the results archive (lib/io/archive.hpp).
 //   rbc-archive restore ARCHIVED/avg.json --scene runs/P/CASE/scene.toml -o runs/P/CASE/avg.json
-//       an archived average in place of a run, once its results version and scene are checked
+//       an archived average in place of a run, once its results version and scene are checked;
+//       ARCHIVED/extract.h5 likewise (checked by its avg.json beside it and its own scene)
+//   rbc-archive extract runs/P/CASE/raw.h5 -o runs/P/CASE/extract.h5
+//       what the membrane and field figures read of a run (lib/io/figure_extract.hpp)
 //   rbc-archive store runs/P/CASE results/P
-//       a finished case into the archive (avg.json and scene.toml); an entry already there is
-//       kept, and one that differs is reported
+//       a finished case into the archive (avg.json, scene.toml and extract.h5 if made); an
+//       entry already there is kept, and one that differs is reported
 //   rbc-archive compare A.json B.json
 //       exit 0 if two averages agree in every field but cost and provenance, else 1 and the list
 #include <filesystem>
@@ -12,9 +15,13 @@
 #include <sstream>
 
 #include "io/archive.hpp"
+#include "io/figure_extract.hpp"
+#include "io/provenance.hpp"
+#include "io/run_files.hpp"
 #include "io/json_file.hpp"
 #include "io/output_file.hpp"
 #include "run/stage.hpp"
+#include "units/scene.hpp"
 
 namespace fs = std::filesystem;
 
@@ -34,6 +41,21 @@ void copy_file_whole(const fs::path& from, const fs::path& to) {
   out.commit();
 }
 
+std::string canonical_scene(const std::string& text, const std::string& origin) {
+  return rbc::units::to_toml(rbc::units::parse_scene(text, origin));
+}
+
+// An archived extract is of the scene asked for and of the archived average beside it, which
+// carries the results version.
+void check_extract(const fs::path& extract, const std::string& scene_text) {
+  const fs::path avg = extract.parent_path() / "avg.json";
+  if (!fs::exists(avg)) throw std::invalid_argument(extract.string() + ": no avg.json beside it in the archive");
+  rbc::io::check_archived(rbc::io::read_json_file(avg.string()), scene_text, avg.string());
+  const rbc::io::RawSeries e = rbc::io::read_raw(extract.string());
+  if (canonical_scene(e.header.scene_text, extract.string()) != canonical_scene(scene_text, "the scene asked for"))
+    throw std::invalid_argument(extract.string() + ": of another scene than the one asked for (stale; delete it to rerun)");
+}
+
 }  // namespace
 
 int main(int argc, char** argv) {
@@ -46,6 +68,11 @@ int main(int argc, char** argv) {
   restore->add_option("--scene", scene, "the scene asked for now (runs/PROFILE/CASE/scene.toml)")->required()->check(CLI::ExistingFile);
   restore->add_option("-o,--output", out, "avg.json to write")->required();
   restore->add_flag("--overwrite", overwrite, "replace an existing output");
+  std::string raw;
+  CLI::App* extract = app.add_subcommand("extract", "what the membrane and field figures read of a run");
+  extract->add_option("raw", raw, "runs/PROFILE/CASE/raw.h5")->required()->check(CLI::ExistingFile);
+  extract->add_option("-o,--output", out, "extract.h5 to write")->required();
+  extract->add_flag("--overwrite", overwrite, "replace an existing output");
   CLI::App* store = app.add_subcommand("store", "a finished case into the archive");
   store->add_option("run", run_dir, "runs/PROFILE/CASE (with avg.json and scene.toml)")->required()->check(CLI::ExistingDirectory);
   store->add_option("archive", archive_dir, "results/PROFILE")->required();
@@ -55,22 +82,41 @@ int main(int argc, char** argv) {
   int status = 0;
   const int rc = rbc::run::stage_main("rbc-archive", argc, argv, app, [&] {
     if (*restore) {
-      rbc::io::check_archived(rbc::io::read_json_file(archived), text_of(scene), archived);
+      if (fs::path(archived).extension() == ".h5") check_extract(archived, text_of(scene));
+      else rbc::io::check_archived(rbc::io::read_json_file(archived), text_of(scene), archived);
       rbc::io::OutputFile output(out, overwrite);
       fs::copy_file(archived, output.partial(), fs::copy_options::overwrite_existing);
+      output.commit();
+    } else if (*extract) {
+      const rbc::io::RawSeries run = rbc::io::read_raw(raw);
+      rbc::io::Provenance p = rbc::io::provenance(argc, argv);
+      p.version = run.simulated_by;  // the extract's numbers are the run's
+      p.populations = run.populations;
+      rbc::io::OutputFile output(out, overwrite);
+      rbc::io::write_raw(output.partial(), rbc::io::figure_extract(run), p);
       output.commit();
     } else if (*store) {
       const fs::path from(run_dir), entry = fs::path(archive_dir) / from.filename();
       const nlohmann::json avg = rbc::io::read_json_file((from / "avg.json").string());
       rbc::io::check_archived(avg, text_of(from / "scene.toml"), (from / "avg.json").string());
+      const bool has_extract = fs::exists(from / "extract.h5");
       if (fs::exists(entry / "avg.json")) {
         const auto d = rbc::io::differing_fields(avg, rbc::io::read_json_file((entry / "avg.json").string()));
-        if (!d.empty()) std::cerr << "rbc-archive: " << entry.string() << " kept; the run's averages differ in " << d.front() << "\n";
+        if (!d.empty()) {
+          std::cerr << "rbc-archive: " << entry.string() << " kept; the run's averages differ in " << d.front() << "\n";
+          return;
+        }
+        // The same averages: an extract made since is added to the entry.
+        if (has_extract && !fs::exists(entry / "extract.h5")) {
+          copy_file_whole(from / "extract.h5", entry / "extract.h5");
+          std::cout << (entry / "extract.h5").string() << "\n";
+        }
         return;
       }
       fs::create_directories(entry);
       copy_file_whole(from / "scene.toml", entry / "scene.toml");
       copy_file_whole(from / "avg.json", entry / "avg.json");
+      if (has_extract) copy_file_whole(from / "extract.h5", entry / "extract.h5");
       std::cout << entry.string() << "\n";
     } else {
       const auto d = rbc::io::differing_fields(rbc::io::read_json_file(a), rbc::io::read_json_file(b));

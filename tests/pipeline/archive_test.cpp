@@ -5,6 +5,7 @@
 #include <algorithm>
 
 #include "io/archive.hpp"
+#include "io/run_files.hpp"
 #include "pipeline_fixture.hpp"
 
 namespace rbc::pipeline {
@@ -65,6 +66,54 @@ TEST_F(Pipeline, ArchiveStoresRestoresAndRefusesStaleEntries) {
   EXPECT_EQ(kept.status, 0);
   EXPECT_NE(kept.err.find("kept"), std::string::npos) << kept.err;
   EXPECT_EQ(read(entry + "/avg.json"), original);
+}
+
+// What the membrane and field figures read of a run goes into the archive beside its averages:
+// every membrane snapshot and the last field, no channel time series; a figure is drawn from
+// it, and it is restored only for the scene it was made of.
+std::string only_case(const fs::path& runs) {
+  std::vector<std::string> names;
+  for (const auto& e : fs::directory_iterator(runs))
+    if (e.is_directory()) names.push_back(e.path().filename().string());
+  if (names.size() != 1) throw std::runtime_error("expected one case in " + runs.string());
+  return names.front();
+}
+
+TEST_F(Pipeline, ArchiveKeepsTheFiguresExtractOfARun) {
+  const std::string profile = write("tiny.toml", "[numerics]\nradius_lattice = 5.0\n[run]\nstrain = 0.2\n"
+                                                 "output_every = 0.01\nsnapshot_every = 0.1\nfield_every = 0.1\n");
+  ASSERT_EQ(run("rbc-study", "'" + source("study/schematic.toml") + "' --profile " + profile + " --runs runs").status, 0);
+  const std::string c = "runs/" + only_case(dir / "runs");
+  ASSERT_EQ(run("rbc-init", c + "/scene.toml -o " + c + "/init.h5").status, 0);
+  ASSERT_EQ(run("rbc-simulate", c + "/init.h5 -o " + c + "/raw.h5 --progress-every 0").status, 0);
+  ASSERT_EQ(run("rbc-average", c + "/raw.h5 -o " + c + "/avg.json").status, 0);
+  ASSERT_EQ(run("rbc-archive", "extract " + c + "/raw.h5 -o " + c + "/extract.h5").status, 0);
+  const io::RawSeries raw = io::read_raw((dir / c / "raw.h5").string());
+  const io::RawSeries extract = io::read_raw((dir / c / "extract.h5").string());
+  ASSERT_GE(raw.field_strain.size(), 2u);
+  EXPECT_EQ(extract.snapshot_strain, raw.snapshot_strain);
+  EXPECT_EQ(extract.snapshot_nodes, raw.snapshot_nodes);
+  EXPECT_EQ(extract.field_strain, std::vector<double>{raw.field_strain.back()});
+  EXPECT_EQ(extract.fields(0).velocity_x, raw.fields(raw.field_strain.size() - 1).velocity_x);
+  EXPECT_EQ(extract.rows(), 0u);
+  EXPECT_EQ(extract.simulated_by, raw.simulated_by);
+  EXPECT_LT(fs::file_size(dir / c / "extract.h5"), fs::file_size(dir / c / "raw.h5"));
+  EXPECT_EQ(run("rbc-plot", "schematic " + c + "/extract.h5 --script '" + source("figures/schematic.gp") +
+                                "' -o schematic.pdf").status, 0);
+
+  ASSERT_EQ(run("rbc-archive", "store " + c + " results").status, 0);
+  const std::string entry = "results/" + only_case(dir / "runs");
+  ASSERT_TRUE(fs::exists(dir / entry / "extract.h5"));
+  ASSERT_EQ(run("rbc-archive", "restore " + entry + "/extract.h5 --scene " + c + "/scene.toml -o restored.h5").status, 0);
+  EXPECT_EQ(read("restored.h5"), read(c + "/extract.h5"));
+  // Of another scene: refused, nothing written.
+  std::string text = read(c + "/scene.toml");
+  text.replace(text.find("seed = 1"), 8, "seed = 2");
+  write("other.toml", text);
+  const Result r = run("rbc-archive", "restore " + entry + "/extract.h5 --scene other.toml -o out.h5");
+  EXPECT_EQ(r.status, 1);
+  EXPECT_NE(r.err.find("another scene"), std::string::npos) << r.err;
+  EXPECT_FALSE(fs::exists(dir / "out.h5"));
 }
 
 }  // namespace
