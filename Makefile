@@ -14,21 +14,8 @@
 #   make validate       the seed's claims checked against the runs (figures/PROFILE/validation.md) and
 #                       the report figures/PROFILE/index.html (every figure, caption, claims table)
 #   make bench          run the benchmarks (build/bin/rbc-bench)
-#   make tradeoff       the speed-accuracy table and figure: figures/PROFILE/tradeoff.md, .pdf (2.6 CPU h at quick)
-#   make extremes       the study's extremes at R0 = 8, 10, 15, 20: figures/PROFILE/extremes.md (5.9 CPU h at quick)
-#   make profile-choice candidate numerics (R0, Re, tau_out, stiffnesses) against R0 = 20, Re = 1 at the
-#                       centre and corners: figures/PROFILE/profile-choice.md (~3.4 CPU h)
-#   make reynolds       Re = 2 against 1 in dense suspensions at every Ca: figures/PROFILE/reynolds.md (1.2 CPU h at quick;
-#                       at smoke's R0 = 6 its two Re = 0.8 runs go unstable and stop it, a result)
-#   make adhesion-range beyond the seed: its adhesion ladder extended (study/adhesion-range.toml) and
-#                       claims 1-6 judged on it: figures/PROFILE/adhesion-range.md, .pdf (70 runs beyond
-#                       flux-hematocrit's)
-#   make shear-thinning beyond the seed: claim 7 at R0 = 15 (study/shear-thinning.toml):
-#                       figures/PROFILE/shear-thinning.md (48 runs, ~10 CPU h at quick)
-#   make reversibility  beyond the seed: claim 10 at R0 = 15 (study/reversibility.toml):
-#                       figures/PROFILE/reversibility.md (24 runs, ~4.0 CPU h at quick)
-#   make bond-range     beyond the seed: claim 10 at R0 = 15 with the adhesive range of R0 = 8
-#                       (study/bond-range.toml, sigma = 4 l0): figures/PROFILE/bond-range.md (24 runs, ~4.4 CPU h)
+#   make study-NAME     what study/NAME.toml declares it makes (its [[product]] entries: tables,
+#                       figures, claims); `make help` lists the studies and what each makes
 #   make top-up         after the runs: more seeds for the points whose seeds disagree beyond the
 #                       profile's [replicas] target_error (up to max_seeds; runs/PROFILE/seeds.json)
 #   make adaptive       make validate and make top-up in turn until no point needs more seeds
@@ -63,19 +50,21 @@ $(error PROFILE=$(PROFILE): no such profile (profiles: $(basename $(notdir $(wil
 endif
 # Seeds beyond the profile's, per point (written by `make top-up`, read by every expansion).
 SEEDS_FILE := $(RUNS)/seeds.json
-# Every study but table1 (which has no runs); a figure's runs are those of its study. The
-# tradeoff, extremes, reynolds, adhesion-range, shear-thinning, reversibility and bond-range
-# studies are not a figure's: `make tradeoff`, `make extremes`, `make reynolds`,
-# `make adhesion-range`, `make shear-thinning`, `make reversibility` and `make bond-range` run them.
+# Every study but table1 (which has no runs); `make study-NAME` makes what a study declares
+# (its [[product]] entries), or its runs' averages. A figure's runs are those of its study.
 STUDIES := $(filter-out table1,$(basename $(notdir $(wildcard study/*.toml))))
-FIGURE_STUDIES := $(filter-out tradeoff extremes reynolds profile-choice adhesion-range shear-thinning reversibility bond-range,$(STUDIES))
-# The seed's figures 1-15 in its order, then the two validation figures.
-FIGURES := snapshots-lambda1 snapshots-lambda10 flux-hematocrit-lambda10 flux-hematocrit \
-           flux-adhesion snapshots-ca0.9 snapshots-ca9 streamlines concentration-dense \
-           snapshots-dense velocity-hematocrit viscosity-hematocrit viscosity-adhesion \
-           viscosity-capillary schematic poiseuille single-cell
+# The figures, in the report's order: the studies that say `figure = N` (the seed's figures
+# 1-15, then the two validation figures), each drawing the study's own product NAME.pdf.
+FIGURES := $(shell for f in study/*.toml; do n=$$(sed -n 's/^figure = \([0-9]*\).*/\1/p' $$f); \
+             [ -z "$$n" ] || echo "$$n $$(basename $$f .toml)"; done | sort -n | cut -d' ' -f2)
+# The studies a figure draws (one per figure, of the figure's name).
+FIGURE_STUDIES := $(FIGURES)
 
-# An unknown figure is refused before anything is built.
+# An unknown figure or study is refused before anything is built.
+UNKNOWN_STUDIES := $(filter-out $(STUDIES),$(patsubst study-%,%,$(filter study-%,$(MAKECMDGOALS))))
+ifneq ($(UNKNOWN_STUDIES),)
+$(error no study $(UNKNOWN_STUDIES) (studies: $(STUDIES)))
+endif
 UNKNOWN_FIGURES := $(filter-out $(FIGURES),$(patsubst figure-%,%,$(filter figure-%,$(MAKECMDGOALS))))
 ifneq ($(UNKNOWN_FIGURES),)
 $(error no figure $(UNKNOWN_FIGURES) (figures: $(FIGURES)))
@@ -86,22 +75,25 @@ PACKAGES := cmake g++ make libeigen3-dev libhdf5-dev libgsl-dev gnuplot-nox libc
             libtomlplusplus-dev nlohmann-json3-dev libfmt-dev libgtest-dev libgmock-dev \
             libbenchmark-dev
 
-.PHONY: help archive verify all build deps test test-sanitize test-float tradeoff extremes reynolds profile-choice adhesion-range shear-thinning reversibility bond-range figures fits validate top-up adaptive submit bench clean clean-runs $(FIGURES:%=figure-%)
+.PHONY: help archive verify all build deps test test-sanitize test-float figures fits validate top-up adaptive submit bench clean clean-runs $(FIGURES:%=figure-%) $(STUDIES:%=study-%)
+# Goals that read no study (the fragments are included for every other goal).
+BUILD_GOALS := all help deps build test test-sanitize test-float bench clean clean-runs
 .DELETE_ON_ERROR:
 
 all: build
 
 # What there is to make, read from the files: profiles, figures, studies.
 help:
-	@echo "targets:  build test figures figure-NAME validate fits archive verify bench top-up adaptive submit"
-	@echo "          and the studies beyond the figures: tradeoff extremes reynolds profile-choice adhesion-range shear-thinning reversibility bond-range"
+	@echo "targets:  build test figures figure-NAME study-NAME validate fits archive verify bench top-up adaptive submit"
 	@echo "knobs:    PROFILE (default quick) JOBS (default: cores) LAUNCH (a prefix for each simulation) WORK (where runs go)"
 	@echo "          VERBOSE=1 (show the commands) PROGRESS=SECONDS (each run's progress lines)"
 	@echo "profiles: $(basename $(notdir $(wildcard study/profiles/*.toml)))"
 	@echo "figures:  $(FIGURES)"
-	@echo "studies (study/NAME.toml):"
-	@for f in study/*.toml; do printf '  %-26s %s\n' "$$(basename $$f .toml)" \
-	  "$$(sed -n 's/^description = "\(.*\)"/\1/p' $$f | head -1)"; done
+	@echo "studies (make study-NAME; study/NAME.toml):"
+	@for s in $(STUDIES); do f=study/$$s.toml; printf '  %-26s %s\n' "$$(basename $$f .toml)" \
+	  "$$(sed -n 's/^description = "\(.*\)"/\1/p' $$f | head -1)"; \
+	  made=$$(sed -n 's/^output = "\(.*\)"/\1/p' $$f | tr '\n' ' '); \
+	  [ -z "$$made" ] || printf '  %-26s makes %s\n' "" "$$made"; done
 
 deps:
 	@missing=$$(for p in $(PACKAGES); do dpkg-query -W -f='$${Status}' $$p 2>/dev/null | \
@@ -159,9 +151,17 @@ figures: $(FIGURES:%=figure-%)
 
 # The studies' case lists; rebuilt (with their scene files) when a study or the profile
 # changes. Only read when a goal needs runs, so `make test` does not expand studies.
-ifneq ($(filter figures figure-% validate archive fits/% tradeoff extremes reynolds profile-choice adhesion-range shear-thinning reversibility bond-range submit,$(MAKECMDGOALS)),)
+# Every fragment also holds the rules of its study's products (study/NAME.toml [[product]],
+# lib/study/products.hpp), read with secondary expansion: a product may read another study's
+# runs, whose fragment comes later.
+.SECONDEXPANSION:
+ifneq ($(filter-out $(BUILD_GOALS),$(MAKECMDGOALS)),)
 include $(STUDIES:%=$(RUNS)/%.mk)
 endif
+# A study's runs that stopped on a guard (their raw.h5.failed), and the avg.json of the others:
+# for products that read both ({failed}, {finished}).
+failed_runs = $(wildcard $($(1)_CASES:%=%/raw.h5.failed))
+finished_runs = $(addsuffix /avg.json,$(filter-out $(patsubst %/raw.h5.failed,%,$(call failed_runs,$(1))),$($(1)_CASES)))
 
 # Keep every run's init.h5 and raw.h5: intermediate to Make (reached through the stage chain
 # below), results to us. A pattern, so that it holds whether or not the studies were read (a
@@ -174,7 +174,7 @@ endif
 # renames it when complete (lib/io/output_file.hpp).
 .PRECIOUS: $(RUNS)/%/init.h5 $(RUNS)/%/raw.h5 $(RUNS)/%/extract.h5
 
-$(RUNS)/%.mk: study/%.toml $(PROFILE_FILE) $(wildcard $(SEEDS_FILE)) | build
+$(RUNS)/%.mk: study/%.toml $(PROFILE_FILE) $(wildcard $(SEEDS_FILE)) $(wildcard $(BIN)/rbc-study) | build
 	@mkdir -p $(RUNS)
 	$(Q)$(BIN)/rbc-study $< --profile $(PROFILE_FILE) --runs $(RUNS) --seeds $(SEEDS_FILE) --make $@ > /dev/null
 
@@ -198,7 +198,6 @@ adaptive:
 	  [ "$$before" = "$$(cat $(SEEDS_FILE))" ] && break; \
 	done
 
-.SECONDEXPANSION:
 # The stages, chained by files. Binaries are order-only prerequisites: rebuilding the code
 # does not rerun finished cases (make clean-runs does); a changed scene does.
 $(RUNS)/%/init.h5: $(RUNS)/%/scene.toml | build
@@ -235,38 +234,7 @@ run_done = k=$$(( $$(ls $(GOAL_CASES:%=%/raw.h5) 2>/dev/null | wc -l) - $(RAW_AT
 	  printf '[%s/%s] %s  %s s  ETA %s min\n' "$$k" "$$n" "$(1)" "$$(( now - t0 ))" \
 	    "$$(( ((now - $(MAKE_START)) * left / (k > 0 ? k : 1) + 59) / 60 ))"
 
-# Figures by what rbc-plot reads: membranes and fields (extract.h5), averages (avg.json), or
-# averages with the study's fits. Each depends on its runs, its script and the shared body
-# it loads.
-RAW_FIGURES := snapshots-lambda1 snapshots-lambda10 snapshots-ca0.9 snapshots-ca9 snapshots-dense \
-               streamlines schematic single-cell
-AVG_FIGURES := velocity-hematocrit viscosity-hematocrit concentration-dense viscosity-capillary poiseuille
-HEMATOCRIT_FIT_FIGURES := flux-hematocrit flux-hematocrit-lambda10
-shared_gp = $(if $(filter snapshots-%,$1),figures/snapshots.gp,$(if $(filter flux-% velocity-% viscosity-%,$1),figures/curves.gp))
-
 $(FIGURES:%=figure-%): figure-%: $(FIG_DIR)/%.pdf
-
-$(RAW_FIGURES:%=$(FIG_DIR)/%.pdf): $(FIG_DIR)/%.pdf: $$(addsuffix /extract.h5,$$($$*_CASES)) \
-    figures/%.gp $$(call shared_gp,$$*) | build
-	@mkdir -p $(FIG_DIR)
-	$(Q)$(BIN)/rbc-plot $* $(filter %.h5,$^) --script figures/$*.gp -o $@ --overwrite
-$(AVG_FIGURES:%=$(FIG_DIR)/%.pdf): $(FIG_DIR)/%.pdf: $$(addsuffix /avg.json,$$($$*_CASES)) \
-    figures/%.gp $$(call shared_gp,$$*) | build
-	@mkdir -p $(FIG_DIR)
-	$(Q)$(BIN)/rbc-plot $* $(filter %.json,$^) --script figures/$*.gp -o $@ --overwrite
-$(HEMATOCRIT_FIT_FIGURES:%=$(FIG_DIR)/%.pdf): $(FIG_DIR)/%.pdf: $$(addsuffix /avg.json,$$($$*_CASES)) \
-    $(FITS_DIR)/%-hematocrit.json figures/%.gp figures/curves.gp | build
-	@mkdir -p $(FIG_DIR)
-	$(Q)$(BIN)/rbc-plot $* $(filter %.json,$^) --script figures/$*.gp -o $@ --overwrite
-# Fig. 13 with its fitted minima; Fig. 5 from the fits alone.
-$(FIG_DIR)/viscosity-adhesion.pdf: $(viscosity-adhesion_CASES:%=%/avg.json) $(FITS_DIR)/viscosity-adhesion-viscosity.json \
-    figures/viscosity-adhesion.gp figures/curves.gp | build
-	@mkdir -p $(FIG_DIR)
-	$(Q)$(BIN)/rbc-plot viscosity-adhesion $(filter %.json,$^) --script figures/viscosity-adhesion.gp -o $@ --overwrite
-$(FIG_DIR)/flux-adhesion.pdf: $(FITS_DIR)/flux-adhesion-hematocrit.json $(FITS_DIR)/flux-adhesion-adhesion.json \
-    figures/flux-adhesion.gp | build
-	@mkdir -p $(FIG_DIR)
-	$(Q)$(BIN)/rbc-plot flux-adhesion $(filter %.json,$^) --script figures/flux-adhesion.gp -o $@ --overwrite
 
 # Fits (rbc-fit): of a study's averages, rebuilt when any of them changes.
 fits: $(WORK)/fits/table1.json
@@ -282,7 +250,8 @@ $(FITS_DIR)/%-viscosity.json: $$(addsuffix /avg.json,$$($$*_CASES)) | build
 $(FITS_DIR)/%-adhesion.json: $(FITS_DIR)/%-hematocrit.json | build
 	$(Q)$(BIN)/rbc-fit adhesion $< -o $@ --overwrite
 
-# The seed's claims (docs/design.md), from the fits and averages of the studies.
+# The seed's claims (docs/design.md): validation.md is the product of the study that declares
+# it (it reads the fits and runs of the studies it names); the report draws every figure beside it.
 validate: $(FIG_DIR)/index.html
 # Every run of the profile's studies, once (for the report's cost).
 ALL_RUNS = $(sort $(foreach s,$(FIGURE_STUDIES),$($(s)_CASES)))
@@ -298,88 +267,6 @@ $(FIG_DIR)/index.html: $(FIG_DIR)/validation.md $(FIGURES:%=$(FIG_DIR)/%.pdf) $(
                        $(ALL_RUNS:%=%/avg.json) | build
 	$(Q)$(BIN)/rbc-report --profile $(PROFILE) --validation $< --table1 $(WORK)/fits/table1.json \
 	  -o $@ --overwrite $(FIGURES) --runs $(filter %/avg.json,$^)
-$(FIG_DIR)/validation.md: $(FITS_DIR)/flux-hematocrit-hematocrit.json $(FITS_DIR)/flux-hematocrit-adhesion.json \
-                       $(FITS_DIR)/flux-hematocrit-viscosity.json $(FITS_DIR)/flux-hematocrit-lambda10-hematocrit.json \
-                       $(flux-hematocrit_CASES:%=%/avg.json) $(flux-hematocrit-lambda10_CASES:%=%/avg.json) \
-                       $(concentration-dense_CASES:%=%/avg.json) $(viscosity-capillary_CASES:%=%/avg.json) | build
-	@mkdir -p $(FIG_DIR)
-	$(Q)$(BIN)/rbc-validate --profile $(PROFILE) --accuracy $(PROFILE_FILE) -o $@ --overwrite \
-	  --flux-fit $(FITS_DIR)/flux-hematocrit-hematocrit.json --adhesion-fit $(FITS_DIR)/flux-hematocrit-adhesion.json \
-	  --viscosity-fit $(FITS_DIR)/flux-hematocrit-viscosity.json --lambda10-fit $(FITS_DIR)/flux-hematocrit-lambda10-hematocrit.json \
-	  --flux-runs $(flux-hematocrit_CASES:%=%/avg.json) --lambda10-runs $(flux-hematocrit-lambda10_CASES:%=%/avg.json) \
-	  --dense-runs $(concentration-dense_CASES:%=%/avg.json) --capillary-runs $(viscosity-capillary_CASES:%=%/avg.json)
-
-# The speed-accuracy table (issue 7): each numerical knob against its finest value, with its
-# cost (lib/fit/tradeoff.hpp); docs/accuracy.md discusses it.
-tradeoff: $(FIG_DIR)/tradeoff.md $(FIG_DIR)/tradeoff.pdf
-$(FIG_DIR)/tradeoff.md: $(tradeoff_CASES:%=%/avg.json) | build
-	@mkdir -p $(FITS_DIR) $(FIG_DIR)
-	$(Q)$(BIN)/rbc-fit tradeoff $(filter %.json,$^) -o $(FITS_DIR)/tradeoff.json --table $@ --overwrite
-# (rbc-fit writes the table and the fit together: the figure reads the fit.)
-$(FIG_DIR)/tradeoff.pdf: $(FIG_DIR)/tradeoff.md figures/tradeoff.gp | build
-	$(Q)$(BIN)/rbc-plot tradeoff $(FITS_DIR)/tradeoff.json --script figures/tradeoff.gp -o $@ --overwrite
-# The study's extremes, each at R0 = 8, 10 (and 15) against its finest R0, with their stability
-# (same table).
-extremes: $(FIG_DIR)/extremes.md
-$(FIG_DIR)/extremes.md: $(extremes_CASES:%=%/avg.json) | build
-	@mkdir -p $(FITS_DIR) $(FIG_DIR)
-	$(Q)$(BIN)/rbc-fit tradeoff $(filter %.json,$^) -o $(FITS_DIR)/extremes.json --table $@ --overwrite
-# Re = 2 against the studies' Re = 1 (the Re of the stiffest case doubled likewise) in dense
-# suspensions of every Ca panel: the change and the stability a cheaper Re would bring (same table).
-reynolds: $(FIG_DIR)/reynolds.md
-$(FIG_DIR)/reynolds.md: $(reynolds_CASES:%=%/avg.json) | build
-	@mkdir -p $(FITS_DIR) $(FIG_DIR)
-	$(Q)$(BIN)/rbc-fit tradeoff $(filter %.json,$^) -o $(FITS_DIR)/reynolds.json --table $@ --overwrite
-# Candidate numerics against the finest at the study's centre and corners, with their cost
-# (lib/fit/profile_choice.hpp). A run that stops on a guard is a result too, read from its
-# raw.h5.failed: `make -k profile-choice` runs what runs, and a second `make profile-choice`
-# writes the table from the finished and the failed (delete a raw.h5.failed to retry its run).
-# Costs are also stated against quick's numerics (R0 8, Re 2, tau_out 1).
-PC_FAILED = $(wildcard $(profile-choice_CASES:%=%/raw.h5.failed))
-profile-choice: $(FIG_DIR)/profile-choice.md
-$(FIG_DIR)/profile-choice.md: $(addsuffix /avg.json,$(filter-out $(PC_FAILED:%/raw.h5.failed=%),$(profile-choice_CASES))) | build
-	@mkdir -p $(FIG_DIR)
-	$(Q)$(BIN)/rbc-fit profile-choice $(filter %.json,$^) $(if $(PC_FAILED),--failed $(PC_FAILED)) \
-	  --baseline 8 2 1 -o $@ --overwrite
-# Beyond the seed: flux-hematocrit's adhesion ladder extended (its own runs shared), the claims
-# that rest on that ladder (1-6) judged on the whole of it, and seed Fig. 5 over it.
-adhesion-range: $(FIG_DIR)/adhesion-range.md $(FIG_DIR)/adhesion-range.pdf
-$(FIG_DIR)/adhesion-range.md: $(FITS_DIR)/adhesion-range-hematocrit.json $(FITS_DIR)/adhesion-range-adhesion.json \
-                              $(FITS_DIR)/adhesion-range-viscosity.json $(adhesion-range_CASES:%=%/avg.json) | build
-	@mkdir -p $(FIG_DIR)
-	$(Q)$(BIN)/rbc-validate --profile $(PROFILE) --accuracy $(PROFILE_FILE) -o $@ --overwrite --claims 1 2 3 4 5 6 \
-	  --title "Claims 1-6 on the seed's adhesion ladder extended (study/adhesion-range.toml), profile \`$(PROFILE)\`" \
-	  --flux-fit $(FITS_DIR)/adhesion-range-hematocrit.json --adhesion-fit $(FITS_DIR)/adhesion-range-adhesion.json \
-	  --viscosity-fit $(FITS_DIR)/adhesion-range-viscosity.json --flux-runs $(adhesion-range_CASES:%=%/avg.json)
-$(FIG_DIR)/adhesion-range.pdf: $(FITS_DIR)/adhesion-range-hematocrit.json $(FITS_DIR)/adhesion-range-adhesion.json \
-    figures/adhesion-range.gp figures/flux-adhesion.gp | build
-	@mkdir -p $(FIG_DIR)
-	$(Q)$(BIN)/rbc-plot adhesion-range $(filter %.json,$^) --script figures/adhesion-range.gp -o $@ --overwrite
-# Beyond the seed: claim 7 (shear thinning) judged at R0 = 15, where the quick profile's R0 = 8
-# finds a rise without adhesion; lambda = 10 at the ends of the Ca range only.
-shear-thinning: $(FIG_DIR)/shear-thinning.md
-# The recipe of a study beyond the seed judged on its own runs (rbc-validate on the target's
-# avg.json prerequisites): $(call claims_table,CLAIMS,TITLE,RUNS_FLAG); TITLE without commas.
-# These studies pin R0 = 15, the paper profile's resolution: its measured bias is theirs.
-define claims_table
-	@mkdir -p $(FIG_DIR)
-	$(Q)$(BIN)/rbc-validate --profile $(PROFILE) --accuracy study/profiles/paper.toml -o $@ --overwrite --claims $(1) \
-	  --title "$(2), profile \`$(PROFILE)\`" \
-	  $(3) $(filter %.json,$^)
-endef
-$(FIG_DIR)/shear-thinning.md: $(shear-thinning_CASES:%=%/avg.json) | build
-	$(call claims_table,7,Claim 7 at R0 = 15 (study/shear-thinning.toml),--capillary-runs)
-# Beyond the seed: claim 10 (reversible aggregation at physiological adhesion, irreversible at
-# large) judged at R0 = 15 on eight seeds, where quick's two seeds put the break-up rate on the
-# criterion's threshold.
-reversibility: $(FIG_DIR)/reversibility.md
-$(FIG_DIR)/reversibility.md: $(reversibility_CASES:%=%/avg.json) | build
-	$(call claims_table,10,Claim 10 at R0 = 15 (study/reversibility.toml),--dense-runs)
-# Beyond the seed: claim 10 again at R0 = 15, with sigma = 4 l0 (quick's range against the
-# cell): whether the adhesive range or the membrane resolution makes quick's verdict differ.
-bond-range: $(FIG_DIR)/bond-range.md
-$(FIG_DIR)/bond-range.md: $(bond-range_CASES:%=%/avg.json) | build
-	$(call claims_table,10,Claim 10 at R0 = 15 with sigma = 4 l0 (study/bond-range.toml),--dense-runs)
 
 # The profile's runs on SLURM: one job array, a task per case (make of its avg.json: init, run,
 # averages; one CPU each), then one job, once the whole array has ended, that makes the fits,

@@ -1,4 +1,5 @@
-// rbc-study STUDY.toml --profile P.toml --runs DIR : one scene.toml per case of a study.
+// rbc-study STUDY.toml --profile P.toml --runs DIR : one scene.toml per case of a study; with
+// --make, a Make fragment of its cases and the rules of what it makes (study/products.hpp).
 // A scene file is rewritten only when its content changes, so Make reruns exactly the cases
 // whose physics changed. With --seeds FILE the points FILE names run its number of seeds;
 // --top-up instead writes no scenes but adds to FILE the points whose finished seeds disagree
@@ -15,6 +16,7 @@
 #include <fmt/format.h>
 
 #include "run/stage.hpp"
+#include "study/products.hpp"
 #include "study/study.hpp"
 #include "study/top_up.hpp"
 
@@ -64,7 +66,7 @@ int main(int argc, char** argv) {
       ->required()->check(CLI::ExistingFile);
   app.add_option("--runs", runs, "directory of the profile's cases (runs/<profile>)")->required();
   app.add_option("--make", make_fragment,
-                 "also write a Make fragment defining <study>_CASES (always rewritten)");
+                 "also write a Make fragment: <study>_CASES and the rules of the study's products (always rewritten)");
   app.add_option("--seeds", seeds_file,
                  "seeds per point beyond the profile's (runs/<profile>/seeds.json; may be absent)");
   app.add_flag("--top-up", top_up,
@@ -95,7 +97,8 @@ int main(int argc, char** argv) {
     }
     if (!make_fragment.empty()) {
       write_atomically(make_fragment, "# written by rbc-study from " + study_path + "\n" +
-                                          study.name + "_CASES :=" + list + "\n");
+                                          study.name + "_CASES :=" + list + "\n" +
+                                          rbc::study::product_rules(study.name, rbc::study::read_products(study_path)));
     }
   });
 }

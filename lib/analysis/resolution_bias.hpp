@@ -1,6 +1,6 @@
 #pragma once
 // A profile's measured resolution bias: how far its values lie from a converged reference
-// (make tradeoff, make extremes; docs/accuracy.md), as the range of relative changes measured
+// (make study-tradeoff, make study-extremes; docs/accuracy.md), as the range of relative changes measured
 // over the study's cases. A verdict never rests on an effect smaller than that: a level (a
 // value compared with the seed's number) can be off by the range itself, a difference between
 // two cases of one profile by the range's width, since a bias common to both cancels.

@@ -1,5 +1,5 @@
 #pragma once
-// Choosing a profile by measurement (`make profile-choice`, study/profile-choice.toml): runs of
+// Choosing a profile by measurement (`make study-profile-choice`, study/profile-choice.toml): runs of
 // candidate numerics -- the resolution R0, the Reynolds number, tau_out, the membrane
 // stiffnesses, together -- at a few physical points (the study's centre and corners), each
 // compared with the reference numerics' run at the same point and placement seed:

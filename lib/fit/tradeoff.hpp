@@ -1,5 +1,5 @@
 #pragma once
-// The speed-accuracy trade (issue 7, `make tradeoff`): runs of study/tradeoff.toml vary one
+// The speed-accuracy trade (issue 7, `make study-tradeoff`): runs of study/tradeoff.toml vary one
 // numerical knob at a time around a centre setting, for a few physical cases. For each case
 // (Ca, lambda, eps_bar) and knob the runs that differ from the centre in that knob only are
 // compared with the run at the knob's finest value:

@@ -38,7 +38,7 @@ const std::map<std::string, FigureMaker>& registry() {
       {"snapshots-ca0.9", snapshots("snapshots-ca0.9", by_hematocrit)},
       {"snapshots-ca9", snapshots("snapshots-ca9", by_hematocrit)},
       {"flux-adhesion", flux_adhesion("flux-adhesion")},
-      // Beyond the seed (make adhesion-range): Fig. 5 over the extended adhesion ladder.
+      // Beyond the seed (make study-adhesion-range): Fig. 5 over the extended adhesion ladder.
       {"adhesion-range", flux_adhesion("adhesion-range")},
       {"streamlines", &streamlines_figure},
       {"schematic", &schematic_figure},
@@ -57,7 +57,7 @@ const std::map<std::string, FigureMaker>& registry() {
       {"viscosity-capillary",
        curves({"viscosity-capillary", "capillary", "relative_viscosity", "viscosity_contrast", "adhesion_energy"})},
       {"concentration-dense", &concentration_figure},
-      // Issue 7's speed-accuracy trade (make tradeoff), from rbc-fit tradeoff.
+      // Issue 7's speed-accuracy trade (make study-tradeoff), from rbc-fit tradeoff.
       {"tradeoff", &tradeoff_figure},
   };
   return makers;
@@ -79,7 +79,7 @@ std::string figure_caption(const std::string& name) {
       {"snapshots-ca9", "Seed Fig. 7: configurations at Ca = 9, lambda = 1, phi = 0.1 (left) and 0.4 (right), adhesion energies 0 ... 158 (last snapshot)."},
       {"streamlines", "Seed Fig. 8: streamlines in the frame moving with the cells (contours of the stream function) at Ca = 9, phi = 0.1, five adhesion energies."},
       {"flux-adhesion", "Seed Fig. 5: maximal Qc/Q0 over phi against the adhesion energy (log axis), one curve per Ca, with the fitted optimal adhesion energy (open circles, horizontal bars: its error)."},
-      {"adhesion-range", "Beyond the seed (make adhesion-range): Fig. 5 over the seed's adhesion ladder extended, to twice and four times its largest energy at Ca = 25 and 90 and with 36.81, 73.63, 147.27 added at Ca = 0.9: maximal Qc/Q0 over phi against eps_bar, the fitted quadratic in ln eps_bar and eps_bar* (open circles)."},
+      {"adhesion-range", "Beyond the seed (make study-adhesion-range): Fig. 5 over the seed's adhesion ladder extended, to twice and four times its largest energy at Ca = 25 and 90 and with 36.81, 73.63, 147.27 added at Ca = 0.9: maximal Qc/Q0 over phi against eps_bar, the fitted quadratic in ln eps_bar and eps_bar* (open circles)."},
       {"viscosity-capillary", "Seed Fig. 14: effective viscosity eta_eff/eta0 (left axis) and [eta] (right axis) against Ca at phi = 0.4, lambda = 1 and 10 (shear thinning). Points: the mean over placement seeds; bars: its standard error from their spread."},
       {"schematic", "Seed Fig. 15: the simulated channel: walls, periodic length, the imposed cell-free profile and one configuration of cells."},
       {"snapshots-dense", "Seed Fig. 10: membranes at phi = 0.46, Ca = 25, lambda = 1 for four adhesion energies at three times."},
@@ -88,7 +88,7 @@ std::string figure_caption(const std::string& name) {
       {"velocity-hematocrit", "Seed Fig. 11: mean cell velocity against hematocrit, four Ca panels. Points: the mean over placement seeds; bars: its standard error from their spread."},
       {"viscosity-hematocrit", "Seed Fig. 12: normalized viscosity [eta] against hematocrit, four Ca panels. Points: the mean over placement seeds; bars: its standard error from their spread."},
       {"viscosity-adhesion", "Seed Fig. 13: normalized viscosity [eta] against adhesion energy (log axis) at phi = 0.46, one curve per Ca, with the fitted minimum. Points: the mean over placement seeds; bars: its standard error from their spread."},
-      {"tradeoff", "The speed-accuracy trade (make tradeoff): each knob value's change of Qc/Q0 (left) and [eta] (right) against its knob's finest run, against the CPU seconds per strain unit; lines: the run-to-run spread of single runs (other placement seeds)."},
+      {"tradeoff", "The speed-accuracy trade (make study-tradeoff): each knob value's change of Qc/Q0 (left) and [eta] (right) against its knob's finest run, against the CPU seconds per strain unit; lines: the run-to-run spread of single runs (other placement seeds)."},
       {"concentration-dense", "Seed Fig. 9: time-averaged concentration across the channel at phi = 0.46, Ca = 25, four adhesion energies (bands: one standard error)."},
   };
   const auto it = captions.find(name);

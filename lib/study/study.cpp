@@ -203,17 +203,22 @@ Study expand(const std::string& study_path, const std::string& profile_path, con
   out.replicas = replicas;
   for (auto&& [key, node] : study) {
     const std::string k(key.str());
-    if (k != "study" && k != "base" && k != "pinned" && k != "sweep" && k != "select")
-      fail(study_path + ": unknown section [" + k + "] (expected study, base, pinned, sweep, select)");
+    if (k != "study" && k != "base" && k != "pinned" && k != "sweep" && k != "select" && k != "product")
+      fail(study_path + ": unknown section [" + k + "] (expected study, base, pinned, sweep, select, product)");
+    if (k == "product") continue;  // what the study makes: study/products.hpp
     const bool groups = k == "sweep" && node.is_array_of_tables();
     if (!node.is_table() && !groups) fail(study_path + ": " + k + " must be a table");
   }
   if (const auto* meta = study["study"].as_table()) {
     for (auto&& [key, node] : *meta) {
       const std::string k(key.str());
-      if (k != "name" && k != "description" && k != "cases_of" && k != "extends" && k != "replicated" && k != "seeds")
+      if (k != "name" && k != "description" && k != "cases_of" && k != "extends" && k != "replicated" && k != "seeds" &&
+          k != "figure")
         fail(study_path + ": unknown key study." + k);
-      if (k == "seeds") {
+      if (k == "figure") {  // the study's figure's place in the report (the Makefile reads it)
+        const auto n = node.value<std::int64_t>();
+        if (!node.is_integer() || !n || *n < 1 || *n > 99) fail(study_path + ": study.figure must be an integer from 1 to 99");
+      } else if (k == "seeds") {
         const auto n = node.value<std::int64_t>();
         if (!node.is_integer() || !n || *n < 1 || *n > 100) fail(study_path + ": study.seeds must be an integer from 1 to 100");
       } else if (k == "replicated" ? !node.is_boolean() : !node.is_string()) {

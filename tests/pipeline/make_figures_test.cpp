@@ -5,7 +5,7 @@
 // must find nothing to redo. Before that, a first `make` is interrupted as Ctrl-C would (SIGINT
 // to its process group) once some runs are done: the rerun must keep those and resume the
 // interrupted ones from their checkpoints. The smoke profile runs two placement seeds per point
-// of the replicated studies, and the fits must pool them. Then `make adhesion-range`, which
+// of the replicated studies, and the fits must pool them. Then `make study-adhesion-range`, which
 // makes the one figure beyond the seed's.
 #include <gtest/gtest.h>
 
@@ -144,11 +144,11 @@ TEST(MakeFigures, TheSmokeProfileMakesEveryFigureAndTheClaimsTable) {
         << "an interrupted run started afresh";
   }
   EXPECT_FALSE(any_checkpoint(runs)) << "a checkpoint outlived its finished run";
-  // Beyond the seed: `make adhesion-range` shares flux-hematocrit's runs (the same scenes) and
+  // Beyond the seed: `make study-adhesion-range` shares flux-hematocrit's runs (the same scenes) and
   // runs only the 70 of its extended ladder (7 energies x 5 phi x 2 seeds), less the two that
   // viscosity-capillary has made already (Ca = 0.9, eps_bar = 36.81, phi = 0.4).
   const auto validated = finished_runs(runs);
-  ASSERT_EQ(std::system((make + "adhesion-range > '" + (work / "range.log").string() + "' 2>&1").c_str()), 0)
+  ASSERT_EQ(std::system((make + "study-adhesion-range > '" + (work / "range.log").string() + "' 2>&1").c_str()), 0)
       << read(work / "range.log");
   const auto ranged = finished_runs(runs);
   EXPECT_EQ(ranged.size(), validated.size() + 68);
@@ -164,11 +164,11 @@ TEST(MakeFigures, TheSmokeProfileMakesEveryFigureAndTheClaimsTable) {
   for (const auto& g : range_fit["groups"])
     if (g["case"]["capillary"] == 90.0) ca90_energies.insert(g["case"]["adhesion_energy"].get<double>());
   EXPECT_EQ(ca90_energies, (std::set<double>{0, 132.55, 265.09, 530.18, 1060.37, 2120.74, 4241.48}));
-  ASSERT_EQ(std::system((make + "adhesion-range --question > /dev/null 2>&1").c_str()), 0)
-      << "a second make adhesion-range would redo work";
+  ASSERT_EQ(std::system((make + "study-adhesion-range --question > /dev/null 2>&1").c_str()), 0)
+      << "a second make study-adhesion-range would redo work";
   for (const std::string& name : rbc::plot::figure_names())
     for (const char* ext : {".pdf", ".png"}) {
-      if (name == "tradeoff") continue;  // made by `make tradeoff`, not by validate (unit_fit tests it)
+      if (name == "tradeoff") continue;  // made by `make study-tradeoff`, not by validate (unit_fit tests it)
       const fs::path f = work / "figures" / "smoke" / (name + ext);
       EXPECT_TRUE(fs::exists(f) && fs::file_size(f) > 1000) << f;
     }
@@ -225,13 +225,13 @@ TEST(MakeFigures, TheSmokeProfileMakesEveryFigureAndTheClaimsTable) {
   fs::remove_all(work);
 }
 
-// `make shear-thinning` runs its study at R0 = 15 and Re = 1 whatever the profile (pinned), then
+// `make study-shear-thinning` runs its study at R0 = 15 and Re = 1 whatever the profile (pinned), then
 // judges claim 7 on those runs alone. Its 48 runs are ~12 s each at smoke (R0 = 15: 38 000 steps a
 // strain unit), minutes under the sanitizers, so this checks the wiring by a dry run; the
 // judging is Claims.ShearThinningAndMergingAtHighCa.
 TEST(MakeFigures, ShearThinningRunsItsStudyAtRadiusFifteenAndJudgesClaimSevenOnIt) {
   const fs::path work = fresh_work("rbc_make_shear_thinning");
-  const Plan plan = dry_run(work, "shear-thinning", "--capillary-runs");
+  const Plan plan = dry_run(work, "study-shear-thinning", "--capillary-runs");
   // lambda = 1: Ca 0.9, 9, 25, 90 without adhesion and Ca 0.9, 90 at eps_bar = 36.81; lambda = 10:
   // Ca 0.9, 90 at eps_bar = 0, 36.81 and 220.91 (Re = 0.4 where Ca = 0.9 meets 220.91); four
   // seeds each (the study's own, above smoke's two).
@@ -242,11 +242,11 @@ TEST(MakeFigures, ShearThinningRunsItsStudyAtRadiusFifteenAndJudgesClaimSevenOnI
   fs::remove_all(work);
 }
 
-// `make reversibility` runs its study at R0 = 15 and Re = 1 whatever the profile, then judges
+// `make study-reversibility` runs its study at R0 = 15 and Re = 1 whatever the profile, then judges
 // claim 10 on those runs alone (a dry run, as above; the judging is Claims.BreakUpRates*).
 TEST(MakeFigures, ReversibilityRunsItsStudyAtRadiusFifteenAndJudgesClaimTenOnIt) {
   const fs::path work = fresh_work("rbc_make_reversibility");
-  const Plan plan = dry_run(work, "reversibility", "--dense-runs");
+  const Plan plan = dry_run(work, "study-reversibility", "--dense-runs");
   // eps_bar = 0, 36.81 and 1060.37 at phi = 0.46, Ca = 25, eight seeds each (the study's own).
   EXPECT_EQ(plan.simulations.size(), 24u);
   EXPECT_EQ(count_with(plan.simulations, {"ca25_lam1_eps", "_phi0.46_", "_reynolds1_radius_lattice15/"}), 24u);
@@ -256,12 +256,12 @@ TEST(MakeFigures, ReversibilityRunsItsStudyAtRadiusFifteenAndJudgesClaimTenOnIt)
   fs::remove_all(work);
 }
 
-// `make bond-range` is reversibility with the adhesive range pinned at sigma = 4 l0: its runs
+// `make study-bond-range` is reversibility with the adhesive range pinned at sigma = 4 l0: its runs
 // are not reversibility's (the range is in their names and their scenes), and claim 10 is
 // judged on them alone.
 TEST(MakeFigures, BondRangeRunsReversibilityWithTheWiderRangeAndABaselineAndJudgesClaimTenOnIt) {
   const fs::path work = fresh_work("rbc_make_bond_range");
-  const Plan plan = dry_run(work, "bond-range", "--dense-runs");
+  const Plan plan = dry_run(work, "study-bond-range", "--dense-runs");
   EXPECT_EQ(plan.simulations.size(), 24u);
   EXPECT_EQ(count_with(plan.simulations, {"ca25_lam1_eps", "_phi0.46_sigma4_", "_reynolds1_radius_lattice15/"}), 24u);
   // The baseline without adhesion: the cluster sizes that the wider threshold alone gives.
@@ -270,6 +270,66 @@ TEST(MakeFigures, BondRangeRunsReversibilityWithTheWiderRangeAndABaselineAndJudg
       read(work / "runs" / "smoke" / "ca25_lam1_eps36.81_phi0.46_sigma4_seed8_reynolds1_radius_lattice15" / "scene.toml");
   EXPECT_NE(scene.find("sigma = 4.0"), std::string::npos) << scene;
   expect_judged_alone(plan, "10", 24);
+  fs::remove_all(work);
+}
+
+// An unknown profile, figure or study is refused while the Makefile is read, with the list of
+// valid ones, before anything is built (BUILD names no build: one would have to be configured).
+TEST(MakeFigures, UnknownProfilesFiguresAndStudiesAreRefusedBeforeAnyBuild) {
+  const fs::path work = fresh_work("rbc_make_refusals");
+  const auto refused = [&](const std::string& args, const std::string& why, const std::string& lists) {
+    const std::string log = (work / "refused.log").string();
+    const std::string command = "env -u MAKEFLAGS -u MFLAGS -u MAKELEVEL timeout 60 make -C '" RBC_SOURCE_DIR
+                                "' --no-print-directory BUILD='" + (work / "no-build").string() + "' WORK='" +
+                                work.string() + "' " + args + " > '" + log + "' 2>&1";
+    EXPECT_NE(std::system(command.c_str()), 0) << args;
+    const std::string out = read(log);
+    EXPECT_NE(out.find(why), std::string::npos) << out;
+    EXPECT_NE(out.find(lists), std::string::npos) << out;
+    EXPECT_FALSE(fs::exists(work / "no-build")) << args << " began a build";
+  };
+  refused("figures PROFILE=bogus", "PROFILE=bogus: no such profile", "quick");
+  refused("figure-bogus", "no figure bogus", "flux-hematocrit");
+  refused("study-bogus", "no study bogus", "profile-choice");
+  fs::remove_all(work);
+}
+
+// On a tree of finished runs (every case's files in place, newer than its scene), `make -n` of
+// any study's products or any figure plans no simulation: each product reads the runs it names.
+TEST(MakeFigures, OnFinishedRunsNoProductPlansASimulation) {
+  const fs::path work = fresh_work("rbc_make_no_rerun");
+  const std::string make = smoke_make(work);
+  std::vector<std::string> studies;
+  for (const auto& e : fs::directory_iterator(fs::path(RBC_SOURCE_DIR) / "study"))
+    if (e.path().extension() == ".toml" && e.path().stem() != "table1") studies.push_back(e.path().stem().string());
+  std::sort(studies.begin(), studies.end());
+  ASSERT_GE(studies.size(), 20u);
+  // Expand every study (make -n still remakes the fragments, and with them the scenes).
+  ASSERT_EQ(std::system((make + "-n study-poiseuille > '" + (work / "expand.log").string() + "' 2>&1").c_str()), 0)
+      << read(work / "expand.log");
+  std::size_t cases = 0;
+  for (const auto& e : fs::directory_iterator(work / "runs" / "smoke"))
+    if (e.is_directory()) {
+      ++cases;
+      for (const char* f : {"init.h5", "raw.h5", "avg.json", "extract.h5"}) std::ofstream(e.path() / f) << "x";
+    }
+  EXPECT_GT(cases, 300u);
+  std::this_thread::sleep_for(std::chrono::milliseconds(10));
+  for (const auto& e : fs::directory_iterator(work / "runs" / "smoke"))
+    if (e.is_directory())
+      for (const char* f : {"init.h5", "raw.h5", "avg.json", "extract.h5"})  // in the order the stages make them
+        fs::last_write_time(e.path() / f, fs::last_write_time(e.path() / "scene.toml") + std::chrono::seconds(
+                                                  std::string(f) == "init.h5" ? 1 : std::string(f) == "raw.h5" ? 2 : 3));
+  std::vector<std::string> goals;
+  for (const std::string& s : studies) goals.push_back("study-" + s);
+  for (const std::string& f : rbc::plot::figure_names())
+    if (f != "tradeoff" && f != "adhesion-range") goals.push_back("figure-" + f);
+  for (const std::string& goal : goals) {
+    const std::string log = (work / "plan.log").string();
+    EXPECT_EQ(std::system((make + "-n " + goal + " > '" + log + "' 2>&1").c_str()), 0) << goal << "\n" << read(log);
+    const std::string plan = read(log);
+    EXPECT_EQ(plan.find("bin/rbc-simulate "), std::string::npos) << goal << " plans a simulation:\n" << plan.substr(0, 2000);
+  }
   fs::remove_all(work);
 }
 

@@ -1,12 +1,12 @@
 // The shipped profiles against the shipped figure studies (and adhesion-range, shear-thinning and
-// reversibility, beyond the seed's figures): every case `make figures`, `make adhesion-range`,
-// `make shear-thinning` or `make reversibility` runs under smoke, quick or paper
+// reversibility, beyond the seed's figures): every case `make figures`, `make study-adhesion-range`,
+// `make study-shear-thinning` or `make study-reversibility` runs under smoke, quick or paper
 // derives to lattice parameters (Mach, tau, cells: units::derive refuses the impossible), and
 // its membrane springs stay within the stiffness that was measured stable
 // at its resolution. The explicit coupling bounds k_l / nu0 (units/lattice_parameters.hpp):
 // dense adhesive suspensions at R0 = 5 went unstable from 1.75 (docs/validation.md); at R0 = 6
-// (smoke) 1.45 held and 2.9 did not (make reynolds PROFILE=smoke); at R0 = 8 (quick) and 15
-// (paper) 2.9 held in dense adhesive suspensions (make reynolds; by hand at R0 = 15,
+// (smoke) 1.45 held and 2.9 did not (make study-reynolds PROFILE=smoke); at R0 = 8 (quick) and 15
+// (paper) 2.9 held in dense adhesive suspensions (make study-reynolds; by hand at R0 = 15,
 // docs/accuracy.md). A profile or study edit that raises Re past these fails
 // here before hours of runs stop on a guard.
 #include <gtest/gtest.h>
