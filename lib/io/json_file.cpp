@@ -1,5 +1,7 @@
 #include "io/json_file.hpp"
 
+#include "io/remake_hint.hpp"
+
 #include <fstream>
 #include <stdexcept>
 
@@ -11,7 +13,7 @@ nlohmann::json read_json_file(const std::string& path) {
   try {
     return nlohmann::json::parse(in);
   } catch (const nlohmann::json::exception& e) {
-    throw std::invalid_argument(path + ": not JSON (" + e.what() + ")");
+    throw std::invalid_argument(path + ": not JSON (" + e.what() + ")" + remake_hint(path));
   }
 }
 

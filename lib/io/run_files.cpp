@@ -4,6 +4,8 @@
 
 #include <stdexcept>
 
+#include "io/remake_hint.hpp"
+
 namespace rbc::io {
 namespace {
 
@@ -85,7 +87,7 @@ void write_init(const std::string& path, const CaseHeader& header, const Provena
 }
 
 std::vector<membrane::Vec2> read_initial_nodes(const std::string& path) {
-  return with_path(path, [&] {
+  return with_remake_hint(path, [&] { return with_path(path, [&] {
     const H5::H5File file = open_ours(path, "rbc2d-init");
     const CaseHeader h = read_header(file, path);
     hsize_t width = 0;
@@ -96,13 +98,12 @@ std::vector<membrane::Vec2> read_initial_nodes(const std::string& path) {
     std::vector<membrane::Vec2> nodes(expected);
     for (std::size_t k = 0; k < expected; ++k) nodes[k] = {xy[2 * k], xy[2 * k + 1]};
     return nodes;
-  });
+  }); });
 }
 
 CaseHeader read_init(const std::string& path) {
-  return with_path(path, [&] {
-    const H5::H5File file = open_ours(path, "rbc2d-init");
-    return read_header(file, path);
+  return with_remake_hint(path, [&] {
+    return with_path(path, [&] { return read_header(open_ours(path, "rbc2d-init"), path); });
   });
 }
 
@@ -245,7 +246,9 @@ observe::FieldSnapshot RawSeries::fields(std::size_t k) const {
 }
 
 RawSeries read_raw(const std::string& path) {
-  return with_path(path, [&] { return read_run_contents(open_ours(path, "rbc2d-raw"), path); });
+  return with_remake_hint(path, [&] {
+    return with_path(path, [&] { return read_run_contents(open_ours(path, "rbc2d-raw"), path); });
+  });
 }
 
 RawSeries read_run_contents(const H5::H5File& file, const std::string& path) {

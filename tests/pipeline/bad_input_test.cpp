@@ -94,7 +94,7 @@ TEST_F(Pipeline, EveryStageRefusesEveryKindOfBadInput) {
   write("negative.toml", "[flow]\ncapillary = -1.0\n");
   write("nan.toml", "[cells]\nhematocrit = nan\n");
   write("inf.toml", "[adhesion]\nenergy = inf\n");
-  write("study_unknown.toml", "[study]\nname = \"x\"\ndescription = \"x\"\nfigure = \"y\"\n"
+  write("study_unknown.toml", "[study]\nname = \"x\"\ndescription = \"x\"\ncolour = \"y\"\n"
                               "[sweep]\n\"cells.hematocrit\" = [0.1]\n");
   write("study_nan.toml", "[study]\nname = \"x\"\ndescription = \"x\"\n"
                           "[sweep]\n\"cells.hematocrit\" = [nan]\n");
@@ -165,6 +165,22 @@ TEST_F(Pipeline, EveryStageRefusesEveryKindOfBadInput) {
     }
     EXPECT_FALSE(fs::exists(dir / "runs")) << "rbc-study wrote cases from a bad study";
     EXPECT_FALSE(fs::exists(dir / "out.png"));
+    EXPECT_EQ(r.err.find("rerun make"), std::string::npos) << "a remedy for a file outside runs/: " << r.err;
+  }
+  // The same damaged files inside a run's folder: the refusal names the file and the remedy.
+  fs::create_directories(dir / "runs" / "p" / "c");
+  fs::copy_file(dir / "truncated_raw.h5", dir / "runs" / "p" / "c" / "raw.h5");
+  fs::copy_file(dir / "truncated_init.h5", dir / "runs" / "p" / "c" / "init.h5");
+  fs::copy_file(dir / "broken.json", dir / "runs" / "p" / "c" / "avg.json");
+  for (const auto& [stage, args] : std::vector<std::pair<std::string, std::string>>{
+           {"rbc-average", "runs/p/c/raw.h5 -o out.json"},
+           {"rbc-simulate", "runs/p/c/init.h5 -o out.h5"},
+           {"rbc-fit", "hematocrit runs/p/c/avg.json -o out.json"}}) {
+    const Result r = run(stage, args);
+    EXPECT_GT(r.status, 0) << stage;
+    EXPECT_EQ(std::count(r.err.begin(), r.err.end(), '\n'), 1) << r.err;
+    EXPECT_NE(r.err.find("runs/p/c/"), std::string::npos) << r.err;
+    EXPECT_NE(r.err.find("delete it and rerun make to remake it"), std::string::npos) << r.err;
   }
 }
 
