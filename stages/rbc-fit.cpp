@@ -21,6 +21,7 @@
 #include "fit/profile_choice_table.hpp"
 #include "fit/table_one.hpp"
 #include "fit/tradeoff.hpp"
+#include "fit/tradeoff_table.hpp"
 #include "io/json_file.hpp"
 #include "io/output_file.hpp"
 #include "io/provenance.hpp"

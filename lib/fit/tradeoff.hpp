@@ -26,7 +26,4 @@ namespace rbc::fit {
 ///              "viscosity_change"}]}  (changes: mean, sd, stderr of the mean, pair_stderr).
 nlohmann::json tradeoff(const std::vector<nlohmann::json>& averages);
 
-/// The groups as a Markdown table (figures/tradeoff.md, docs/accuracy.md).
-std::string tradeoff_markdown(const nlohmann::json& tradeoff);
-
 }  // namespace rbc::fit

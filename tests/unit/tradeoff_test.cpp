@@ -11,6 +11,7 @@
 #include <sstream>
 
 #include "fit/tradeoff.hpp"
+#include "fit/tradeoff_table.hpp"
 #include "plot/figure.hpp"
 
 namespace rbc::fit {
