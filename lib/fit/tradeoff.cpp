@@ -1,6 +1,5 @@
 #include "fit/tradeoff.hpp"
 
-
 #include <algorithm>
 #include <cstdint>
 #include <cmath>
