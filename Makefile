@@ -48,8 +48,12 @@ PROFILE_FILE := study/profiles/$(PROFILE).toml
 ifeq ($(wildcard $(PROFILE_FILE)),)
 $(error PROFILE=$(PROFILE): no such profile (profiles: $(basename $(notdir $(wildcard study/profiles/*.toml)))))
 endif
-# Seeds beyond the profile's, per point (written by `make top-up`, read by every expansion).
+# The results archive (results/PROFILE/, in git; lib/io/archive.hpp, rules below).
+ARCHIVE ?= results/$(PROFILE)
+# Seeds beyond the profile's, per point: written by `make top-up`, kept in the archive by `make
+# archive`, read by every expansion (the run tree's, else the archive's).
 SEEDS_FILE := $(RUNS)/seeds.json
+SEEDS_READ := $(firstword $(wildcard $(SEEDS_FILE) $(ARCHIVE)/seeds.json))
 # Every study but table1 (which has no runs); `make study-NAME` makes what a study declares
 # (its [[product]] entries), or its runs' averages. A figure's runs are those of its study.
 STUDIES := $(filter-out table1,$(basename $(notdir $(wildcard study/*.toml))))
@@ -174,9 +178,9 @@ finished_runs = $(addsuffix /avg.json,$(filter-out $(patsubst %/raw.h5.failed,%,
 # renames it when complete (lib/io/output_file.hpp).
 .PRECIOUS: $(RUNS)/%/init.h5 $(RUNS)/%/raw.h5 $(RUNS)/%/extract.h5
 
-$(RUNS)/%.mk: study/%.toml $(PROFILE_FILE) $(wildcard $(SEEDS_FILE)) $(wildcard $(BIN)/rbc-study) | build
+$(RUNS)/%.mk: study/%.toml $(PROFILE_FILE) $(SEEDS_READ) $(wildcard $(BIN)/rbc-study) | build
 	@mkdir -p $(RUNS)
-	$(Q)$(BIN)/rbc-study $< --profile $(PROFILE_FILE) --runs $(RUNS) --seeds $(SEEDS_FILE) --make $@ > /dev/null
+	$(Q)$(BIN)/rbc-study $< --profile $(PROFILE_FILE) --runs $(RUNS) --seeds $(or $(SEEDS_READ),$(SEEDS_FILE)) --make $@ > /dev/null
 
 # Points whose finished seeds disagree beyond the profile's target get more seeds
 # (study/top_up.hpp); the next `make figures` or `make validate` runs only those. Studies in
@@ -185,6 +189,7 @@ $(RUNS)/%.mk: study/%.toml $(PROFILE_FILE) $(wildcard $(SEEDS_FILE)) $(wildcard 
 TOP_UP_STUDIES ?= $(FIGURE_STUDIES)
 top-up: | build
 	@mkdir -p $(RUNS)
+	@[ -f $(SEEDS_FILE) ] || [ ! -f $(ARCHIVE)/seeds.json ] || cp $(ARCHIVE)/seeds.json $(SEEDS_FILE)
 	@for s in $(TOP_UP_STUDIES); do \
 	  $(BIN)/rbc-study study/$$s.toml --profile $(PROFILE_FILE) --runs $(RUNS) --seeds $(SEEDS_FILE) --top-up || exit 1; \
 	done
@@ -212,7 +217,6 @@ $(RUNS)/%/raw.h5: $(RUNS)/%/init.h5 | build
 # is not rerun; its averages are taken as they are once rbc-archive finds them made by this
 # results version from the scene asked for now (a stale entry is refused, never mixed in). This
 # rule comes first, so that it wins wherever an entry exists; deleting the entry reruns the case.
-ARCHIVE ?= results/$(PROFILE)
 $(RUNS)/%/avg.json: $(ARCHIVE)/%/avg.json $(RUNS)/%/scene.toml | build
 	@$(BIN)/rbc-archive restore $< --scene $(RUNS)/$*/scene.toml -o $@ --overwrite
 
@@ -302,7 +306,8 @@ submit: | build
 archive: | build
 	@fail=0; for c in $(sort $(foreach s,$(STUDIES),$($(s)_CASES))); do \
 	  if [ -f $$c/avg.json ]; then $(BIN)/rbc-archive store $$c $(ARCHIVE) > /dev/null || fail=1; fi; \
-	done; echo "$(ARCHIVE): $$(ls $(ARCHIVE) 2>/dev/null | wc -l) cases"; exit $$fail
+	done; [ ! -f $(SEEDS_FILE) ] || cp $(SEEDS_FILE) $(ARCHIVE)/seeds.json; \
+	echo "$(ARCHIVE): $$(ls -d $(ARCHIVE)/*/ 2>/dev/null | wc -l) cases"; exit $$fail
 
 # make verify CASES=N: N archived cases, at random (VERIFY=cheapest: the N cheapest with cells), rerun from
 # their archived scene in $(WORK)/verify and compared with the archive in every field but cost
