@@ -8,7 +8,7 @@ zero_x = min_positive_x / 4
 px(x) = x <= 0 ? zero_x : x
 if (!exists('figure_title')) figure_title = 'Maximal cell flux against adhesion energy'
 set title figure_title
-set xlabel 'adhesion energy {/Symbol e}'
+set xlabel 'adhesion energy ε̄'
 set ylabel 'max_{/Symbol f} Q_c / Q_0'
 set logscale x
 set xtics 10**ceil(log10(min_positive_x)), 10

@@ -5,7 +5,7 @@ figure_title = 'Shear thinning at {/Symbol f} = 0.4'
 xlabel = 'capillary number Ca'
 ylabel = '{/Symbol h}_{eff} / {/Symbol h}_0'
 panel_name = '{/Symbol l}'
-curve_name = '{/Symbol e}'
+curve_name = 'ε̄'
 log_x = 1
 right_axis = '[{/Symbol h}] = ({/Symbol h}_{eff} / {/Symbol h}_0 - 1) / {/Symbol f}'
 load script_dir . '/curves.gp'

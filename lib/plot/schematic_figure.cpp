@@ -28,7 +28,7 @@ std::map<std::string, std::string> schematic_figure(const Inputs& in, const std:
           {"aspect", fmt::format("{:.6g}", static_cast<double>(p.nx) / p.ny)},
           {"width_um", fmt::format("{:.6g}", s.channel.width_um)},
           {"radius_um", fmt::format("{:.6g}", s.cells.radius_um)},
-          {"label", fmt::format("'{} cells, {{/Symbol f}} = {:.3g}, Ca = {}, {{/Symbol e}} = {}'", p.cells,
+          {"label", fmt::format("'{} cells, {{/Symbol f}} = {:.3g}, Ca = {}, ε̄ = {}'", p.cells,
                                 p.hematocrit, s.flow.capillary, s.adhesion.energy)}};
 }
 

@@ -79,7 +79,7 @@ std::map<std::string, std::string> snapshots_figure(const SnapshotsSpec& spec, c
     for (const std::size_t s : picks) {
       write_membranes(raw, s, out);
       vars[fmt::format("title_{}", ++panel)] = fmt::format(
-          "'{{/Symbol e}} = {:.6g}, {}'", raw.header.scene.adhesion.energy,
+          "'ε̄ = {:.6g}, {}'", raw.header.scene.adhesion.energy,
           by_time ? fmt::format("strain {:.3g}", raw.snapshot_strain[s])
                   : fmt::format("{{/Symbol f}} = {:.3g}, strain {:.3g}", raw.header.parameters.hematocrit,
                                 raw.snapshot_strain[s]));

@@ -60,7 +60,7 @@ std::map<std::string, std::string> streamlines_figure(const Inputs& in, const st
         m = k;
     write_membranes(raw, m, cells);
     vars[fmt::format("title_{}", r + 1)] =
-        fmt::format("'{{/Symbol e}} = {:.6g}, strain {:.3g}, U = {:.3g} u_m'", raw.header.scene.adhesion.energy,
+        fmt::format("'ε̄ = {:.6g}, strain {:.3g}, U = {:.3g} u_m'", raw.header.scene.adhesion.energy,
                     raw.field_strain[s], u / raw.header.parameters.max_velocity);
   }
   if (!psi || !cells) throw std::runtime_error(psi_path + ": cannot write");
