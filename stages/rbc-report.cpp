@@ -1,8 +1,8 @@
 // rbc-report --profile P --validation figures/validation.md --table1 fits/table1.json
 //            --runs AVG.json... FIGURE... -o figures/index.html :
-// one page with every figure (its PNG, caption and data source), the profile's cost (summed
-// from the runs' avg.json), the seed's Table 1 as we fit it, and the claims table, so the
-// reproduction can be judged at a glance.
+// one page that opens with the claims table, then the profile's cost (summed from the runs'
+// avg.json), every figure (its PNG and the caption its study declares) and the seed's Table 1
+// as we fit it, so the reproduction can be judged at a glance.
 #include <fmt/format.h>
 
 #include <filesystem>
@@ -13,6 +13,7 @@
 #include "io/output_file.hpp"
 #include "plot/figure.hpp"
 #include "run/stage.hpp"
+#include "study/products.hpp"
 
 namespace {
 
@@ -136,15 +137,21 @@ int main(int argc, char** argv) {
   app.add_option("--validation", validation, "the claims table (rbc-validate)")->check(CLI::ExistingFile);
   app.add_option("--table1", table1, "rbc-fit table1 output")->check(CLI::ExistingFile);
   app.add_option("--runs", runs, "avg.json of every run of the profile (for its cost)")->check(CLI::ExistingFile);
+  std::string studies = "study";
+  app.add_option("--studies", studies, "folder of the study files (a figure's caption is its study's)")
+      ->capture_default_str()->check(CLI::ExistingDirectory);
   app.add_option("-o,--output", out, "HTML page to write")->required();
   app.add_flag("--overwrite", overwrite, "replace an existing output");
   return rbc::run::stage_main("rbc-report", argc, argv, app, [&] {
     std::string body;
     for (const auto& name : figures) {
       if (!rbc::plot::figure_maker(name)) throw std::invalid_argument("unknown figure \"" + name + "\"");
+      const std::filesystem::path study = std::filesystem::path(studies) / (name + ".toml");
+      std::string caption = std::filesystem::exists(study) ? rbc::study::product_caption(study.string(), name + ".pdf") : "";
+      if (caption.empty()) caption = name;
       body += fmt::format("<figure><img src=\"{0}.png\" alt=\"{0}\"><figcaption><b>{0}</b> — {1} "
                           "(<a href=\"{0}.pdf\">PDF</a>)</figcaption></figure>\n",
-                          name, escaped(rbc::plot::figure_caption(name)));
+                          name, escaped(caption));
     }
     std::string claims = "<p>No claims table (run <code>make validate</code>).</p>\n";
     if (!validation.empty()) {
@@ -161,7 +168,7 @@ int main(int argc, char** argv) {
         "<h1>rbc2d: red blood cell aggregates in a 2D channel, rebuilt from raw runs</h1>\n"
         "<p>Profile <code>{0}</code> (study/profiles/{0}.toml; cost and accuracy of each profile: "
         "README.md). Every figure below is made by <code>make figures PROFILE={0}</code> from the runs in "
-        "runs/{0}/; error bars are standard errors from block averaging.</p>\n{3}{1}{4}{2}</body></html>\n",
+        "runs/{0}/; error bars are standard errors from block averaging.</p>\n{2}{3}{1}{4}</body></html>\n",
         escaped(profile), body, claims, cost_html(runs, profile), table1_html(table1));
     rbc::io::OutputFile output(out, overwrite);
     std::ofstream(output.partial()) << page;

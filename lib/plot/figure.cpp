@@ -69,32 +69,6 @@ FigureMaker figure_maker(const std::string& name) {
   return it == registry().end() ? nullptr : it->second;
 }
 
-std::string figure_caption(const std::string& name) {
-  static const std::map<std::string, std::string> captions{
-      {"poiseuille", "The cell-free channel: simulated velocity profile against the analytic parabola."},
-      {"single-cell", "One cell in shear (Ca = 1): tank-treading at lambda = 1, tumbling at lambda = 10; shapes and inclination against strain."},
-      {"snapshots-lambda1", "Seed Fig. 1: membranes at phi = 0.2, Ca = 25, lambda = 1 for the adhesion energies 36.81 ... 220.91 at three times (reversible aggregation at physiological energies)."},
-      {"snapshots-lambda10", "Seed Fig. 2: as Fig. 1 at lambda = 10 (aggregates that do not break up)."},
-      {"snapshots-ca0.9", "Seed Fig. 6: configurations at Ca = 0.9, lambda = 1, phi = 0.1 (left) and 0.4 (right), adhesion energies 0, 5.2, 15.1, 220.91 (last snapshot)."},
-      {"snapshots-ca9", "Seed Fig. 7: configurations at Ca = 9, lambda = 1, phi = 0.1 (left) and 0.4 (right), adhesion energies 0 ... 158 (last snapshot)."},
-      {"streamlines", "Seed Fig. 8: streamlines in the frame moving with the cells (contours of the stream function) at Ca = 9, phi = 0.1, five adhesion energies."},
-      {"flux-adhesion", "Seed Fig. 5: maximal Qc/Q0 over phi against the adhesion energy (log axis), one curve per Ca, with the fitted optimal adhesion energy (open circles, horizontal bars: its error)."},
-      {"adhesion-range", "Beyond the seed (make study-adhesion-range): Fig. 5 over the seed's adhesion ladder extended, to twice and four times its largest energy at Ca = 25 and 90 and with 36.81, 73.63, 147.27 added at Ca = 0.9: maximal Qc/Q0 over phi against eps_bar, the fitted quadratic in ln eps_bar and eps_bar* (open circles)."},
-      {"viscosity-capillary", "Seed Fig. 14: effective viscosity eta_eff/eta0 (left axis) and [eta] (right axis) against Ca at phi = 0.4, lambda = 1 and 10 (shear thinning). Points: the mean over placement seeds; bars: its standard error from their spread."},
-      {"schematic", "Seed Fig. 15: the simulated channel: walls, periodic length, the imposed cell-free profile and one configuration of cells."},
-      {"snapshots-dense", "Seed Fig. 10: membranes at phi = 0.46, Ca = 25, lambda = 1 for four adhesion energies at three times."},
-      {"flux-hematocrit", "Seed Fig. 4: cell flux Qc/Q0 against hematocrit for Ca = 0.9, 9, 25, 90 and the seed's adhesion energies, with the fitted curves and the optimal hematocrit (open circles, horizontal bars: its error). Points: the mean over placement seeds; bars: its standard error from their spread."},
-      {"flux-hematocrit-lambda10", "Seed Fig. 3: cell flux against hematocrit at lambda = 10, Ca = 25, with the fitted optima. Points: the mean over placement seeds; bars: its standard error from their spread."},
-      {"velocity-hematocrit", "Seed Fig. 11: mean cell velocity against hematocrit, four Ca panels. Points: the mean over placement seeds; bars: its standard error from their spread."},
-      {"viscosity-hematocrit", "Seed Fig. 12: normalized viscosity [eta] against hematocrit, four Ca panels. Points: the mean over placement seeds; bars: its standard error from their spread."},
-      {"viscosity-adhesion", "Seed Fig. 13: normalized viscosity [eta] against adhesion energy (log axis) at phi = 0.46, one curve per Ca, with the fitted minimum. Points: the mean over placement seeds; bars: its standard error from their spread."},
-      {"tradeoff", "The speed-accuracy trade (make study-tradeoff): each knob value's change of Qc/Q0 (left) and [eta] (right) against its knob's finest run, against the CPU seconds per strain unit; lines: the run-to-run spread of single runs (other placement seeds)."},
-      {"concentration-dense", "Seed Fig. 9: time-averaged concentration across the channel at phi = 0.46, Ca = 25, four adhesion energies (bands: one standard error)."},
-  };
-  const auto it = captions.find(name);
-  return it == captions.end() ? name : it->second;
-}
-
 std::vector<std::string> figure_names() {
   std::vector<std::string> names;
   for (const auto& [name, maker] : registry()) names.push_back(name);

@@ -21,8 +21,6 @@ using FigureMaker =
 
 /// The maker of a figure by name, or nullptr.
 FigureMaker figure_maker(const std::string& name);
-/// What a figure shows, one sentence (the report's caption).
-std::string figure_caption(const std::string& name);
 /// Names of every figure rbc-plot can make.
 std::vector<std::string> figure_names();
 

@@ -122,10 +122,10 @@ std::vector<Product> read_products(const std::string& study_path) {
     Product p;
     for (auto&& [key, value] : entry) {
       const std::string k(key.str());
-      if (k == "output" || k == "command") {
+      if (k == "output" || k == "command" || k == "caption") {
         const auto s = value.value<std::string>();
         if (!s || s->empty()) fail(where + ": " + k + " must be a non-empty string");
-        (k == "output" ? p.output : p.command) = *s;
+        (k == "output" ? p.output : k == "command" ? p.command : p.caption) = *s;
       } else if (k == "needs" || k == "reads") {
         const toml::array* a = value.as_array();
         const std::string what = k == "needs" ? " must be an array of product outputs" : " must be an array of file paths";
@@ -136,7 +136,7 @@ std::vector<Product> read_products(const std::string& study_path) {
           (k == "needs" ? p.needs : p.reads).push_back(*s);
         }
       } else {
-        fail(where + ": unknown key " + k + " (expected output, command, needs, reads)");
+        fail(where + ": unknown key " + k + " (expected output, command, needs, reads, caption)");
       }
     }
     if (p.output.empty() || p.command.empty()) fail(where + ": needs output and command");
@@ -149,6 +149,12 @@ std::vector<Product> read_products(const std::string& study_path) {
     for (const std::string& n : p.needs)
       if (!outputs.contains(n)) fail(study_path + ": product " + p.output + " needs " + n + ", which the study does not make");
   return out;
+}
+
+std::string product_caption(const std::string& study_path, const std::string& output) {
+  for (const Product& p : read_products(study_path))
+    if (p.output == output) return p.caption;
+  return "";
 }
 
 std::string product_rules(const std::string& study, const std::vector<Product>& products) {

@@ -6,6 +6,7 @@
 //     command = "rbc-fit tradeoff {averages} -o {fits}/tradeoff.json --table {output}"
 //     needs = ["other-output.md"]   # optional: products of this study it reads
 //     reads = ["figures/x.gp"]      # optional: project files it reads that the command does not name
+//     caption = "..."               # optional: what a figure shows (the report's caption)
 // and rbc-study writes the Make rule for each into the study's fragment, with the target
 // `study-NAME` for all of them. The command is one stage (rbc-...) and its arguments; the
 // placeholders name what it reads, and every file they name is a prerequisite:
@@ -28,6 +29,7 @@ struct Product {
   std::string command;  ///< the template (see above)
   std::vector<std::string> needs;
   std::vector<std::string> reads;
+  std::string caption;
 };
 
 /// The [[product]] entries of a study file (none: empty). Throws std::invalid_argument with a
@@ -38,6 +40,9 @@ std::vector<Product> read_products(const std::string& study_path);
 /// The Make text for a study's products: STUDY_PRODUCTS, `study-STUDY`, and one rule each (a
 /// study without products: its runs' avg.json).
 std::string product_rules(const std::string& study, const std::vector<Product>& products);
+
+/// The caption of the study's product `output` ("" if none or not declared).
+std::string product_caption(const std::string& study_path, const std::string& output);
 
 /// Where a product lands: "$(FIG_DIR)/NAME", or "$(FITS_DIR)/NAME" for a .json.
 std::string product_path(const std::string& output);

@@ -186,11 +186,16 @@ TEST_F(Pipeline, EveryStageRefusesEveryKindOfBadInput) {
 
 TEST_F(Pipeline, RbcReportShowsEveryFigureAndTheClaimsTable) {
   write("validation.md", "# claims\n\n| # | says | verdict |\n|---|---|---|\n| 1 | a <b> | **reproduced** |\n");
-  ASSERT_EQ(run("rbc-report", "--profile smoke --validation validation.md poiseuille flux-hematocrit -o index.html").status, 0);
+  ASSERT_EQ(run("rbc-report", "--profile smoke --validation validation.md poiseuille flux-hematocrit --studies '" +
+                                    source("study") + "' -o index.html").status, 0);
   const std::string html = read("index.html");
   EXPECT_NE(html.find("<img src=\"poiseuille.png\""), std::string::npos);
   EXPECT_NE(html.find("<img src=\"flux-hematocrit.png\""), std::string::npos);
   EXPECT_NE(html.find("<td>reproduced</td>"), std::string::npos);
+  // The page opens with the claims; each caption is the one its study declares.
+  EXPECT_LT(html.find("<td>reproduced</td>"), html.find("<img src="));
+  EXPECT_NE(html.find("Seed Fig. 4: cell flux Q_c/Q_0 against hematocrit"), std::string::npos);
+  EXPECT_NE(html.find("The cell-free channel"), std::string::npos);
   EXPECT_NE(html.find("a &lt;b&gt;"), std::string::npos);  // table text is escaped
   expect_one_line_refusal(run("rbc-report", "nosuchfigure -o other.html"), "unknown figure");
   EXPECT_FALSE(fs::exists(dir / "other.html"));

@@ -2,6 +2,8 @@
 // files, as recipe and as prerequisite; malformed declarations are refused with a reason.
 #include <gtest/gtest.h>
 
+#include <filesystem>
+
 #include "study/products.hpp"
 #include "temp_files.hpp"
 
@@ -75,6 +77,26 @@ TEST(Products, MalformedDeclarationsAreRefusedWithTheirReason) {
       EXPECT_NE(std::string(e.what()).find(why), std::string::npos) << e.what();
     }
   }
+}
+
+// Every shipped study's products read, and every figure (a study's NAME.pdf) carries the caption
+// the report shows.
+TEST(Products, EveryShippedFigureDeclaresItsCaption) {
+  int figures = 0;
+  for (const auto& e : std::filesystem::directory_iterator(std::filesystem::path(RBC_SOURCE_DIR) / "study")) {
+    if (e.path().extension() != ".toml") continue;
+    const std::string name = e.path().stem().string();
+    std::vector<Product> products;
+    ASSERT_NO_THROW(products = read_products(e.path().string())) << name;
+    ASSERT_NO_THROW(product_rules(name, products)) << name;
+    for (const Product& p : products)
+      if (p.output == name + ".pdf") {
+        ++figures;
+        EXPECT_FALSE(p.caption.empty()) << name;
+        EXPECT_EQ(product_caption(e.path().string(), p.output), p.caption);
+      }
+  }
+  EXPECT_EQ(figures, 19);  // the seed's 15, two validation figures, tradeoff, adhesion-range
 }
 
 }  // namespace
