@@ -262,10 +262,12 @@ ALL_RUNS = $(sort $(foreach s,$(FIGURE_STUDIES),$($(s)_CASES)))
 # For the line each finished run prints: the cases of the goals (a figure's, a study's, or all
 # the figures'), how many of them this make has to run (neither averages nor a run yet), how
 # many runs there were when it started, and when.
-GOAL_CASES := $(sort $(foreach g,$(MAKECMDGOALS),$(if $(filter figure-%,$(g)),$($(g:figure-%=%)_CASES),$($(g)_CASES))))
+GOAL_CASES := $(sort $(foreach g,$(MAKECMDGOALS),$($(patsubst study-%,%,$(patsubst figure-%,%,$(g)))_CASES)))
 GOAL_CASES := $(or $(GOAL_CASES),$(ALL_RUNS))
 RAW_AT_START := $(words $(wildcard $(GOAL_CASES:%=%/raw.h5)))
-TO_RUN := $(words $(filter-out $(dir $(wildcard $(GOAL_CASES:%=%/raw.h5) $(GOAL_CASES:%=%/avg.json))),$(GOAL_CASES:%=%/)))
+# (an archived case is restored, not run)
+ARCHIVED := $(patsubst $(ARCHIVE)/%/avg.json,$(RUNS)/%/,$(wildcard $(ARCHIVE)/*/avg.json))
+TO_RUN := $(words $(filter-out $(ARCHIVED) $(dir $(wildcard $(GOAL_CASES:%=%/raw.h5) $(GOAL_CASES:%=%/avg.json))),$(GOAL_CASES:%=%/)))
 MAKE_START := $(shell date +%s)
 $(FIG_DIR)/index.html: $(FIG_DIR)/validation.md $(FIGURES:%=$(FIG_DIR)/%.pdf) $(WORK)/fits/table1.json \
                        $(ALL_RUNS:%=%/avg.json) | build

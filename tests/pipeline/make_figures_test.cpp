@@ -190,6 +190,18 @@ TEST(MakeFigures, TheSmokeProfileMakesEveryFigureAndTheClaimsTable) {
   const std::string html = read(work / "figures" / "smoke" / "index.html");
   EXPECT_NE(html.find("Cost of profile smoke"), std::string::npos);
   EXPECT_NE(html.find("Table 1"), std::string::npos);
+  // Every image and PDF the report links lies beside it, made (a broken link is a missing figure).
+  std::size_t links = 0;
+  for (const std::string attribute : {"src=\"", "href=\""})
+    for (std::size_t at = html.find(attribute); at != std::string::npos; at = html.find(attribute, at + 1)) {
+      const std::size_t from = at + attribute.size(), to = html.find('"', from);
+      const std::string target = html.substr(from, to - from);
+      if (target.find("://") != std::string::npos) continue;
+      ++links;
+      const fs::path file = work / "figures" / "smoke" / target;
+      EXPECT_TRUE(fs::exists(file) && fs::file_size(file) > 1000) << "index.html links " << target;
+    }
+  EXPECT_GE(links, 2 * 17u);
   // Nothing is stale now: make has no simulation, fit or plot left to run.
   ASSERT_EQ(std::system((make + "validate --question > /dev/null 2>&1").c_str()), 0)
       << "a second make validate would redo work";
