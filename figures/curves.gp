@@ -12,8 +12,8 @@ zero_x = log_x ? min_positive_x / 4 : 0
 px(x) = (log_x && x <= 0) ? zero_x : x
 rows = panels > 2 ? 2 : 1
 columns = panels > 1 ? 2 : 1
-set multiplot layout rows, columns title figure_title
-set key bottom right font ',7' spacing 0.9
+set multiplot layout rows, columns title figure_title scale 1, 0.95 offset 0, -0.005
+set key outside top center horizontal font ',9' samplen 1.5 spacing 1.1
 set xlabel xlabel
 set ylabel ylabel
 set grid lw 0.3
