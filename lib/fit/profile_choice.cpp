@@ -119,6 +119,7 @@ ProfileChoice compare_candidates(const std::vector<ChoiceRun>& runs, const Toler
           p.viscosity_change = relative_change(run->viscosity, ref->viscosity);
           p.flux = classify(p.flux_change, tolerances.flux_ratio, tolerances.z);
           p.viscosity = classify(p.viscosity_change, tolerances.viscosity, tolerances.z);
+          ++c.compared;
           c.largest_flux_change = std::max(c.largest_flux_change, std::abs(p.flux_change.mean));
           c.largest_viscosity_change = std::max(c.largest_viscosity_change, std::abs(p.viscosity_change.mean));
           if (outside.empty() && (p.flux == Within::outside || p.viscosity == Within::outside))

@@ -88,6 +88,7 @@ struct CandidateResult {
   /// Mean over the points both ran of (this cpu per strain) / (theirs); 0 where none shared.
   double cost_vs_reference = 0, cost_vs_baseline = 0;
   double largest_flux_change = 0, largest_viscosity_change = 0;  ///< |change|, finished points
+  int compared = 0;  ///< reference points where it finished (the largest changes are over these)
 };
 
 struct ProfileChoice {

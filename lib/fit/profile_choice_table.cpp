@@ -38,12 +38,16 @@ std::string profile_choice_markdown(const ProfileChoice& c) {
       numerics_text(c.reference), c.points.size(), 100 * c.tolerances.flux_ratio, 100 * c.tolerances.viscosity,
       c.tolerances.z);
   for (const std::string& f : c.reference_failures) md += "Reference run failed: " + f + "\n\n";
-  md += "| candidate | verdict | largest |ΔQc/Q0| | largest |Δ[η]| | CPU s per strain unit | × reference | × " +
+  md += "| candidate | verdict | largest \\|ΔQc/Q0\\| (points) | largest \\|Δ[η]\\| | CPU s per strain unit | × reference | × " +
         (c.baseline ? numerics_text(*c.baseline) : std::string("baseline")) + " | why |\n|---|---|---|---|---|---|---|---|\n";
+  const auto largest = [&c](const CandidateResult& r, double change) {
+    return r.compared > 0 ? fmt::format("{:.1f} % ({} of {})", 100 * change, r.compared, c.points.size()) : std::string("—");
+  };
   for (const CandidateResult& r : c.candidates)
-    md += fmt::format("| {} | {} | {:.1f} % | {:.1f} % | {:.3g} | {} | {} | {} |\n", numerics_text(r.numerics),
-                      verdict_text(r.verdict), 100 * r.largest_flux_change, 100 * r.largest_viscosity_change,
-                      r.cpu_per_strain, ratio_text(r.cost_vs_reference), ratio_text(r.cost_vs_baseline), r.why);
+    md += fmt::format("| {} | {} | {} | {} | {} | {} | {} | {} |\n", numerics_text(r.numerics), verdict_text(r.verdict),
+                      largest(r, r.largest_flux_change), largest(r, r.largest_viscosity_change),
+                      r.cpu_per_strain > 0 ? fmt::format("{:.3g}", r.cpu_per_strain) : "—",
+                      ratio_text(r.cost_vs_reference), ratio_text(r.cost_vs_baseline), r.why);
   md += "\n| candidate | point (Ca, λ, ε̄, φ) | ΔQc/Q0 | Δ[η] | CPU s per strain unit | area / perimeter drift, Mach |\n"
         "|---|---|---|---|---|---|\n";
   for (const CandidateResult& r : c.candidates)
