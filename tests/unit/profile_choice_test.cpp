@@ -124,6 +124,12 @@ TEST(ProfileChoice, AStoppedRunFailsTheCandidateWithItsReasonEvenWithoutAReferen
   ASSERT_EQ(r.points.size(), 3u);  // the two reference points, then the stability-only one
   EXPECT_FALSE(r.points[2].has_reference);
   EXPECT_NE(profile_choice_markdown(choice).find("stopped: step 6"), std::string::npos);
+  EXPECT_EQ(r.compared, 2);
+  // A candidate that never ran through has no largest change to show.
+  runs.push_back(failed(numerics(12, 10, 2), centre, "step 3: a node moved"));
+  const std::string md = profile_choice_markdown(compare_candidates(runs, Tolerances{}));
+  EXPECT_NE(md.find("| R0 12, Re 10, τ_out 2, k_l 100, k_s 100000 | fails | — | — | — |"), std::string::npos) << md;
+  EXPECT_NE(md.find("| fails | 0.0 % (2 of 2) |"), std::string::npos) << md;
 }
 
 TEST(ProfileChoice, MissingPointsOrUnresolvedChangesLeaveTheVerdictOpen) {
