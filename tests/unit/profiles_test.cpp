@@ -28,8 +28,11 @@ namespace fs = std::filesystem;
 
 /// Largest k_l / nu0 measured stable at a lattice radius, rounded up in the third digit (the
 /// measurements above: 1.4545 at R0 = 6, Ca = 0.9, eps_bar = 220.91, Re = 0.4; twice that at
-/// Re = 0.8 from R0 = 8).
-double measured_stable_spring_ratio(double radius_lattice) { return radius_lattice < 8 ? 1.46 : 2.91; }
+/// Re = 0.8 from R0 = 8; at R0 = 15 5.8 in that case at tau_out = 1.5, Re = 0.8, and 5.9 in
+/// every corner of make study-profile-choice at Re = 5, tau_out = 1.5).
+double measured_stable_spring_ratio(double radius_lattice) {
+  return radius_lattice < 8 ? 1.46 : radius_lattice < 15 ? 2.91 : 5.8;
+}
 
 /// The studies of `make figures` and of the studies beyond the seed: all but table1 (no runs) and the
 /// four measurements of numerical knobs (tradeoff, extremes, reynolds, profile-choice), which probe the limits
