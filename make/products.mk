@@ -1,0 +1,27 @@
+# What the runs make: figures, fits, the claims and the report; included by the Makefile after its knobs and lists.
+
+figures: $(FIGURES:%=figure-%)
+
+$(FIGURES:%=figure-%): figure-%: $(FIG_DIR)/%.pdf
+
+# Fits (rbc-fit): of a study's averages, rebuilt when any of them changes.
+fits: $(WORK)/fits/table1.json
+$(WORK)/fits/table1.json: study/table1.toml | build
+	@mkdir -p $(WORK)/fits
+	$(Q)$(BIN)/rbc-fit table1 $< -o $@ --overwrite
+$(FITS_DIR)/%-hematocrit.json: $$(addsuffix /avg.json,$$($$*_CASES)) | build
+	@mkdir -p $(FITS_DIR)
+	$(Q)$(BIN)/rbc-fit hematocrit $^ -o $@ --overwrite
+$(FITS_DIR)/%-viscosity.json: $$(addsuffix /avg.json,$$($$*_CASES)) | build
+	@mkdir -p $(FITS_DIR)
+	$(Q)$(BIN)/rbc-fit viscosity $^ -o $@ --overwrite
+$(FITS_DIR)/%-adhesion.json: $(FITS_DIR)/%-hematocrit.json | build
+	$(Q)$(BIN)/rbc-fit adhesion $< -o $@ --overwrite
+
+# The seed's claims (docs/design.md): validation.md is the product of the study that declares
+# it (it reads the fits and runs of the studies it names); the report draws every figure beside it.
+validate: $(FIG_DIR)/index.html
+$(FIG_DIR)/index.html: $(FIG_DIR)/validation.md $(FIGURES:%=$(FIG_DIR)/%.pdf) $(WORK)/fits/table1.json \
+                       $(ALL_RUNS:%=%/avg.json) | build
+	$(Q)$(BIN)/rbc-report --profile $(PROFILE) --validation $< --table1 $(WORK)/fits/table1.json \
+	  -o $@ --overwrite $(FIGURES) --runs $(filter %/avg.json,$^)
