@@ -5,7 +5,7 @@
 archive: | build
 	@fail=0; for c in $(sort $(foreach s,$(STUDIES),$($(s)_CASES))); do \
 	  if [ -f $$c/avg.json ]; then $(BIN)/rbc-archive store $$c $(ARCHIVE) > /dev/null || fail=1; fi; \
-	done; [ ! -f $(SEEDS_FILE) ] || cp $(SEEDS_FILE) $(ARCHIVE)/seeds.json; \
+	done; [ ! -f $(SEEDS_FILE) ] || { mkdir -p $(ARCHIVE) && cp $(SEEDS_FILE) $(ARCHIVE)/seeds.json; }; \
 	echo "$(ARCHIVE): $$(ls -d $(ARCHIVE)/*/ 2>/dev/null | wc -l) cases"; exit $$fail
 
 # make verify CASES=N: N archived cases, at random (VERIFY=cheapest: the N cheapest with cells), rerun from
