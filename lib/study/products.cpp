@@ -2,6 +2,7 @@
 
 #include <fmt/format.h>
 
+#include <filesystem>
 #include <set>
 #include <stdexcept>
 #include <toml++/toml.h>
@@ -148,6 +149,17 @@ std::vector<Product> read_products(const std::string& study_path) {
   for (const Product& p : out)
     for (const std::string& n : p.needs)
       if (!outputs.contains(n)) fail(study_path + ": product " + p.output + " needs " + n + ", which the study does not make");
+  // A placeholder naming another study names one that exists (else it would read no runs).
+  const std::filesystem::path dir = std::filesystem::path(study_path).parent_path();
+  for (const Product& p : out)
+    for (std::size_t at = p.command.find('{'); at != std::string::npos; at = p.command.find('{', at + 1)) {
+      const std::vector<std::string> part = split(p.command.substr(at + 1, p.command.find('}', at) - at - 1));
+      const bool names_study = ((part[0] == "averages" || part[0] == "extracts") && part.size() == 2) ||
+                               (part[0] == "fit" && part.size() == 3);
+      if (names_study && !std::filesystem::exists(dir / (part[1] + ".toml")))
+        fail(study_path + ": product " + p.output + " reads study " + part[1] + ", but " +
+             (dir / (part[1] + ".toml")).string() + " does not exist");
+    }
   return out;
 }
 

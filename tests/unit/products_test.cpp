@@ -14,6 +14,7 @@ using Files = rbc::testing::TempFiles;
 
 std::string rules_of(const std::string& products) {
   Files f;
+  f.write("other.toml", "[study]\nname = \"other\"\n");  // a study the products may name
   return product_rules("s", read_products(f.write("s.toml", "[study]\nname = \"s\"\n" + products)));
 }
 
@@ -68,6 +69,8 @@ TEST(Products, MalformedDeclarationsAreRefusedWithTheirReason) {
       {"[[product]]\noutput = \"a.md\"\ncommand = \"rbc-fit x -o {output}\"\n[[product]]\noutput = \"a.md\"\ncommand = \"rbc-fit y -o {output}\"\n",
        "a second product a.md"},
       {"[product]\noutput = \"a.md\"\n", "[[product]] entries"},
+      {"[[product]]\noutput = \"a.md\"\ncommand = \"rbc-fit x {averages:nosuch} -o {output}\"\n", "reads study nosuch"},
+      {"[[product]]\noutput = \"a.md\"\ncommand = \"rbc-fit x {fit:nosuch:hematocrit} -o {output}\"\n", "reads study nosuch"},
   };
   for (const auto& [text, why] : bad) {
     try {
