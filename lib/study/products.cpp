@@ -60,9 +60,9 @@ void placeholder(const std::string& study, const std::string& inner, const std::
     const std::string& kind = part.back();
     if (kind != "hematocrit" && kind != "adhesion" && kind != "viscosity")
       fail(where + ": {fit:" + kind + "}: a study's fits are hematocrit, adhesion and viscosity");
-    const std::string file = fmt::format("FITS_DIR)/{}-{}.json", s, kind);
-    e.recipe += "$(" + file;
-    e.prerequisites.push_back("$$(" + file);  // $(FITS_DIR)/STUDY-KIND.json
+    const std::string file = fmt::format("{}-{}.json", s, kind);
+    e.recipe += "$(FITS_DIR)/" + file;
+    e.prerequisites.push_back("$$(FITS_DIR)/" + file);
   } else if (name == "file" && part.size() == 2 && !part[1].empty()) {
     e.recipe += part[1];
     e.prerequisites.push_back(part[1]);
