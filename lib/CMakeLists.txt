@@ -8,9 +8,11 @@
 #   suspension -> contact, fluid, ibm, membrane, parallel, units
 #   observe    -> contact, fluid, ibm, membrane, suspension
 #   io         -> membrane, observe, suspension, units
-#   run        -> analysis, fluid, io, observe, suspension
-#   study      -> analysis, units        fit -> analysis        claims -> analysis
-#   plot       -> analysis, io, membrane, observe, run
+#   results    -> analysis, io           (avg.json as types: the one place its keys are named)
+#   run        -> analysis, fluid, io, observe, results, suspension
+#   study      -> analysis, results, units
+#   fit        -> analysis, results      claims -> analysis, results
+#   plot       -> analysis, io, membrane, observe, results, run
 #
 # The fluid layer is compiled alone by the single-precision build (make test-float).
 
@@ -63,11 +65,12 @@ rbc_layer(ibm DEPS membrane)
 rbc_layer(suspension DEPS contact fluid ibm membrane parallel units)
 rbc_layer(observe DEPS contact fluid ibm membrane suspension)
 rbc_layer(io DEPS membrane observe suspension units)
-rbc_layer(run DEPS analysis fluid io observe suspension)
-rbc_layer(study DEPS analysis units)
-rbc_layer(fit DEPS analysis)
-rbc_layer(claims DEPS analysis)
-rbc_layer(plot DEPS analysis io membrane observe run)
+rbc_layer(results DEPS analysis io)
+rbc_layer(run DEPS analysis fluid io observe results suspension)
+rbc_layer(study DEPS analysis results units)
+rbc_layer(fit DEPS analysis results)
+rbc_layer(claims DEPS analysis results)
+rbc_layer(plot DEPS analysis io membrane observe results run)
 
 # Every layer together, for the stages and tests that use most of them.
 add_library(rbc INTERFACE)

@@ -18,6 +18,7 @@
 #include "io/figure_extract.hpp"
 #include "io/provenance.hpp"
 #include "io/run_files.hpp"
+#include "results/average_file.hpp"
 #include "io/json_file.hpp"
 #include "io/output_file.hpp"
 #include "run/stage.hpp"
@@ -39,6 +40,12 @@ void copy_file_whole(const fs::path& from, const fs::path& to) {
   rbc::io::OutputFile out(to.string(), false);
   fs::copy_file(from, out.partial(), fs::copy_options::overwrite_existing);
   out.commit();
+}
+
+// An average as this build writes it (the schema key, number forms): two files compare by their
+// fields, not by how they were written.
+nlohmann::json canonical_average(const fs::path& path) {
+  return rbc::results::to_json(rbc::results::read_average(path.string()));
 }
 
 std::string canonical_scene(const std::string& text, const std::string& origin) {
@@ -101,7 +108,7 @@ int main(int argc, char** argv) {
       rbc::io::check_archived(avg, text_of(from / "scene.toml"), (from / "avg.json").string());
       const bool has_extract = fs::exists(from / "extract.h5");
       if (fs::exists(entry / "avg.json")) {
-        const auto d = rbc::io::differing_fields(avg, rbc::io::read_json_file((entry / "avg.json").string()));
+        const auto d = rbc::io::differing_fields(canonical_average(from / "avg.json"), canonical_average(entry / "avg.json"));
         if (!d.empty()) {
           std::cerr << "rbc-archive: " << entry.string() << " kept; the run's averages differ in " << d.front() << "\n";
           return;
@@ -119,7 +126,7 @@ int main(int argc, char** argv) {
       if (has_extract) copy_file_whole(from / "extract.h5", entry / "extract.h5");
       std::cout << entry.string() << "\n";
     } else {
-      const auto d = rbc::io::differing_fields(rbc::io::read_json_file(a), rbc::io::read_json_file(b));
+      const auto d = rbc::io::differing_fields(canonical_average(a), canonical_average(b));
       for (const std::string& f : d) std::cout << f << "\n";
       status = d.empty() ? 0 : 1;
     }

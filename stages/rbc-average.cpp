@@ -1,11 +1,10 @@
 // rbc-average raw.h5 -o avg.json : steady-state time averages with standard errors.
-#include <fstream>
-
 #include "io/archive.hpp"
-#include "io/output_file.hpp"
 #include "io/run_files.hpp"
+#include "results/average_file.hpp"
 #include "run/average.hpp"
 #include "run/stage.hpp"
+#include "rbc_version.hpp"
 
 int main(int argc, char** argv) {
   CLI::App app{"Time-averages a run over its steady state (avg.json)."};
@@ -20,10 +19,9 @@ int main(int argc, char** argv) {
   app.add_flag("--overwrite", overwrite, "replace an existing output");
   return rbc::run::stage_main("rbc-average", argc, argv, app, [&] {
     const rbc::io::RawSeries series = rbc::io::read_raw(raw);
-    nlohmann::json avg = rbc::run::average(series, options);
-    avg["provenance"] = rbc::io::results_provenance(series.simulated_by, series.header.scene_text);
-    rbc::io::OutputFile output(out, overwrite);
-    std::ofstream(output.partial()) << avg.dump(1) << "\n";
-    output.commit();
+    rbc::results::Average avg = rbc::run::average(series, options);
+    avg.provenance = {rbc::io::results_version, series.simulated_by, rbc::git_version,
+                      rbc::io::scene_digest(series.header.scene_text)};
+    rbc::results::write_average(avg, out, overwrite);
   });
 }

@@ -25,7 +25,7 @@
 #include "io/json_file.hpp"
 #include "io/output_file.hpp"
 #include "io/provenance.hpp"
-#include "run/average.hpp"
+#include "results/average_file.hpp"
 #include "run/stage.hpp"
 #include "units/scene.hpp"
 
@@ -58,7 +58,7 @@ nlohmann::json table_one(const std::string& path, double tolerance) {
 
 // A run of the profile choice from its case directory: the point and numerics from its scene,
 // the rest from its avg.json or, for a run that stopped, the reason it left.
-rbc::fit::ChoiceRun choice_run(const std::filesystem::path& file, const nlohmann::json* avg) {
+rbc::fit::ChoiceRun choice_run(const std::filesystem::path& file, const rbc::results::Average* avg) {
   const std::filesystem::path dir = file.parent_path();
   const rbc::units::Scene s = rbc::units::read_scene_file((dir / "scene.toml").string());
   rbc::fit::ChoiceRun r;
@@ -74,25 +74,25 @@ rbc::fit::ChoiceRun choice_run(const std::filesystem::path& file, const nlohmann
     r.failure = reason;
     return r;
   }
-  const auto estimate = [&](const char* key) {
-    const nlohmann::json& e = (*avg)[key];
-    return rbc::analysis::Estimate{e["mean"].get<double>(), e["stderr"].get<double>()};
+  const auto estimate = [&](const std::optional<rbc::results::Estimate>& e, const char* key) {
+    if (!e) throw std::invalid_argument(file.string() + ": no " + key);
+    return rbc::analysis::Estimate{e->mean, e->stderr_};
   };
-  r.flux_ratio = estimate("flux_ratio");
-  r.viscosity = estimate("normalized_viscosity");
-  r.strain = (*avg)["strain"].get<double>();
-  r.cpu_seconds = (*avg)["cost"]["cpu_seconds"].get<double>();
-  const nlohmann::json& q = (*avg)["quality"];
-  r.area_drift = q["area_drift"].get<double>();
-  r.perimeter_drift = q["perimeter_drift"].get<double>();
-  r.max_mach = q["max_mach"].get<double>();
+  r.flux_ratio = estimate(avg->flux_ratio, "flux_ratio");
+  r.viscosity = estimate(avg->normalized_viscosity, "normalized_viscosity");
+  r.strain = avg->strain;
+  if (!avg->cost) throw std::invalid_argument(file.string() + ": no recorded cost (rerun it)");
+  r.cpu_seconds = avg->cost->cpu_seconds;
+  r.area_drift = avg->quality.area_drift;
+  r.perimeter_drift = avg->quality.perimeter_drift;
+  r.max_mach = avg->quality.max_mach;
   return r;
 }
 
 std::string profile_choice(const std::vector<std::string>& averages, const std::vector<std::string>& failed,
                            const rbc::fit::Tolerances& tolerances, const std::optional<rbc::fit::Numerics>& baseline) {
   std::vector<rbc::fit::ChoiceRun> runs;
-  const std::vector<nlohmann::json> avg = rbc::run::read_averages(averages);
+  const std::vector<rbc::results::Average> avg = rbc::results::read_averages(averages);
   for (std::size_t k = 0; k < averages.size(); ++k) runs.push_back(choice_run(averages[k], &avg[k]));
   for (const std::string& f : failed) runs.push_back(choice_run(f, nullptr));
   return rbc::fit::profile_choice_markdown(rbc::fit::compare_candidates(runs, tolerances, baseline));
@@ -147,11 +147,11 @@ int main(int argc, char** argv) {
     if ((kind == "adhesion" || kind == "table1") && inputs.size() != 1)
       throw std::invalid_argument("rbc-fit " + kind + " takes exactly one input");
     nlohmann::json fit;
-    if (kind == "hematocrit") fit = rbc::fit::optimal_hematocrit(rbc::run::read_averages(inputs));
-    if (kind == "viscosity") fit = rbc::fit::minimal_viscosity(rbc::run::read_averages(inputs));
+    if (kind == "hematocrit") fit = rbc::fit::optimal_hematocrit(rbc::results::read_averages(inputs));
+    if (kind == "viscosity") fit = rbc::fit::minimal_viscosity(rbc::results::read_averages(inputs));
     if (kind == "adhesion") fit = rbc::fit::optimal_adhesion(rbc::io::read_json_file(inputs.front()));
     if (kind == "table1") fit = table_one(inputs.front(), tolerance);
-    if (kind == "tradeoff") fit = rbc::fit::tradeoff(rbc::run::read_averages(inputs));
+    if (kind == "tradeoff") fit = rbc::fit::tradeoff(rbc::results::read_averages(inputs));
     if (!table.empty() && kind != "tradeoff") throw std::invalid_argument("--table is for rbc-fit tradeoff");
     const rbc::io::Provenance p = rbc::io::provenance(argc, argv);
     fit["inputs"] = inputs;

@@ -5,8 +5,9 @@
 
 #include "io/json_file.hpp"
 #include "io/output_file.hpp"
+#include "io/remake_hint.hpp"
 #include "plot/figure.hpp"
-#include "run/average.hpp"
+#include "results/average_file.hpp"
 #include "run/stage.hpp"
 
 namespace fs = std::filesystem;
@@ -51,10 +52,14 @@ int main(int argc, char** argv) {
         in.raws.push_back(path);
         continue;
       }
-      in.data.push_back(rbc::io::read_json_file(path));
-      // An average (not an rbc-fit output) is grouped by its case, as in the fits.
-      if (!in.data.back().contains("fit")) rbc::run::complete_case(in.data.back());
-      in.origins.push_back(path);
+      nlohmann::json j = rbc::io::read_json_file(path);
+      if (j.is_object() && j.contains("fit")) {
+        in.fits.push_back(std::move(j));
+        in.fit_origins.push_back(path);
+      } else {
+        in.averages.push_back(rbc::io::with_remake_hint(path, [&] { return rbc::results::average_from_json(j, path); }));
+        in.average_origins.push_back(path);
+      }
     }
     const std::string png = fs::path(out).replace_extension(".png").string();
     rbc::io::OutputFile pdf_file(out, overwrite);

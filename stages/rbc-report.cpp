@@ -12,6 +12,7 @@
 #include "io/json_file.hpp"
 #include "io/output_file.hpp"
 #include "plot/figure.hpp"
+#include "results/average_file.hpp"
 #include "run/stage.hpp"
 #include "study/products.hpp"
 
@@ -64,15 +65,15 @@ std::string cost_html(const std::vector<std::string>& runs, const std::string& p
   std::size_t recorded = 0;
   std::string longest_case;
   for (const auto& path : runs) {
-    const nlohmann::json avg = rbc::io::read_json_file(path);
-    if (!avg.contains("cost") || avg["cost"].is_null()) continue;
+    const rbc::results::Average avg = rbc::results::read_average(path);
+    if (!avg.cost) continue;
     ++recorded;
-    const auto& c = avg["cost"];
-    cpu += c["cpu_seconds"].get<double>();
-    wall += c["wall_seconds"].get<double>();
-    updates += c["lattice_updates"].get<double>();
-    if (c["wall_seconds"].get<double>() > longest) {
-      longest = c["wall_seconds"].get<double>();
+    const rbc::results::Cost& c = *avg.cost;
+    cpu += c.cpu_seconds;
+    wall += c.wall_seconds;
+    updates += c.lattice_updates;
+    if (c.wall_seconds > longest) {
+      longest = c.wall_seconds;
       longest_case = std::filesystem::path(path).parent_path().filename().string();
     }
   }

@@ -8,7 +8,7 @@
 #include "claims/claims.hpp"
 #include "io/json_file.hpp"
 #include "io/output_file.hpp"
-#include "run/average.hpp"
+#include "results/average_file.hpp"
 #include "run/stage.hpp"
 #include "study/profile_accuracy.hpp"
 
@@ -48,10 +48,10 @@ int main(int argc, char** argv) {
                             fit(adhesion_fit, "optimal_adhesion"),
                             fit(viscosity_fit, "minimal_viscosity"),
                             fit(lambda10_fit, "optimal_hematocrit"),
-                            rbc::run::read_averages(flux_runs),
-                            rbc::run::read_averages(lambda10_runs),
-                            rbc::run::read_averages(dense_runs),
-                            rbc::run::read_averages(capillary_runs),
+                            rbc::results::read_averages(flux_runs),
+                            rbc::results::read_averages(lambda10_runs),
+                            rbc::results::read_averages(dense_runs),
+                            rbc::results::read_averages(capillary_runs),
                             accuracy.empty() ? rbc::analysis::ResolutionBias{} : rbc::study::read_resolution_bias(accuracy)};
     std::vector<rbc::claims::Verdict> verdicts = rbc::claims::check_claims(e);
     if (!only.empty())

@@ -14,12 +14,12 @@ namespace {
 
 using nlohmann::json;
 namespace c = criteria;
-using Runs = std::vector<const json*>;
+using Runs = std::vector<const results::Average*>;
 
 // The break-up rate of one point's runs (its seeds): the mean of the runs' rates N/S. Its error
 // is the larger of the seeds' own (their spread over sqrt(runs), dof runs - 1) and the counting
 // error (each run's Poisson sqrt(N)/S, no event counting as one: none in S strain units does
-// not exclude a rate of 1/S), pooled over the runs as every estimate (analysis/replicas.hpp).
+// not exclude a rate of 1/S), pooled over the runs as every estimate (results/pool.hpp).
 struct BreakUps {
   Measured rate;
   double events = 0, strain = 0, shortest = INFINITY;
@@ -30,8 +30,8 @@ BreakUps breakups_of(const Runs& runs) {
   BreakUps b;
   std::vector<double> rates;
   double counting = 0;
-  for (const json* a : runs) {
-    const double S = steady_span(*a), r = (*a)["aggregation"]["breakups_per_strain"].get<double>();
+  for (const results::Average* a : runs) {
+    const double S = a->steady_span(), r = *a->aggregation.breakups_per_strain;
     const double N = std::round(r * S);  // the run's rate is its count over S (run/average.cpp)
     rates.push_back(r);
     counting += std::max(N, 1.0) / (S * S);
@@ -50,14 +50,14 @@ BreakUps breakups_of(const Runs& runs) {
   return b;
 }
 
-bool counted(const json& a) { return a.contains("aggregation") && a["aggregation"]["breakups_per_strain"].is_number(); }
+bool counted(const results::Average& a) { return a.aggregation.breakups_per_strain.has_value(); }
 
-double phi_of(const json& a) { return std::round(a.value("hematocrit", NAN) * 100) / 100; }
+double phi_of(const results::Average& a) { return std::round(a.hematocrit * 100) / 100; }
 
 // The runs of (Ca, lambda, phi) at eps_bar.
-Runs select(const std::vector<json>& runs, double ca, double lambda, double phi, double eps) {
+Runs select(const std::vector<results::Average>& runs, double ca, double lambda, double phi, double eps) {
   Runs out;
-  for (const json& a : runs)
+  for (const results::Average& a : runs)
     if (counted(a) && capillary(a) == ca && contrast(a) == lambda && std::abs(phi_of(a) - phi) < 0.005 && std::abs(adhesion(a) - eps) < 1e-6)
       out.push_back(&a);
   return out;
@@ -124,7 +124,7 @@ Verdict lambda_ten_aggregates_persist(const Judged& j) {
   std::string worst;
   double worst_lo = -INFINITY;
   for (const auto& [key, runs] : points) {
-    const json& a = *runs.front();
+    const results::Average& a = *runs.front();
     const BreakUps b = breakups_of(runs);
     shortest = std::min(shortest, b.shortest);
     const Judgement k = judge(b, threshold_for(select(j.runs.lambda10_runs, capillary(a), contrast(a), phi_of(a), 0.0)));
@@ -174,12 +174,12 @@ Verdict reversible_aggregation(const Judged& j) {
   struct Case {
     double phi, eps;
     bool reversible;
-    const std::vector<json>* runs;
+    const std::vector<results::Average>* runs;
   };
   std::vector<Case> cases;
   // The dense point: the physiological eps_bar against the largest of the dense runs.
   double largest = 0;
-  for (const json& a : j.runs.dense_runs)
+  for (const results::Average& a : j.runs.dense_runs)
     if (counted(a) && contrast(a) == 1.0) largest = std::max(largest, adhesion(a));
   if (largest > c::physiological_adhesion) {
     cases.push_back({c::dense_hematocrit, c::physiological_adhesion, true, &j.runs.dense_runs});

@@ -9,7 +9,7 @@ namespace rbc::claims {
 
 struct Judged {
   const Evidence& runs;  ///< the runs as given: one per seed
-  Evidence pooled;       ///< the same with each point's seeds pooled (analysis::pool_replicas)
+  Evidence pooled;       ///< the same with each point's seeds pooled (results::pool_replicas)
 };
 
 Verdict optimal_hematocrit_exists(const Judged& j);      // claim 1

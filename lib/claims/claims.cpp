@@ -4,10 +4,10 @@
 
 #include <cmath>
 
-#include "analysis/replicas.hpp"
 #include "claims/checks.hpp"
 #include "claims/criteria.hpp"
 #include "claims/select.hpp"
+#include "results/pool.hpp"
 
 namespace rbc::claims {
 
@@ -38,8 +38,8 @@ std::string bias_text(const char* quantity, const analysis::BiasRange& bias) {
 
 std::vector<Verdict> check_claims(const Evidence& runs) {
   Judged j{runs, runs};
-  for (std::vector<nlohmann::json>* r : {&j.pooled.flux_runs, &j.pooled.lambda10_runs, &j.pooled.dense_runs, &j.pooled.capillary_runs})
-    *r = analysis::pool_replicas(*r);
+  for (std::vector<results::Average>* r : {&j.pooled.flux_runs, &j.pooled.lambda10_runs, &j.pooled.dense_runs, &j.pooled.capillary_runs})
+    *r = results::pool_replicas(*r);
   std::vector<Verdict> v = {optimal_hematocrit_exists(j),
                             optimal_hematocrit_moves(j),
                             optimal_adhesion_exists(j),
@@ -51,7 +51,7 @@ std::vector<Verdict> check_claims(const Evidence& runs) {
                             concentration_peaks(j),
                             reversible_aggregation(j)};
   // No verdict rests on a transient: each claim's runs need a steady part of their own.
-  const std::vector<nlohmann::json>* sets[] = {&runs.flux_runs, &runs.flux_runs, &runs.flux_runs, &runs.flux_runs, &runs.flux_runs,
+  const std::vector<results::Average>* sets[] = {&runs.flux_runs, &runs.flux_runs, &runs.flux_runs, &runs.flux_runs, &runs.flux_runs,
                                                &runs.flux_runs, &runs.capillary_runs, &runs.lambda10_runs, &runs.dense_runs, &runs.dense_runs};
   for (std::size_t k = 0; k < v.size(); ++k) {
     const double shortest = shortest_span(*sets[k]);

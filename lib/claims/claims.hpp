@@ -11,6 +11,7 @@
 #include <vector>
 
 #include "analysis/resolution_bias.hpp"
+#include "results/average.hpp"
 
 namespace rbc::claims {
 
@@ -19,10 +20,10 @@ struct Evidence {
   nlohmann::json adhesion_fit;    ///< rbc-fit adhesion of that fit
   nlohmann::json viscosity_fit;   ///< rbc-fit viscosity of the flux-hematocrit averages
   nlohmann::json lambda10_fit;    ///< rbc-fit hematocrit of study flux-hematocrit-lambda10
-  std::vector<nlohmann::json> flux_runs;      ///< avg.json of flux-hematocrit
-  std::vector<nlohmann::json> lambda10_runs;  ///< avg.json of flux-hematocrit-lambda10
-  std::vector<nlohmann::json> dense_runs;     ///< avg.json of concentration-dense (phi = 0.46, Ca = 25)
-  std::vector<nlohmann::json> capillary_runs; ///< avg.json of viscosity-capillary (phi = 0.4)
+  std::vector<results::Average> flux_runs;      ///< averages of flux-hematocrit
+  std::vector<results::Average> lambda10_runs;  ///< averages of flux-hematocrit-lambda10
+  std::vector<results::Average> dense_runs;     ///< averages of concentration-dense (phi = 0.46, Ca = 25)
+  std::vector<results::Average> capillary_runs; ///< averages of viscosity-capillary (phi = 0.4)
   analysis::ResolutionBias bias;              ///< the profile's (study/profile_accuracy.hpp)
 };
 

@@ -14,8 +14,6 @@ namespace {
 using nlohmann::json;
 namespace c = criteria;
 
-std::vector<double> numbers(const json& a) { return a.get<std::vector<double>>(); }
-
 // A run's profile smoothed by a running mean over |y_i - y_j| <= h (h in units of W, so the
 // count does not change with R0), then folded about the centre line: rows j and n-1-j averaged
 // (the profile stays full width, now symmetric).
@@ -51,15 +49,14 @@ double central_share(const std::vector<double>& y, const std::vector<double>& ph
 
 // The runs' folded profiles, averaged over the seeds with their spread as the error (one run:
 // its own block errors, taken as known).
-Profile profile_of(const std::vector<const json*>& runs) {
+Profile profile_of(const std::vector<const results::Average*>& runs) {
   Profile p;
   p.runs = runs.size();
   if (runs.empty()) return p;
   std::vector<std::vector<double>> f;
   std::vector<double> shares;
-  for (const json* r : runs) {
-    const json& cp = (*r)["concentration_profile"];
-    const std::vector<double> y = numbers(cp["y"]), phi = numbers(cp["phi"]);
+  for (const results::Average* r : runs) {
+    const std::vector<double>&y = r->concentration_profile.y, &phi = r->concentration_profile.value;
     f.push_back(folded(y, phi));
     shares.push_back(central_share(y, phi));
   }
@@ -73,17 +70,16 @@ Profile profile_of(const std::vector<const json*>& runs) {
   };
   const std::size_t rows = f.front().size();
   std::vector<double> own(rows, 0.0);
-  if (runs.size() == 1 && (*runs.front())["concentration_profile"].contains("stderr")) {
-    const json& cp = (*runs.front())["concentration_profile"];
-    own = folded(numbers(cp["y"]), numbers(cp["stderr"]));  // smoothing errors as if correlated: no reduction
+  if (runs.size() == 1) {
+    const results::Profile& cp = runs.front()->concentration_profile;
+    own = folded(cp.y, cp.stderr_);  // smoothing errors as if correlated: no reduction
   }
   for (std::size_t k = 0; k < rows; ++k) {
     std::vector<double> x;
     for (const auto& run : f) x.push_back(run[k]);
     p.rows.push_back(pooled(x, own[k]));
   }
-  const std::vector<double> y = numbers((*runs.front())["concentration_profile"]["y"]);
-  p.y = y;
+  p.y = runs.front()->concentration_profile.y;
   p.central = pooled(shares, 0.0);
   return p;
 }
@@ -139,9 +135,9 @@ Peaks peaks_of(const Profile& p) {
 Verdict concentration_peaks(const Judged& j) {
   const std::string s = fmt::format("At Ca = 25, phi = {}, eps_bar = 0 the concentration profile has {} peaks; at large eps_bar the peaks go and cells gather at the centre",
                                     c::dense_hematocrit, c::profile_peaks);
-  std::map<double, std::vector<const json*>> by_eps;
-  for (const json& a : j.runs.dense_runs)
-    if (contrast(a) == 1.0 && a.contains("concentration_profile")) by_eps[adhesion(a)].push_back(&a);
+  std::map<double, std::vector<const results::Average*>> by_eps;
+  for (const results::Average& a : j.runs.dense_runs)
+    if (contrast(a) == 1.0 && !a.concentration_profile.y.empty()) by_eps[adhesion(a)].push_back(&a);
   if (!by_eps.count(0.0) || by_eps.size() < 2) return missing(9, s, "concentration-dense averages at eps_bar = 0 and above");
   const double large = by_eps.rbegin()->first;
   const Profile p0 = profile_of(by_eps.at(0.0)), p1 = profile_of(by_eps.at(large));

@@ -5,7 +5,7 @@
 #include <algorithm>
 #include <limits>
 
-#include "analysis/replicas.hpp"
+#include "results/pool.hpp"
 
 namespace rbc::claims {
 
@@ -16,6 +16,10 @@ double seeds_dof(const json& record) {
   return n >= 2 ? static_cast<double>(n - 1) : std::numeric_limits<double>::infinity();
 }
 
+double seeds_dof(const results::Average& a) {
+  return a.seeds.size() >= 2 ? static_cast<double>(a.seeds.size() - 1) : std::numeric_limits<double>::infinity();
+}
+
 namespace {
 Measured estimate(const json& e, double dof) {
   if (!e.is_object() || !e.contains("mean") || !e["mean"].is_number() || !e["stderr"].is_number()) return {};
@@ -23,8 +27,8 @@ Measured estimate(const json& e, double dof) {
 }
 }  // namespace
 
-Measured of_average(const json& average, const std::string& field) {
-  return average.contains(field) ? estimate(average[field], seeds_dof(average)) : Measured{};
+Measured of_average(const results::Average& average, const std::optional<results::Estimate>& e) {
+  return e ? Measured{e->mean, e->stderr_, seeds_dof(average)} : Measured{};
 }
 
 Measured of_point(const json& point, const std::string& value) {
@@ -50,26 +54,24 @@ std::map<double, std::map<double, const json*>> by_ca_eps(const json& fit) {
   return m;
 }
 
-double steady_span(const json& average) {
-  return average["strain"].get<double>() - average["steady_from"].get<double>();
-}
-
-double shortest_span(const std::vector<json>& runs) {
+double shortest_span(const std::vector<results::Average>& runs) {
   double s = std::numeric_limits<double>::infinity();
-  for (const json& r : runs)
-    if (r.contains("strain") && r.contains("steady_from")) s = std::min(s, steady_span(r));
+  for (const results::Average& r : runs) s = std::min(s, r.steady_span());
   return s;
 }
 
-std::map<std::string, std::vector<const json*>> points_of(const std::vector<json>& runs) {
-  std::map<std::string, std::vector<const json*>> points;
-  for (const json& a : runs) points[analysis::point_key(a)].push_back(&a);
+std::map<std::string, std::vector<const results::Average*>> points_of(const std::vector<results::Average>& runs) {
+  std::map<std::string, std::vector<const results::Average*>> points;
+  for (const results::Average& a : runs) points[results::point_key(a)].push_back(&a);
   return points;
 }
 
 double capillary(const json& a) { return a["case"]["capillary"].get<double>(); }
 double adhesion(const json& a) { return a["case"]["adhesion_energy"].get<double>(); }
 double contrast(const json& a) { return a["case"].value("viscosity_contrast", 1.0); }
+double capillary(const results::Average& a) { return a.case_.capillary; }
+double adhesion(const results::Average& a) { return a.case_.adhesion_energy; }
+double contrast(const results::Average& a) { return a.case_.viscosity_contrast; }
 
 std::string show(const Measured& m) {
   if (!m.ok()) return "n/a";

@@ -7,14 +7,16 @@
 #include <vector>
 
 #include "claims/significance.hpp"
+#include "results/average.hpp"
 
 namespace rbc::claims {
 
 /// seeds - 1 for a record pooled over two seeds or more ("seeds" lists them), else infinity.
 double seeds_dof(const nlohmann::json& record);
+double seeds_dof(const results::Average& average);
 
-/// The estimate `field` ({"mean", "stderr"}) of an average, pooled or not: its dof from its seeds.
-Measured of_average(const nlohmann::json& average, const std::string& field);
+/// An estimate of an average, pooled or not (not measured where absent): its dof from its seeds.
+Measured of_average(const results::Average& average, const std::optional<results::Estimate>& estimate);
 
 /// A fit group's data point: the value `value` and its "stderr", dof from its seeds.
 Measured of_point(const nlohmann::json& point, const std::string& value);
@@ -29,17 +31,19 @@ Measured of_fit(const nlohmann::json& group, const std::string& field, double do
 /// A fit's groups by (Ca, eps_bar).
 std::map<double, std::map<double, const nlohmann::json*>> by_ca_eps(const nlohmann::json& fit);
 
-/// Steady strain units a run averaged over.
-double steady_span(const nlohmann::json& average);
-/// The shortest of the runs' (infinity for none).
-double shortest_span(const std::vector<nlohmann::json>& runs);
+/// The shortest steady span of the runs' (infinity for none).
+double shortest_span(const std::vector<results::Average>& runs);
 
-/// Runs grouped into points (analysis::point_key): a point's seeds together.
-std::map<std::string, std::vector<const nlohmann::json*>> points_of(const std::vector<nlohmann::json>& runs);
+/// Runs grouped into points (results::point_key): a point's seeds together.
+std::map<std::string, std::vector<const results::Average*>> points_of(const std::vector<results::Average>& runs);
 
-double capillary(const nlohmann::json& average);
-double adhesion(const nlohmann::json& average);
-double contrast(const nlohmann::json& average);
+/// Of a fit group's case.
+double capillary(const nlohmann::json& group);
+double adhesion(const nlohmann::json& group);
+double contrast(const nlohmann::json& group);
+double capillary(const results::Average& a);
+double adhesion(const results::Average& a);
+double contrast(const results::Average& a);
 
 /// "m ± e [lo, hi]", the interval at claims::confidence; "n/a" if not measured.
 std::string show(const Measured& m);

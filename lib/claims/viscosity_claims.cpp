@@ -23,8 +23,8 @@ Verdict adhesion_lowers_then_raises_viscosity(const Judged& j) {
                                     100 * c::viscosity_gap);
   // [eta] per (Ca, phi) and eps_bar.
   std::map<std::pair<double, double>, std::map<double, Measured>> eta;
-  for (const json& a : j.pooled.flux_runs)
-    eta[{capillary(a), std::round(a["hematocrit"].get<double>() * 100) / 100}][adhesion(a)] = of_average(a, "normalized_viscosity");
+  for (const results::Average& a : j.pooled.flux_runs)
+    eta[{capillary(a), std::round(a.hematocrit * 100) / 100}][adhesion(a)] = of_average(a, a.normalized_viscosity);
   const analysis::BiasRange& bias = j.runs.bias.viscosity;
   int judged = 0, pattern = 0, pattern_beyond = 0, monotonic = 0;
   Measured gap;  // the largest (eta(0) - eta_min) / eta(0) of the points that dip and rise
@@ -129,18 +129,18 @@ struct SweepPoint {
   double lambda, eps, ca;
 };
 
-bool at(const json& r, const SweepPoint& p) { return contrast(r) == p.lambda && adhesion(r) == p.eps && capillary(r) == p.ca; }
+bool at(const results::Average& r, const SweepPoint& p) { return contrast(r) == p.lambda && adhesion(r) == p.eps && capillary(r) == p.ca; }
 
 // eta_eff/eta0 at a minus at b, seed by seed: seed k starts every point of the sweep from the
 // same arrangement (the placement depends on the seed and the channel alone), so a seed's
 // spread carries from point to point and its own differences say more than the pooled ends.
 // The mean difference with its error and dof n - 1; not measured below two seeds with both.
-Measured paired(const std::vector<json>& runs, SweepPoint a, SweepPoint b) {
-  std::map<std::int64_t, std::pair<double, double>> pairs;
-  for (const json& r : runs) {
-    if (!at(r, a) && !at(r, b)) continue;
-    auto& [va, vb] = pairs.try_emplace(r["case"].value("seed", std::int64_t{1}), NAN, NAN).first->second;
-    (at(r, a) ? va : vb) = r["relative_viscosity"]["mean"].get<double>();
+Measured paired(const std::vector<results::Average>& runs, SweepPoint a, SweepPoint b) {
+  std::map<long, std::pair<double, double>> pairs;
+  for (const results::Average& r : runs) {
+    if ((!at(r, a) && !at(r, b)) || !r.relative_viscosity) continue;
+    auto& [va, vb] = pairs.try_emplace(r.case_.seed, NAN, NAN).first->second;
+    (at(r, a) ? va : vb) = r.relative_viscosity->mean;
   }
   std::vector<double> d;
   for (const auto& [seed, v] : pairs)
@@ -158,8 +158,8 @@ Measured paired(const std::vector<json>& runs, SweepPoint a, SweepPoint b) {
 Verdict shear_thinning(const Judged& j) {
   const std::string s = "Shear thinning: eta_eff falls with Ca; at lambda = 1 the curves for different eps_bar merge at high Ca, at lambda = 10 they do not";
   std::map<double, std::map<double, std::map<double, Measured>>> m;  // lambda -> eps_bar -> Ca
-  for (const json& r : j.pooled.capillary_runs) {
-    const Measured v = of_average(r, "relative_viscosity");
+  for (const results::Average& r : j.pooled.capillary_runs) {
+    const Measured v = of_average(r, r.relative_viscosity);
     if (v.ok()) m[contrast(r)][adhesion(r)][capillary(r)] = v;
   }
   if (!m.count(1.0)) return missing(7, s, "the Ca sweep for lambda = 1");

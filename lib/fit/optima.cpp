@@ -7,7 +7,8 @@
 #include <map>
 #include <stdexcept>
 
-#include "analysis/replicas.hpp"
+#include "results/average_file.hpp"
+#include "results/pool.hpp"
 #include "fit/extremum.hpp"
 #include "fit/polynomial_fit.hpp"
 
@@ -20,14 +21,26 @@ json estimate(double mean, double err) { return {{"mean", mean}, {"stderr", err}
 
 struct Point {
   double x, y, sigma;
-  json seeds = nullptr;       ///< placement seeds pooled into the point (from avg.json files)
-  json replica_sd = nullptr;  ///< their spread, with two seeds or more
+  std::vector<long> seeds;                ///< placement seeds pooled into the point (from averages)
+  std::optional<double> replica_sd;  ///< their spread, with two seeds or more
 };
 
 // A pooled average's point: its seeds and their spread go into the fit's data.
-Point pooled_point(double x, const json& average, const json& estimate) {
-  return {x, estimate["mean"].get<double>(), estimate["stderr"].get<double>(),
-          average.value("seeds", json(nullptr)), estimate.value("replica_sd", json(nullptr))};
+Point pooled_point(double x, const results::Average& average, const results::Estimate& estimate) {
+  return {x, estimate.mean, estimate.stderr_, average.seeds, estimate.replica_sd};
+}
+
+// A pooled point's case, the key runs are grouped by.
+json case_key(const results::Average& a) {
+  json c = results::to_json(a.case_);
+  c.erase("seed");
+  return c;
+}
+
+// The estimate a fit needs of an average (refused where it was not measured).
+const results::Estimate& measured(const std::optional<results::Estimate>& e, const char* name, std::size_t input) {
+  if (!e) throw std::invalid_argument(fmt::format("input {}: no \"{}\"", input, name));
+  return *e;
 }
 
 // The case without the named fields: the key runs are grouped by.
@@ -46,8 +59,8 @@ json fit_group(const json& key, std::vector<Point> points, const std::vector<int
   json data = json::array();
   for (const Point& p : points) {
     json d{{variable, log_x ? std::exp(p.x) : p.x}, {value, p.y}, {"stderr", p.sigma}};
-    if (!p.seeds.is_null()) d["seeds"] = p.seeds;
-    if (!p.replica_sd.is_null()) d["replica_sd"] = p.replica_sd;
+    if (!p.seeds.empty()) d["seeds"] = p.seeds;
+    if (p.replica_sd) d["replica_sd"] = *p.replica_sd;
     data.push_back(d);
   }
   g["data"] = data;
@@ -76,27 +89,19 @@ json fit_group(const json& key, std::vector<Point> points, const std::vector<int
   return g;
 }
 
-const json& field(const json& j, const char* name, const std::string& where) {
-  if (!j.contains(name) || j[name].is_null())
-    throw std::invalid_argument(fmt::format("{}: no \"{}\"", where, name));
-  return j[name];
-}
-
 }  // namespace
 
-json optimal_hematocrit(const std::vector<json>& runs) {
-  const std::vector<json> averages = analysis::pool_replicas(runs);
+json optimal_hematocrit(const std::vector<results::Average>& runs) {
+  const std::vector<results::Average> averages = results::pool_replicas(runs);
   std::map<std::string, std::pair<json, std::vector<Point>>> groups;
   for (std::size_t i = 0; i < averages.size(); ++i) {
-    const json& a = averages[i];
-    const std::string where = fmt::format("input {}", i + 1);
-    const double phi = field(a, "hematocrit", where).get<double>();
+    const results::Average& a = averages[i];
+    const double phi = a.hematocrit;
     if (phi <= 0) continue;  // the cell-free channel: Qc = 0 by definition, not a data point
-    const json key = field(a, "case", where);
-    const json& q = field(a, "flux_ratio", where);
+    const json key = case_key(a);
     auto& [k, points] = groups[key.dump()];
     k = key;
-    points.push_back(pooled_point(phi, a, q));
+    points.push_back(pooled_point(phi, a, measured(a.flux_ratio, "flux_ratio", i + 1)));
   }
   json out{{"fit", "optimal_hematocrit"},
            {"model", "Qc/Q0 = phi (a0 + a1 phi [+ a2 phi^2 with 5 points or more]), weighted by the flux errors"},
@@ -120,7 +125,7 @@ json optimal_adhesion(const json& hematocrit_fit) {
     auto& [k, points] = groups[key.dump()];
     k = key;
     points.push_back({std::log(eps), g["flux_ratio_extreme"]["mean"].get<double>(),
-                      g["flux_ratio_extreme"]["stderr"].get<double>()});
+                      g["flux_ratio_extreme"]["stderr"].get<double>(), {}, std::nullopt});
   }
   json out{{"fit", "optimal_adhesion"},
            {"model", "max Qc/Q0 = b0 + b1 x + b2 x^2, x = ln eps_bar (eps_bar > 0, groups with an interior phi*)"},
@@ -131,20 +136,18 @@ json optimal_adhesion(const json& hematocrit_fit) {
   return out;
 }
 
-json minimal_viscosity(const std::vector<json>& runs) {
-  const std::vector<json> averages = analysis::pool_replicas(runs);
+json minimal_viscosity(const std::vector<results::Average>& runs) {
+  const std::vector<results::Average> averages = results::pool_replicas(runs);
   std::map<std::string, std::pair<json, std::vector<Point>>> groups;
   for (std::size_t i = 0; i < averages.size(); ++i) {
-    const json& a = averages[i];
-    const std::string where = fmt::format("input {}", i + 1);
-    const double eps = field(a, "case", where)["adhesion_energy"].get<double>();
+    const results::Average& a = averages[i];
+    const double eps = a.case_.adhesion_energy;
     if (eps <= 0) continue;
-    json key = key_without(a["case"], {"adhesion_energy", "reynolds"});
-    key["hematocrit"] = std::round(field(a, "hematocrit", where).get<double>() * 1e3) / 1e3;
-    const json& eta = field(a, "normalized_viscosity", where);
+    json key = key_without(case_key(a), {"adhesion_energy", "reynolds"});
+    key["hematocrit"] = std::round(a.hematocrit * 1e3) / 1e3;
     auto& [k, points] = groups[key.dump()];
     k = key;
-    points.push_back(pooled_point(std::log(eps), a, eta));
+    points.push_back(pooled_point(std::log(eps), a, measured(a.normalized_viscosity, "normalized_viscosity", i + 1)));
   }
   json out{{"fit", "minimal_viscosity"},
            {"model", "[eta] = c0 + c1 x + c2 x^2, x = ln eps_bar (eps_bar > 0); weighted by the errors"},

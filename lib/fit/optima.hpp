@@ -17,14 +17,16 @@
 // (docs/design.md), lowered where strong adhesion stiffens the membrane (study/flux-hematocrit).
 // A curve whose extreme lies at an end of its range is reported with "shape" "rising" or
 // "falling" and a null optimum. Runs that differ only in the placement seed are pooled into one
-// point first (analysis/replicas.hpp); each group's data then lists the pooled points.
+// point first (results/pool.hpp); each group's data then lists the pooled points.
 #include <nlohmann/json.hpp>
 #include <vector>
 
+#include "results/average.hpp"
+
 namespace rbc::fit {
 
-nlohmann::json optimal_hematocrit(const std::vector<nlohmann::json>& averages);
+nlohmann::json optimal_hematocrit(const std::vector<results::Average>& averages);
 nlohmann::json optimal_adhesion(const nlohmann::json& hematocrit_fit);
-nlohmann::json minimal_viscosity(const std::vector<nlohmann::json>& averages);
+nlohmann::json minimal_viscosity(const std::vector<results::Average>& averages);
 
 }  // namespace rbc::fit

@@ -7,6 +7,7 @@
 #include <stdexcept>
 
 #include "analysis/replicas.hpp"
+#include "results/average_file.hpp"
 
 namespace rbc::fit {
 namespace {
@@ -32,21 +33,19 @@ const std::vector<Knob>& knobs() {
   return k;
 }
 
-// L/W from the lattice (length is stored in lattice units in avg.json).
-json knob_value(const json& avg, const char* key) {
-  const json& c = avg["case"];
+using Run = const results::Average*;
+
+// A knob's value in a run's case, L/W for the length (stored in lattice units).
+json knob_value(const results::Average& avg, const char* key) {
   if (std::string(key) == "length")
-    return std::round(100.0 * c["length"].get<double>() / c["width"].get<double>()) / 100.0;
-  // (Older files' seed and run length are filled in by run::read_averages.)
-  if (!c.contains(key)) throw std::invalid_argument(std::string("avg.json case lacks \"") + key + "\"");
-  return c[key];
+    return std::round(100.0 * static_cast<double>(avg.case_.length) / static_cast<double>(avg.case_.width)) / 100.0;
+  return results::to_json(avg.case_).at(key);
 }
 
 // Relative L2 difference of two concentration profiles on their own y/W grids (b interpolated
 // onto a's), against b's mean.
-double profile_difference(const json& a, const json& b) {
-  const auto ya = a["y"].get<std::vector<double>>(), pa = a["phi"].get<std::vector<double>>();
-  const auto yb = b["y"].get<std::vector<double>>(), pb = b["phi"].get<std::vector<double>>();
+double profile_difference(const results::Profile& a, const results::Profile& b) {
+  const std::vector<double>&ya = a.y, &pa = a.value, &yb = b.y, &pb = b.value;
   if (ya.empty() || yb.size() < 2) return NAN;
   double sum = 0, norm = 0;
   for (std::size_t k = 0; k < ya.size(); ++k) {
@@ -61,22 +60,25 @@ double profile_difference(const json& a, const json& b) {
   return mean > 0 ? std::sqrt(sum / static_cast<double>(ya.size())) / mean : NAN;
 }
 
-json relative_change(const json& x, const json& reference) {
-  if (!x.is_object() || !reference.is_object()) return nullptr;
-  const double r = reference["mean"].get<double>();
-  return {{"mean", (x["mean"].get<double>() - r) / r},
-          {"stderr", std::hypot(x["stderr"].get<double>(), reference["stderr"].get<double>()) / std::abs(r)}};
+json relative_change(const std::optional<results::Estimate>& x, const std::optional<results::Estimate>& reference) {
+  if (!x || !reference) return nullptr;
+  const double r = reference->mean;
+  return {{"mean", (x->mean - r) / r}, {"stderr", std::hypot(x->stderr_, reference->stderr_) / std::abs(r)}};
 }
+
+using Observable = std::optional<results::Estimate> results::Average::*;
+
+json optional_json(const std::optional<results::Estimate>& e) { return e ? results::to_json(*e) : json(nullptr); }
 
 // Replicas: the runs at the centre that differ only in the placement seed. Their spread is
 // the run-to-run variation of one realisation (the arrangement of a few cells), the floor below
 // which a knob's change is not resolved by single runs.
-json replica_spread(const std::vector<const json*>& runs, const char* observable) {
+json replica_spread(const std::vector<Run>& runs, Observable observable) {
   std::vector<double> x, stderrs;
-  for (const json* r : runs)
-    if ((*r)[observable].is_object()) {
-      x.push_back((*r)[observable]["mean"].get<double>());
-      stderrs.push_back((*r)[observable]["stderr"].get<double>());
+  for (Run r : runs)
+    if (const auto& e = r->*observable) {
+      x.push_back(e->mean);
+      stderrs.push_back(e->stderr_);
     }
   if (x.size() < 2) return nullptr;
   const analysis::Pooled p = analysis::pool_estimate(x, stderrs);
@@ -123,14 +125,12 @@ json paired_summary(const std::vector<json>& changes) {
 
 }  // namespace
 
-json tradeoff(const std::vector<json>& averages) {
+json tradeoff(const std::vector<results::Average>& averages) {
   // Physical cases: runs alike in Ca, lambda, eps_bar and (to 0.02) phi.
-  std::map<std::vector<double>, std::vector<const json*>> cases;
-  for (const json& a : averages) {
-    if (!a.contains("cost") || a["cost"].is_null())
-      throw std::invalid_argument("tradeoff: a run without a recorded cost (rerun it)");
-    cases[{a["case"]["capillary"].get<double>(), a["case"]["viscosity_contrast"].get<double>(),
-           a["case"]["adhesion_energy"].get<double>(), std::round(a["hematocrit"].get<double>() / 0.02)}]
+  std::map<std::vector<double>, std::vector<Run>> cases;
+  for (const results::Average& a : averages) {
+    if (!a.cost) throw std::invalid_argument("tradeoff: a run without a recorded cost (rerun it)");
+    cases[{a.case_.capillary, a.case_.viscosity_contrast, a.case_.adhesion_energy, std::round(a.hematocrit / 0.02)}]
         .push_back(&a);
   }
   json groups = json::array(), replica_groups = json::array();
@@ -140,7 +140,7 @@ json tradeoff(const std::vector<json>& averages) {
     std::map<std::string, json> centre;
     for (const Knob& k : knobs()) {
       std::map<std::string, std::pair<int, json>> count;
-      for (const json* r : runs) {
+      for (Run r : runs) {
         const json v = knob_value(*r, k.key);
         auto& [n, value] = count[v.dump()];
         ++n;
@@ -154,19 +154,19 @@ json tradeoff(const std::vector<json>& averages) {
         }
     }
     // Knob series at the centre's seed (the most frequent one); the other seeds are replicas.
-    std::map<std::int64_t, std::vector<const json*>> by_seed;
-    for (const json* r : runs) by_seed[knob_value(*r, "seed").get<std::int64_t>()].push_back(r);
+    std::map<std::int64_t, std::vector<Run>> by_seed;
+    for (Run r : runs) by_seed[r->case_.seed].push_back(r);
     std::int64_t centre_seed = by_seed.begin()->first;
     for (const auto& [seed, list] : by_seed)
       if (list.size() > by_seed[centre_seed].size()) centre_seed = seed;
     const json case_json = {{"capillary", key[0]}, {"viscosity_contrast", key[1]}, {"adhesion_energy", key[2]},
-                            {"hematocrit", (*runs.front())["hematocrit"]}};
+                            {"hematocrit", runs.front()->hematocrit}};
     // Replicas at the centre, then at each knob value away from it that has several seeds
     // (whether a longer run or a longer channel narrows the spread).
     std::vector<std::pair<std::string, json>> settings{{"", nullptr}};
     for (const Knob& k : knobs()) {
       std::vector<std::string> seen;
-      for (const json* r : runs) {
+      for (Run r : runs) {
         const json v = knob_value(*r, k.key);
         if (v == centre[k.key] || std::find(seen.begin(), seen.end(), v.dump()) != seen.end()) continue;
         seen.push_back(v.dump());
@@ -174,8 +174,8 @@ json tradeoff(const std::vector<json>& averages) {
       }
     }
     for (const auto& [knob, value] : settings) {
-      std::vector<const json*> replicas;
-      for (const json* r : runs) {
+      std::vector<Run> replicas;
+      for (Run r : runs) {
         bool alike = true;
         for (const Knob& k : knobs())
           alike = alike && knob_value(*r, k.key) == (k.key == knob ? value : centre[k.key]);
@@ -186,43 +186,42 @@ json tradeoff(const std::vector<json>& averages) {
                                   {"knob", knob.empty() ? json(nullptr) : json(knob)},
                                   {"value", value},
                                   {"seeds", replicas.size()},
-                                  {"flux_ratio", replica_spread(replicas, "flux_ratio")},
-                                  {"normalized_viscosity", replica_spread(replicas, "normalized_viscosity")}});
+                                  {"flux_ratio", replica_spread(replicas, &results::Average::flux_ratio)},
+                                  {"normalized_viscosity", replica_spread(replicas, &results::Average::normalized_viscosity)}});
     }
     for (const Knob& k : knobs()) {
       // The runs of one seed that differ from the centre in this knob only, coarsest first.
       const auto series_of = [&](std::int64_t seed) {
-        std::vector<const json*> series;
-        for (const json* r : runs) {
-          bool others_central = knob_value(*r, "seed").get<std::int64_t>() == seed;
+        std::vector<Run> series;
+        for (Run r : runs) {
+          bool others_central = r->case_.seed == seed;
           for (const Knob& other : knobs())
             if (std::string(other.key) != k.key) others_central = others_central && knob_value(*r, other.key) == centre[other.key];
           if (others_central) series.push_back(r);
         }
-        std::sort(series.begin(), series.end(), [&](const json* a, const json* b) {
+        std::sort(series.begin(), series.end(), [&](Run a, Run b) {
           return k.coarser(knob_value(*a, k.key), knob_value(*b, k.key));
         });
         return series;
       };
-      const std::vector<const json*> series = series_of(centre_seed);
+      const std::vector<Run> series = series_of(centre_seed);
       if (series.size() < 2) continue;
-      const json& finest = *series.back();
+      const results::Average& finest = *series.back();
       const json finest_value = knob_value(finest, k.key);
       // Every seed's pairs (this value, the finest) for the summary over cases and seeds.
       std::vector<std::string> counted;  // the values this case has added a pair to
       for (const auto& seed_runs : by_seed) {
-        const std::vector<const json*> own = series_of(seed_runs.first);
+        const std::vector<Run> own = series_of(seed_runs.first);
         if (own.size() < 2 || knob_value(*own.back(), k.key) != finest_value) continue;
-        for (const json* r : own) {
+        for (Run r : own) {
           const json value = knob_value(*r, k.key);
           if (value == finest_value) continue;
           auto it = std::find_if(paired.begin(), paired.end(), [&](const PairedChanges& p) {
             return p.knob == k.key && p.value == value && p.finest == finest_value;
           });
           if (it == paired.end()) it = paired.insert(paired.end(), {k.key, value, finest_value, {}, {}, 0});
-          it->flux.push_back(relative_change((*r)["flux_ratio"], (*own.back())["flux_ratio"]));
-          it->viscosity.push_back(
-              relative_change((*r)["normalized_viscosity"], (*own.back())["normalized_viscosity"]));
+          it->flux.push_back(relative_change(r->flux_ratio, own.back()->flux_ratio));
+          it->viscosity.push_back(relative_change(r->normalized_viscosity, own.back()->normalized_viscosity));
           const std::string tag = k.key + value.dump();
           if (std::find(counted.begin(), counted.end(), tag) == counted.end()) {
             counted.push_back(tag);
@@ -231,16 +230,16 @@ json tradeoff(const std::vector<json>& averages) {
         }
       }
       json list = json::array();
-      for (const json* r : series) {
-        const double strain = (*r)["strain"].get<double>();
+      for (Run r : series) {
+        const double strain = r->strain;
         list.push_back({{"value", knob_value(*r, k.key)},
-                        {"flux_ratio", (*r)["flux_ratio"]},
-                        {"normalized_viscosity", (*r)["normalized_viscosity"]},
-                        {"flux_ratio_change", relative_change((*r)["flux_ratio"], finest["flux_ratio"])},
-                        {"viscosity_change", relative_change((*r)["normalized_viscosity"], finest["normalized_viscosity"])},
-                        {"concentration_difference", profile_difference((*r)["concentration_profile"], finest["concentration_profile"])},
-                        {"cpu_seconds_per_strain", (*r)["cost"]["cpu_seconds"].get<double>() / strain},
-                        {"quality", r->contains("quality") ? (*r)["quality"] : json(nullptr)},
+                        {"flux_ratio", optional_json(r->flux_ratio)},
+                        {"normalized_viscosity", optional_json(r->normalized_viscosity)},
+                        {"flux_ratio_change", relative_change(r->flux_ratio, finest.flux_ratio)},
+                        {"viscosity_change", relative_change(r->normalized_viscosity, finest.normalized_viscosity)},
+                        {"concentration_difference", profile_difference(r->concentration_profile, finest.concentration_profile)},
+                        {"cpu_seconds_per_strain", r->cost->cpu_seconds / strain},
+                        {"quality", results::to_json(r->quality)},
                         {"strain", strain}});
       }
       groups.push_back({{"case", case_json},

@@ -17,6 +17,8 @@
 #include <string>
 #include <vector>
 
+#include "results/average.hpp"
+
 namespace rbc::fit {
 
 /// {"fit": "tradeoff", "groups": [{"case", "knob", "centre", "finest", "runs": [...]}],
@@ -24,6 +26,6 @@ namespace rbc::fit {
 ///                "normalized_viscosity"}],
 ///  "paired": [{"knob", "value", "finest", "pairs", "cases", "flux_ratio_change",
 ///              "viscosity_change"}]}  (changes: mean, sd, stderr of the mean, pair_stderr).
-nlohmann::json tradeoff(const std::vector<nlohmann::json>& averages);
+nlohmann::json tradeoff(const std::vector<results::Average>& averages);
 
 }  // namespace rbc::fit

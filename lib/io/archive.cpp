@@ -20,13 +20,6 @@ std::string scene_digest(const std::string& scene_text) {
   return fmt::format("{:016x}", h);
 }
 
-json results_provenance(const std::string& simulated_by, const std::string& scene_text) {
-  return {{"results_version", results_version},
-          {"simulated_by", simulated_by},
-          {"averaged_by", git_version},
-          {"scene_digest", scene_digest(scene_text)}};
-}
-
 void check_archived(const json& archived, const std::string& scene_text, const std::string& where) {
   if (!archived.is_object() || !archived.contains("provenance") || !archived["provenance"].contains("results_version"))
     throw std::invalid_argument(where + ": no provenance (an average from before the archive); delete the entry to rerun the case");

@@ -17,8 +17,6 @@ inline constexpr int results_version = 1;
 /// FNV-1a (64 bit) of a scene's text, in hex: stable across machines and compilers.
 std::string scene_digest(const std::string& scene_text);
 
-/// The "provenance" an average carries.
-nlohmann::json results_provenance(const std::string& simulated_by, const std::string& scene_text);
 
 /// Throws std::invalid_argument with a one-line reason, naming `where`, unless the archived
 /// average was made by this results version from this scene.

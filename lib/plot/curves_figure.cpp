@@ -9,19 +9,14 @@
 #include <map>
 #include <stdexcept>
 
-#include "analysis/replicas.hpp"
 #include "plot/curves_figure.hpp"
-#include "run/average.hpp"
+#include "results/average_file.hpp"
+#include "results/pool.hpp"
 
 namespace rbc::plot {
 namespace {
 
 using nlohmann::json;
-
-double case_value(const json& avg, const std::string& key) {
-  if (key == "hematocrit") return avg["hematocrit"].get<double>();
-  return avg["case"][key].get<double>();
-}
 
 // Case values as printed in the seed (shortest form); the achieved hematocrit to 3 digits.
 std::string label(const std::string& key, double v) {
@@ -54,30 +49,24 @@ std::string words(const std::vector<std::string>& w) {
 
 std::map<std::string, std::string> curves_figure(const CurvesSpec& spec, const Inputs& in,
                                                  const std::string& dir) {
-  if (in.data.empty() || !in.raws.empty())
+  if (in.averages.empty() || !in.raws.empty())
     throw std::invalid_argument("figure " + spec.name + " takes avg.json files (and a fit file)");
   // panel value -> curve value -> points (x, y, err)
   std::map<double, std::map<double, std::vector<std::array<double, 3>>>> panels;
   const json* fit = nullptr;
-  std::vector<json> runs;
-  for (std::size_t i = 0; i < in.data.size(); ++i) {
-    const json& d = in.data[i];
-    if (d.contains("fit")) {
-      if ((d["fit"] != "optimal_hematocrit" && d["fit"] != "minimal_viscosity") || fit)
-        throw std::invalid_argument(in.origins[i] + ": figure " + spec.name +
-                                    " takes at most one fit, optimal_hematocrit or minimal_viscosity");
-      fit = &d;
-      continue;
-    }
-    run::check_average(d, in.origins[i]);
-    runs.push_back(d);
+  for (std::size_t i = 0; i < in.fits.size(); ++i) {
+    const json& d = in.fits[i];
+    if ((d["fit"] != "optimal_hematocrit" && d["fit"] != "minimal_viscosity") || fit)
+      throw std::invalid_argument(in.fit_origins[i] + ": figure " + spec.name +
+                                  " takes at most one fit, optimal_hematocrit or minimal_viscosity");
+    fit = &d;
   }
   // One point per parameter set: replicas (other placement seeds) pooled, as in the fits.
-  for (const json& d : analysis::pool_replicas(runs)) {
-    const json& y = d[spec.y];
-    if (y.is_null()) continue;  // e.g. the cell-free case has no flux ratio
-    panels[case_value(d, spec.panel)][case_value(d, spec.curve)].push_back(
-        {case_value(d, spec.x), y["mean"].get<double>(), y["stderr"].get<double>()});
+  for (const results::Average& d : results::pool_replicas(in.averages)) {
+    const std::optional<results::Estimate>& y = results::estimate_named(d, spec.y);
+    if (!y) continue;  // e.g. the cell-free case has no flux ratio
+    panels[results::parameter(d, spec.panel)][results::parameter(d, spec.curve)].push_back(
+        {results::parameter(d, spec.x), y->mean, y->stderr_});
   }
   if (panels.empty()) throw std::invalid_argument("figure " + spec.name + ": no data with " + spec.y);
   const std::string data_path = dir + "/" + spec.name + ".dat";
@@ -137,14 +126,13 @@ std::map<std::string, std::string> curves_figure(const CurvesSpec& spec, const I
   if (!data || !curves) throw std::runtime_error(data_path + ": cannot write");
   double min_positive = 0.0, hematocrit_sum = 0.0;
   bool zero_x = false;
-  for (const json& d : in.data)
-    if (!d.contains("fit")) {
-      const double x = case_value(d, spec.x);
-      zero_x = zero_x || x <= 0;
-      if (x > 0 && (min_positive == 0.0 || x < min_positive)) min_positive = x;
-      hematocrit_sum += d["hematocrit"].get<double>();
-    }
-  const double mean_hematocrit = hematocrit_sum / static_cast<double>(in.data.size() - (fit ? 1 : 0));
+  for (const results::Average& d : in.averages) {
+    const double x = results::parameter(d, spec.x);
+    zero_x = zero_x || x <= 0;
+    if (x > 0 && (min_positive == 0.0 || x < min_positive)) min_positive = x;
+    hematocrit_sum += d.hematocrit;
+  }
+  const double mean_hematocrit = hematocrit_sum / static_cast<double>(in.averages.size());
   return {{"table", "'" + data_path + "'"},
           {"min_positive_x", fmt::format("{:.6g}", min_positive)},
           {"has_zero_x", zero_x ? "1" : "0"},

@@ -7,12 +7,17 @@
 #include <string>
 #include <vector>
 
+#include "results/average.hpp"
+
 namespace rbc::plot {
 
 struct Inputs {
-  std::vector<nlohmann::json> data;  ///< the avg.json or fit files, in command-line order
-  std::vector<std::string> origins;  ///< their paths
-  std::vector<std::string> raws;     ///< raw.h5 files, in command-line order
+  std::vector<results::Average> averages;  ///< the avg.json files, in command-line order
+  std::vector<std::string> average_origins;  ///< their paths
+  std::vector<nlohmann::json> fits;          ///< the rbc-fit files, in command-line order
+  std::vector<std::string> fit_origins;      ///< their paths
+  std::vector<std::string> raws;             ///< raw.h5 files, in command-line order
+  bool no_tables() const { return averages.empty() && fits.empty(); }
 };
 
 /// Writes the figure's tables into `table_dir`; returns gnuplot variables (name -> value text).

@@ -20,11 +20,11 @@ std::map<std::string, std::string> flux_adhesion_figure(const std::string& name,
   const auto kind = [](const json& d) {
     return d.contains("fit") && d["fit"].is_string() ? d["fit"].get<std::string>() : std::string();
   };
-  if (in.data.size() != 2 || !in.raws.empty() || kind(in.data[0]) == kind(in.data[1]))
+  if (in.fits.size() != 2 || !in.averages.empty() || !in.raws.empty() || kind(in.fits[0]) == kind(in.fits[1]))
     throw std::invalid_argument("figure " + name + " takes one optimal_hematocrit and one optimal_adhesion fit");
-  const bool first_maxima = kind(in.data[0]) == "optimal_hematocrit";
-  const json& maxima_file = in.data[first_maxima ? 0 : 1];
-  const json& adhesion_file = in.data[first_maxima ? 1 : 0];
+  const bool first_maxima = kind(in.fits[0]) == "optimal_hematocrit";
+  const json& maxima_file = in.fits[first_maxima ? 0 : 1];
+  const json& adhesion_file = in.fits[first_maxima ? 1 : 0];
   if (kind(maxima_file) != "optimal_hematocrit" || kind(adhesion_file) != "optimal_adhesion")
     throw std::invalid_argument("figure " + name + " takes one optimal_hematocrit and one optimal_adhesion fit");
   const json* maxima = &maxima_file;

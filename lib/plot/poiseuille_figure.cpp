@@ -7,39 +7,35 @@
 #include <stdexcept>
 
 #include "plot/figure.hpp"
-#include "run/average.hpp"
 
 namespace rbc::plot {
 
 std::map<std::string, std::string> poiseuille_figure(const Inputs& in, const std::string& dir) {
-  if (in.data.size() != 1)
+  if (in.averages.size() != 1 || !in.fits.empty() || !in.raws.empty())
     throw std::invalid_argument("figure poiseuille takes exactly one avg.json");
-  const nlohmann::json& avg = in.data.front();
-  run::check_average(avg, in.origins.front());
-  if (avg["cells"].get<long>() != 0)
-    throw std::invalid_argument(in.origins.front() + ": figure poiseuille needs a cell-free case");
-  const auto& profile = avg["velocity_profile"];
+  const results::Average& avg = in.averages.front();
+  if (avg.cells != 0)
+    throw std::invalid_argument(in.average_origins.front() + ": figure poiseuille needs a cell-free case");
+  const results::Profile& profile = avg.velocity_profile;
   const std::string table = dir + "/poiseuille.dat";
   std::ofstream out(table);
   out << "# y/W  u_x/u_m (simulated)  stderr  4 y/W (1 - y/W) (analytic)\n";
   double e2 = 0.0;
   double n2 = 0.0;
-  for (std::size_t j = 0; j < profile["y"].size(); ++j) {
-    const double y = profile["y"][j].get<double>();
-    const double u = profile["u"][j].get<double>();
+  for (std::size_t j = 0; j < profile.y.size(); ++j) {
+    const double y = profile.y[j];
+    const double u = profile.value[j];
     const double exact = 4.0 * y * (1.0 - y);
     e2 += (u - exact) * (u - exact);
     n2 += exact * exact;
-    out << fmt::format("{:.8f} {:.12e} {:.3e} {:.12e}\n", y, u, profile["stderr"][j].get<double>(),
+    out << fmt::format("{:.8f} {:.12e} {:.3e} {:.12e}\n", y, u, profile.stderr_[j],
                        exact);
   }
   if (!out) throw std::runtime_error(table + ": cannot write");
-  const auto& c = avg["case"];
+  const results::Case& c = avg.case_;
   return {{"table", "'" + table + "'"},
           {"l2_error", fmt::format("'{:.2e}'", std::sqrt(e2 / n2))},
-          {"label", fmt::format("'W = {}, {}, {:.3g} strain, Re = {}'", c["width"].get<int>(),
-                                c["collision"].get<std::string>(), avg["strain"].get<double>(),
-                                c["reynolds"].get<double>())}};
+          {"label", fmt::format("'W = {}, {}, {:.3g} strain, Re = {}'", c.width, c.collision, avg.strain, c.reynolds)}};
 }
 
 }  // namespace rbc::plot

@@ -13,7 +13,7 @@
 namespace rbc::plot {
 
 std::map<std::string, std::string> schematic_figure(const Inputs& in, const std::string& dir) {
-  if (in.raws.size() != 1 || !in.data.empty())
+  if (in.raws.size() != 1 || !in.no_tables())
     throw std::invalid_argument("figure schematic takes one raw.h5 file");
   const io::RawSeries raw = io::read_raw(in.raws.front());
   if (raw.cells() < 1 || raw.header.scene.flow.kind != "channel" || raw.snapshot_strain.empty())

@@ -66,7 +66,7 @@ std::string snapshot_labels(const io::RawSeries& raw) {
 }  // namespace
 
 std::map<std::string, std::string> single_cell_figure(const Inputs& in, const std::string& dir) {
-  if (in.raws.size() != 2 || !in.data.empty())
+  if (in.raws.size() != 2 || !in.no_tables())
     throw std::invalid_argument("figure single-cell takes two raw.h5 files (lambda = 1 and 10)");
   std::vector<io::RawSeries> runs;
   for (const auto& path : in.raws) {

@@ -37,7 +37,7 @@ std::vector<std::size_t> chosen(const std::vector<double>& strain, std::size_t n
 std::map<std::string, std::string> snapshots_figure(const SnapshotsSpec& spec, const Inputs& in,
                                                     const std::string& dir) {
   const bool by_time = spec.columns == SnapshotsSpec::Columns::times;
-  if (in.raws.empty() || !in.data.empty())
+  if (in.raws.empty() || !in.no_tables())
     throw std::invalid_argument("figure " + spec.name + " takes raw.h5 files (one per case)");
   std::vector<io::RawSeries> runs;
   for (const auto& path : in.raws) {

@@ -18,7 +18,7 @@
 namespace rbc::plot {
 
 std::map<std::string, std::string> streamlines_figure(const Inputs& in, const std::string& dir) {
-  if (in.raws.empty() || !in.data.empty())
+  if (in.raws.empty() || !in.no_tables())
     throw std::invalid_argument("figure streamlines takes raw.h5 files (one per adhesion energy)");
   std::vector<io::RawSeries> runs;
   for (const auto& path : in.raws) {

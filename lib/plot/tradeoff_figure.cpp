@@ -17,9 +17,9 @@ namespace rbc::plot {
 using nlohmann::json;
 
 std::map<std::string, std::string> tradeoff_figure(const Inputs& in, const std::string& dir) {
-  if (in.data.size() != 1 || !in.raws.empty() || !in.data[0].contains("fit") || in.data[0]["fit"] != "tradeoff")
+  if (in.fits.size() != 1 || !in.averages.empty() || !in.raws.empty() || in.fits[0]["fit"] != "tradeoff")
     throw std::invalid_argument("figure tradeoff takes one tradeoff fit (rbc-fit tradeoff)");
-  const json& t = in.data[0];
+  const json& t = in.fits[0];
   // Cases in order of first appearance; one index block per case.
   std::vector<json> cases;
   for (const json& g : t["groups"])

@@ -10,16 +10,13 @@
 
 #include "analysis/block_average.hpp"
 #include "analysis/steady_state.hpp"
-#include "io/json_file.hpp"
 #include "observe/clusters.hpp"
 #include "suspension/channel.hpp"
 
 namespace rbc::run {
 namespace {
 
-using nlohmann::json;
-
-json estimate(const analysis::Estimate& e) { return {{"mean", e.mean}, {"stderr", e.stderr_}}; }
+results::Estimate estimate(const analysis::Estimate& e) { return {e.mean, e.stderr_, std::nullopt}; }
 
 // Per-sample mean over cells of a rows x cells series.
 std::vector<double> cell_mean(const std::vector<double>& v, std::size_t rows, std::size_t cells) {
@@ -52,7 +49,7 @@ double slope(std::span<const double> x, std::span<const double> y) {
 
 }  // namespace
 
-json average(const io::RawSeries& raw, const AverageOptions& options) {
+results::Average average(const io::RawSeries& raw, const AverageOptions& options) {
   const units::Scene& scene = raw.header.scene;
   const units::LatticeParameters& p = raw.header.parameters;
   const std::size_t n = raw.rows();
@@ -90,8 +87,7 @@ json average(const io::RawSeries& raw, const AverageOptions& options) {
       cell_free / flow.mean, cell_free * flow.stderr_ / (flow.mean * flow.mean)};
 
   const std::size_t ny = static_cast<std::size_t>(p.ny);
-  json y = json::array(), u = json::array(), u_err = json::array(), phi = json::array(),
-       phi_err = json::array();
+  results::Profile velocity, concentration;
   for (std::size_t j = 0; j < ny; ++j) {
     std::vector<double> column, covered;
     for (std::size_t r = first; r < n; ++r) {
@@ -100,55 +96,38 @@ json average(const io::RawSeries& raw, const AverageOptions& options) {
     }
     const analysis::Estimate e = analysis::block_average(column);
     const analysis::Estimate c = analysis::block_average(covered);
-    y.push_back((static_cast<double>(j) + 0.5) / p.ny);
-    u.push_back(e.mean / p.max_velocity);
-    u_err.push_back(e.stderr_ / p.max_velocity);
-    phi.push_back(c.mean);
-    phi_err.push_back(c.stderr_);
+    const double y = (static_cast<double>(j) + 0.5) / p.ny;
+    velocity.y.push_back(y);
+    velocity.value.push_back(e.mean / p.max_velocity);
+    velocity.stderr_.push_back(e.stderr_ / p.max_velocity);
+    concentration.y.push_back(y);
+    concentration.value.push_back(c.mean);
+    concentration.stderr_.push_back(c.stderr_);
   }
 
   const double mass0 = raw.mass.front();
   double mass_drift = 0.0;
   for (const double m : raw.mass) mass_drift = std::max(mass_drift, std::abs(m - mass0) / mass0);
 
-  json avg;
-  avg["case"] = {{"capillary", scene.flow.capillary},
-                 {"viscosity_contrast", scene.cells.viscosity_contrast},
-                 {"adhesion_energy", scene.adhesion.energy},
-                 {"reynolds", scene.flow.reynolds},
-                 {"radius_lattice", p.radius},
-                 {"width", p.ny},
-                 {"length", p.nx},
-                 {"collision", scene.numerics.collision},
-                 {"kernel", scene.numerics.kernel},
-                 {"tau_out", p.tau_out},
-                 {"seed", scene.cells.seed},
-                 {"strain", scene.run.strain}};
-  avg["hematocrit"] = p.hematocrit;
-  avg["cells"] = p.cells;
-  avg["flow"] = scene.flow.kind;
-  avg["steady_from"] = raw.strain[first];
-  avg["samples"] = n - first;
-  avg["strain"] = raw.strain.back();
-  // What the run cost (null for runs that did not record it).
-  avg["cost"] = std::isfinite(raw.wall_seconds)
-                    ? json{{"wall_seconds", raw.wall_seconds}, {"cpu_seconds", raw.cpu_seconds},
-                           {"threads", raw.threads}, {"lattice_updates", raw.step.back() * p.nx * p.ny}}
-                    : json(nullptr);
-  if (avg["cost"].is_object() && !raw.populations.empty()) avg["cost"]["populations"] = raw.populations;
-  avg["flux_ratio"] = estimate({0.0, 0.0});
-  avg["cell_velocity"] = nullptr;
-  avg["flux_ratio_crossings"] = nullptr;
-  avg["relative_viscosity"] = estimate(relative_viscosity);
-  avg["normalized_viscosity"] = nullptr;
-  avg["suspension_flux"] = estimate({flow.mean * p.ny, flow.stderr_ * p.ny});
-  avg["cell_free_flux"] = cell_free * p.ny;
-  avg["dynamics"] = nullptr;
-  if (shear) {  // no flux to normalise: the channel observables are undefined
-    avg["flux_ratio"] = nullptr;
-    avg["relative_viscosity"] = nullptr;
-    avg["suspension_flux"] = nullptr;
-    avg["cell_free_flux"] = nullptr;
+  results::Average avg;
+  avg.case_ = {scene.flow.capillary, scene.cells.viscosity_contrast, scene.adhesion.energy,
+               scene.flow.reynolds,  p.radius,  p.ny,  p.nx,  scene.numerics.collision,
+               scene.numerics.kernel, p.tau_out, scene.cells.seed, scene.run.strain};
+  avg.hematocrit = p.hematocrit;
+  avg.cells = p.cells;
+  avg.flow = scene.flow.kind;
+  avg.steady_from = raw.strain[first];
+  avg.samples = static_cast<long>(n - first);
+  avg.strain = raw.strain.back();
+  // What the run cost (none for runs that did not record it).
+  if (std::isfinite(raw.wall_seconds))
+    avg.cost = results::Cost{raw.wall_seconds, raw.cpu_seconds, raw.threads,
+                             static_cast<double>(raw.step.back()) * p.nx * p.ny, raw.populations};
+  if (!shear) {  // in shear there is no flux to normalise: the channel observables are undefined
+    avg.flux_ratio = results::Estimate{};
+    avg.relative_viscosity = estimate(relative_viscosity);
+    avg.suspension_flux = estimate({flow.mean * p.ny, flow.stderr_ * p.ny});
+    avg.cell_free_flux = cell_free * p.ny;
   }
   long flux_blocks = 0;
   if (cells > 0) {
@@ -160,12 +139,10 @@ json average(const io::RawSeries& raw, const AverageOptions& options) {
       // Fewer than min_stopping_blocks blocks at the blocking plateau: the steady part is
       // not yet many correlation times long and the errors are lower bounds.
       flux_blocks = blocked.blocks;
-      avg["cell_velocity"] = estimate({v.mean / cell_free, v.stderr_ / cell_free});
-      avg["flux_ratio"] =
-          estimate({p.hematocrit * v.mean / cell_free, p.hematocrit * v.stderr_ / cell_free});
-      avg["normalized_viscosity"] =
-          estimate({(relative_viscosity.mean - 1.0) / p.hematocrit,
-                    relative_viscosity.stderr_ / p.hematocrit});
+      avg.cell_velocity = estimate({v.mean / cell_free, v.stderr_ / cell_free});
+      avg.flux_ratio = estimate({p.hematocrit * v.mean / cell_free, p.hematocrit * v.stderr_ / cell_free});
+      avg.normalized_viscosity = estimate(
+          {(relative_viscosity.mean - 1.0) / p.hematocrit, relative_viscosity.stderr_ / p.hematocrit});
       // The same flux by counting: N' net centroid crossings of x = 0 per step carry N' A
       // cell area per step, Qc/Q0 = N' A / (ubar0 W) with A = phi L W / n; identical in the
       // mean to the centroid form (each cell crosses at rate v_c/L), noisier by the counting.
@@ -175,7 +152,7 @@ json average(const io::RawSeries& raw, const AverageOptions& options) {
       const double scale = p.hematocrit * p.nx /
                            (static_cast<double>(cells) * cell_free * per_row_strain * p.steps_per_strain);
       const analysis::Estimate counted = analysis::block_average(increments);
-      avg["flux_ratio_crossings"] = estimate({counted.mean * scale, counted.stderr_ * scale});
+      avg.flux_ratio_crossings = estimate({counted.mean * scale, counted.stderr_ * scale});
     }
     // Single-cell dynamics, averaged over cells: the inclination of a tank-treading cell, and
     // the rates (per strain unit) at which the long axis and the membrane (node 0) turn; a
@@ -186,28 +163,23 @@ json average(const io::RawSeries& raw, const AverageOptions& options) {
     const analysis::Estimate incl = analysis::block_average(steady(inclination));
     const std::vector<double> lateral = cell_mean(raw.cell_y, n, cells);
     const analysis::Estimate y_c = analysis::block_average(steady(lateral));
-    avg["dynamics"] = {{"inclination", estimate(incl)},
-                       {"angle_rate", slope(steady(raw.strain), steady(angle))},
-                       {"membrane_rate", slope(steady(raw.strain), steady(phase))},
-                       {"lateral_position", estimate({y_c.mean / p.ny, y_c.stderr_ / p.ny})}};
+    avg.dynamics = results::Dynamics{estimate(incl), slope(steady(raw.strain), steady(angle)),
+                                     slope(steady(raw.strain), steady(phase)),
+                                     estimate({y_c.mean / p.ny, y_c.stderr_ / p.ny})};
   }
-  avg["concentration_profile"] = {{"y", y}, {"phi", phi}, {"stderr", phi_err}};
-  avg["velocity_profile"] = {{"y", y}, {"u", u}, {"stderr", u_err}, {"scale", "u_x / u_m"}};
+  avg.concentration_profile = std::move(concentration);
+  avg.velocity_profile = std::move(velocity);
   // Aggregates (observe/clusters.hpp: membranes within 1.5 sigma); break-ups per strain unit
   // over the steady part.
-  avg["aggregation"] = {{"clusters", nullptr}, {"mean_cluster_size", nullptr},
-                        {"aggregated_fraction", nullptr}, {"breakups_per_strain", nullptr},
-                        {"threshold_sigma", observe::cluster_threshold}};
+  avg.aggregation.threshold_sigma = observe::cluster_threshold;
   if (cells > 0) {
     double events = 0.0;
     for (std::size_t r = first + 1; r < n; ++r) events += raw.breakups[r];
     const double span = raw.strain.back() - raw.strain[first];
-    avg["aggregation"]["clusters"] = estimate(analysis::block_average(steady(raw.clusters)));
-    avg["aggregation"]["mean_cluster_size"] =
-        estimate(analysis::block_average(steady(raw.mean_cluster_size)));
-    avg["aggregation"]["aggregated_fraction"] =
-        estimate(analysis::block_average(steady(raw.aggregated_fraction)));
-    avg["aggregation"]["breakups_per_strain"] = span > 0 ? events / span : 0.0;
+    avg.aggregation.clusters = estimate(analysis::block_average(steady(raw.clusters)));
+    avg.aggregation.mean_cluster_size = estimate(analysis::block_average(steady(raw.mean_cluster_size)));
+    avg.aggregation.aggregated_fraction = estimate(analysis::block_average(steady(raw.aggregated_fraction)));
+    avg.aggregation.breakups_per_strain = span > 0 ? events / span : 0.0;
     // The steady part's two halves (whether the aggregates have reached a plateau before the
     // run ends): the mean cluster size and the break-up rate of each.
     const std::size_t mid = first + (n - first) / 2;
@@ -221,20 +193,15 @@ json average(const io::RawSeries& raw, const AverageOptions& options) {
     if (mid > first + 1 && n > mid + 1) {
       const auto [size1, rate1] = half(first, mid);
       const auto [size2, rate2] = half(mid, n);
-      avg["aggregation"]["halves"] = {{"from_strain", {raw.strain[first], raw.strain[mid]}},
-                                      {"mean_cluster_size", {size1, size2}},
-                                      {"breakups_per_strain", {rate1, rate2}}};
+      avg.aggregation.halves = results::Halves{{raw.strain[first], raw.strain[mid]}, {size1, size2}, {rate1, rate2}};
     }
   }
   const auto largest = [](const std::vector<double>& v) {
     return v.empty() ? 0.0 : *std::max_element(v.begin(), v.end());
   };
-  avg["quality"] = {{"area_drift", largest(raw.area_drift)},
-                    {"perimeter_drift", largest(raw.perimeter_drift)},
-                    {"max_mach", *std::max_element(raw.max_mach.begin(), raw.max_mach.end())},
-                    {"mass_drift", mass_drift},
-                    {"flux_error_blocks", flux_blocks},
-                    {"flux_error_trusted", flux_blocks >= min_stopping_blocks}};
+  avg.quality = {largest(raw.area_drift), largest(raw.perimeter_drift),
+                 *std::max_element(raw.max_mach.begin(), raw.max_mach.end()), mass_drift, flux_blocks,
+                 flux_blocks >= min_stopping_blocks};
   return avg;
 }
 
@@ -246,33 +213,6 @@ double flux_ratio_relative_error(std::span<const double> mean_velocity,
   const analysis::Blocked v = analysis::block_average_with_blocks(cell_velocity.subspan(first));
   if (v.blocks < min_stopping_blocks) return std::numeric_limits<double>::infinity();
   return v.estimate.stderr_ / std::abs(v.estimate.mean);
-}
-
-void check_average(const json& avg, const std::string& origin) {
-  for (const char* key : {"case", "hematocrit", "cells", "steady_from", "flux_ratio",
-                          "cell_velocity", "relative_viscosity", "normalized_viscosity",
-                          "concentration_profile", "velocity_profile", "aggregation", "quality"})
-    if (!avg.contains(key)) throw std::invalid_argument(origin + ": avg.json lacks \"" + key + "\"");
-  for (const char* key : {"y", "u", "stderr"})
-    if (!avg["velocity_profile"].contains(key) || !avg["velocity_profile"][key].is_array())
-      throw std::invalid_argument(origin + ": velocity_profile lacks \"" + key + "\"");
-}
-
-void complete_case(json& avg) {
-  if (!avg.is_object() || !avg.contains("case") || !avg["case"].is_object()) return;  // left to the checks
-  json& c = avg["case"];
-  if (!c.contains("strain") && avg.contains("strain")) c["strain"] = avg["strain"];
-  if (!c.contains("seed")) c["seed"] = 1;
-}
-
-std::vector<json> read_averages(const std::vector<std::string>& paths) {
-  std::vector<json> all;
-  for (const auto& path : paths) {
-    all.push_back(io::read_json_file(path));
-    check_average(all.back(), path);
-    complete_case(all.back());
-  }
-  return all;
 }
 
 }  // namespace rbc::run

@@ -9,6 +9,7 @@
 #include <stdexcept>
 
 #include "analysis/replicas.hpp"
+#include "results/average_file.hpp"
 
 namespace rbc::study {
 
@@ -33,16 +34,15 @@ std::vector<TopUp> top_up(const Study& study, const std::filesystem::path& runs,
     std::vector<double> means, errors;
     bool finished = true;
     for (const Case* c : points[point]) {
-      std::ifstream in(runs / c->name / "avg.json");
-      if (!in) {
+      const std::filesystem::path file = runs / c->name / "avg.json";
+      if (!std::filesystem::exists(file)) {
         finished = false;
         break;
       }
-      const nlohmann::json avg = nlohmann::json::parse(in, nullptr, false);
-      if (avg.is_discarded() || !avg.contains("flux_ratio") || !avg["flux_ratio"].is_object())
-        throw std::invalid_argument((runs / c->name / "avg.json").string() + ": no flux_ratio estimate");
-      means.push_back(avg["flux_ratio"]["mean"].get<double>());
-      errors.push_back(avg["flux_ratio"]["stderr"].get<double>());
+      const results::Average avg = results::read_average(file.string());
+      if (!avg.flux_ratio) throw std::invalid_argument(file.string() + ": no flux_ratio estimate");
+      means.push_back(avg.flux_ratio->mean);
+      errors.push_back(avg.flux_ratio->stderr_);
     }
     if (!finished || means.size() < 2) continue;
     const analysis::Pooled p = analysis::pool_estimate(means, errors);

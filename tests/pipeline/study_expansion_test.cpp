@@ -1,6 +1,7 @@
 // rbc-study as `make -j` runs it: several expansions at once into one runs directory.
 #include <string>
 
+#include "../unit/average_fixture.hpp"
 #include "pipeline_fixture.hpp"
 
 namespace rbc::pipeline {
@@ -72,7 +73,7 @@ TEST_F(Pipeline, TopUpAddsSeedsWhereFinishedSeedsDisagree) {
   const std::string point = "ca25_lam1_eps0_phi0.2";
   ASSERT_TRUE(fs::exists(dir / "runs" / (point + "_seed2") / "scene.toml"));
   const auto avg = [&](const std::string& c, double flux) {
-    write("runs/" + c + "/avg.json", "{\"flux_ratio\": {\"mean\": " + std::to_string(flux) + ", \"stderr\": 0.001}}");
+    write("runs/" + c + "/avg.json", testing::average_json({{"flux_ratio", {{"mean", flux}, {"stderr", 0.001}}}}).dump());
   };
   avg(point, 0.2);
   avg(point + "_seed2", 0.3);

@@ -8,7 +8,6 @@
 
 #include "run/average.hpp"
 #include "suspension/channel.hpp"
-#include "temp_files.hpp"
 
 namespace rbc::run {
 namespace {
@@ -59,26 +58,26 @@ io::RawSeries synthetic_run(double mean_speed, unsigned seed) {
 
 TEST(Average, FluxByCountingCrossingsAgreesWithTheCentroidForm) {
   const io::RawSeries raw = synthetic_run(1.2, 11);
-  const nlohmann::json avg = average(raw, {});
+  const results::Average avg = average(raw, {});
   const double phi = raw.header.parameters.hematocrit;
-  const double centroid = avg["flux_ratio"]["mean"].get<double>();
-  const double counted = avg["flux_ratio_crossings"]["mean"].get<double>();
-  const double e1 = avg["flux_ratio"]["stderr"].get<double>();
-  const double e2 = avg["flux_ratio_crossings"]["stderr"].get<double>();
+  const double centroid = avg.flux_ratio->mean;
+  const double counted = avg.flux_ratio_crossings->mean;
+  const double e1 = avg.flux_ratio->stderr_;
+  const double e2 = avg.flux_ratio_crossings->stderr_;
   EXPECT_NEAR(centroid, phi * 1.2, 4 * e1);  // the known mean velocity
   EXPECT_GT(e1, 0.0);
   EXPECT_GT(e2, 0.0);
   EXPECT_NEAR(counted, centroid, 2 * std::hypot(e1, e2));
-  EXPECT_NEAR(avg["relative_viscosity"]["mean"].get<double>(), 1.0 / 0.8, 0.01);
+  EXPECT_NEAR(avg.relative_viscosity->mean, 1.0 / 0.8, 0.01);
 }
 
 TEST(Average, SteadyStartCanBeOverridden) {
   const io::RawSeries raw = synthetic_run(1.0, 12);
   AverageOptions options;
   options.steady_from = 50.0;
-  const nlohmann::json avg = average(raw, options);
-  EXPECT_DOUBLE_EQ(avg["steady_from"].get<double>(), 50.0);
-  EXPECT_EQ(avg["samples"].get<std::size_t>(), 3000u);
+  const results::Average avg = average(raw, options);
+  EXPECT_DOUBLE_EQ(avg.steady_from, 50.0);
+  EXPECT_EQ(avg.samples, 3000);
 }
 
 // The stopping rule of rbc-simulate: on a stationary AR(1) cell velocity (correlation time 10
@@ -101,27 +100,6 @@ TEST(Average, StoppingErrorIsTheBlockingErrorOnceItCanBeTrusted) {
   for (std::size_t i = 0; i < drifting.size(); ++i)
     drifting[i] = 10.0 + std::sin(static_cast<double>(i) / 700.0) + 0.01 * noise(rng);
   EXPECT_TRUE(std::isinf(flux_ratio_relative_error(std::vector<double>(4096, 1.0), drifting)));
-}
-
-// Files written before avg.json's case recorded the run length and the seed are read with them
-// (the strain reached, seed 1), so that they group with newer files of the same point: on
-// 2026-12-15 the optimal-hematocrit fits split every point whose seed-1 run was averaged
-// before the run length was recorded into a group of its own, and claims 1-4 lost their fits.
-TEST(Average, OlderFilesAreReadWithTheRunLengthAndSeedTheirCaseLacks) {
-  nlohmann::json avg = {{"case", {{"capillary", 25.0}}}, {"strain", 50.0}};
-  for (const char* key : {"hematocrit", "cells", "steady_from", "flux_ratio", "cell_velocity",
-                          "relative_viscosity", "normalized_viscosity", "concentration_profile",
-                          "aggregation", "quality"})
-    avg[key] = nullptr;
-  avg["velocity_profile"] = {{"y", nlohmann::json::array()}, {"u", nlohmann::json::array()},
-                             {"stderr", nlohmann::json::array()}};
-  rbc::testing::TempFiles files;
-  nlohmann::json newer = avg;
-  newer["case"]["strain"] = 40.0;  // recorded: kept, even where the run went on further
-  newer["case"]["seed"] = 3;
-  const auto read = read_averages({files.write("old.json", avg.dump()), files.write("new.json", newer.dump())});
-  EXPECT_EQ(read[0]["case"], (nlohmann::json{{"capillary", 25.0}, {"strain", 50.0}, {"seed", 1}}));
-  EXPECT_EQ(read[1]["case"], newer["case"]);
 }
 
 }  // namespace

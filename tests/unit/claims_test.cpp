@@ -11,6 +11,7 @@
 #include "claims/claims.hpp"
 #include "claims/criteria.hpp"
 #include "claims/significance.hpp"
+#include "average_fixture.hpp"
 #include "fit/optima.hpp"
 
 namespace rbc::claims {
@@ -46,8 +47,8 @@ struct Sweep {
   int seeds = 4;
   double flux_spread = 0.004, eta_spread = 0.02, lambda = 1.0, strain = 50.0;
 
-  std::vector<json> runs() const {
-    std::vector<json> out;
+  std::vector<results::Average> runs() const {
+    std::vector<results::Average> out;
     for (const auto& [ca, epss] : eps_by_ca)
       for (const double eps : epss)
         for (const double phi : phis)
@@ -58,7 +59,7 @@ struct Sweep {
             const double e = eta(ca, eps, phi) + jitter(s) * eta_spread;
             a["normalized_viscosity"] = estimate(e, 0.005);
             a["relative_viscosity"] = estimate(1 + phi * e, 0.002);
-            out.push_back(a);
+            out.push_back(testing::average(a));
           }
     return out;
   }
@@ -356,14 +357,14 @@ TEST(ClaimSix, NotResolvedWhenTheMinimaCannotBeTold) {
 
 // ---- Claim 7: shear thinning, merging at lambda = 1, apart at lambda = 10.
 
-std::vector<json> capillary_sweep(std::map<std::pair<double, double>, std::pair<double, double>> ends, double spread = 0.005) {
-  std::vector<json> out;
+std::vector<results::Average> capillary_sweep(std::map<std::pair<double, double>, std::pair<double, double>> ends, double spread = 0.005) {
+  std::vector<results::Average> out;
   for (const auto& [key, values] : ends)
     for (const auto& [ca, value] : {std::pair{0.9, values.first}, std::pair{90.0, values.second}})
       for (int s = 1; s <= 4; ++s) {
         json a = run(ca, key.second, 0.4, s, key.first);
         a["relative_viscosity"] = estimate(value + jitter(s) * spread, 0.002);
-        out.push_back(a);
+        out.push_back(testing::average(a));
       }
   return out;
 }
@@ -408,17 +409,17 @@ TEST(ClaimSeven, AMergingNotShownWithinItsMarginIsNotResolved) {
 // ---- Claims 8 and 10: break-ups against a threshold made from the bonds-free rate.
 
 // Four seeds of one point, each with `events` break-ups over 100 steady strain units.
-std::vector<json> counted(double ca, double eps, double phi, double lambda, std::vector<int> events, double strain = 110) {
-  std::vector<json> out;
+std::vector<results::Average> counted(double ca, double eps, double phi, double lambda, std::vector<int> events, double strain = 110) {
+  std::vector<results::Average> out;
   for (std::size_t s = 0; s < events.size(); ++s) {
     json a = run(ca, eps, phi, static_cast<int>(s + 1), lambda, strain);
     a["aggregation"]["breakups_per_strain"] = events[s] / (strain - 10);
-    out.push_back(a);
+    out.push_back(testing::average(a));
   }
   return out;
 }
 
-void add(std::vector<json>& to, const std::vector<json>& more) { to.insert(to.end(), more.begin(), more.end()); }
+void add(std::vector<results::Average>& to, const std::vector<results::Average>& more) { to.insert(to.end(), more.begin(), more.end()); }
 
 // The dense point: no bonds 100 a run (rate 1.0), physiological `physiological` a run, the
 // strongest `strong`.
@@ -463,7 +464,7 @@ TEST(ClaimTen, TheThresholdFollowsTheBondsFreeBaseline) {
   EXPECT_EQ(judged(dense(30, 0, 400), 10).outcome, Outcome::not_resolved);
   // Without a baseline the fixed 0.05 [0.025, 0.1] holds.
   Evidence e = dense(30, 0);
-  std::erase_if(e.dense_runs, [](const json& a) { return a["case"]["adhesion_energy"] == 0.0; });
+  std::erase_if(e.dense_runs, [](const results::Average& a) { return a.case_.adhesion_energy == 0.0; });
   const Verdict v = judged(e, 10);
   EXPECT_EQ(v.outcome, Outcome::reproduced) << v.measured;
   EXPECT_NE(v.measured.find("fixed 0.05"), std::string::npos);
@@ -476,7 +477,7 @@ TEST(ClaimTen, TheSeedsOwnCasesAreJudgedToo) {
   for (const double eps : criteria::seed_irreversible) add(e.flux_runs, counted(25, eps, 0.2, 1.0, {0, 0, 0, 0}));
   EXPECT_EQ(judged(e, 10).outcome, Outcome::reproduced);
   // The seed's 147.27 breaking up refutes it, whatever the dense point says.
-  std::erase_if(e.flux_runs, [](const json& a) { return a["case"]["adhesion_energy"] == 147.27; });
+  std::erase_if(e.flux_runs, [](const results::Average& a) { return a.case_.adhesion_energy == 147.27; });
   add(e.flux_runs, counted(25, 147.27, 0.2, 1.0, {30, 30, 30, 30}));
   const Verdict v = judged(e, 10);
   EXPECT_EQ(v.outcome, Outcome::not_reproduced) << v.measured;
@@ -500,12 +501,12 @@ Evidence lambda_ten(int physiological, double q10 = 0.22, double strain = 110) {
   ten.strain = strain;
   ten.optimum = [q10](double, double) { return std::pair{0.3, q10}; };
   Evidence e = of_flux(one);
-  for (json& a : e.flux_runs) a["aggregation"]["breakups_per_strain"] = 0.3;  // reversible at lambda = 1
+  for (results::Average& a : e.flux_runs) a.aggregation.breakups_per_strain = 0.3;  // reversible at lambda = 1
   e.lambda10_runs = ten.runs();
-  for (json& a : e.lambda10_runs) {
-    const double eps = a["case"]["adhesion_energy"].get<double>(), phi = a["hematocrit"].get<double>();
+  for (results::Average& a : e.lambda10_runs) {
+    const double eps = a.case_.adhesion_energy, phi = a.hematocrit;
     const int n = eps == 0 ? 100 : eps == 36.81 && phi == 0.3 ? physiological : 0;
-    a["aggregation"]["breakups_per_strain"] = n / (strain - 10);
+    a.aggregation.breakups_per_strain = n / (strain - 10);
   }
   e.lambda10_fit = fit::optimal_hematocrit(e.lambda10_runs);
   return e;
@@ -536,8 +537,8 @@ TEST(ClaimEight, ShortRunsGiveNoVerdict) {
 
 // A profile on `rows` rows: Gaussians at `peaks` (y/W) of width `width`, none within 0.08 W of
 // a wall; seed k adds `noise` times a row-alternating pattern.
-json profile(int rows, std::vector<double> peaks, double width, double noise, int seed) {
-  json y = json::array(), phi = json::array(), err = json::array();
+results::Profile profile(int rows, std::vector<double> peaks, double width, double noise, int seed) {
+  std::vector<double> y, phi, err;
   for (int j = 0; j < rows; ++j) {
     const double yj = (j + 0.5) / rows;
     double v = 0;
@@ -548,15 +549,15 @@ json profile(int rows, std::vector<double> peaks, double width, double noise, in
     phi.push_back(std::max(v, 0.0));
     err.push_back(0.01);
   }
-  return {{"y", y}, {"phi", phi}, {"stderr", err}};
+  return {y, phi, err};
 }
 
 Evidence peaked(std::vector<double> without, std::vector<double> with, double noise = 0.005, int rows = 60, double with_width = 0.15) {
   Evidence e;
   for (int s = 1; s <= 4; ++s) {
-    json a = run(25, 0.0, 0.46, s), b = run(25, 1060.37, 0.46, s);
-    a["concentration_profile"] = profile(rows, without, 0.06, noise, s);
-    b["concentration_profile"] = profile(rows, with, with_width, noise, s);
+    results::Average a = testing::average(run(25, 0.0, 0.46, s)), b = testing::average(run(25, 1060.37, 0.46, s));
+    a.concentration_profile = profile(rows, without, 0.06, noise, s);
+    b.concentration_profile = profile(rows, with, with_width, noise, s);
     e.dense_runs.push_back(a);
     e.dense_runs.push_back(b);
   }
@@ -587,14 +588,14 @@ TEST(ClaimNine, NotResolvedWhenTheSeedsBlurThePeaks) {
   // Three peaks on average, but each seed lifts one and lowers another by 90 %: their
   // prominences are not significant over four seeds, and no more than three are shown.
   Evidence e = peaked({0.2, 0.5, 0.8}, {0.5}, 0.0);
-  for (json& a : e.dense_runs)
-    if (a["case"]["adhesion_energy"] == 0.0) {
-      const int s = a["case"]["seed"].get<int>();
+  for (results::Average& a : e.dense_runs)
+    if (a.case_.adhesion_energy == 0.0) {
+      const int s = static_cast<int>(a.case_.seed);
       const double lift = 0.9 * jitter(s) * (s <= 2 ? 1 : -1);
-      json& phi = a["concentration_profile"]["phi"];
-      const json& y = a["concentration_profile"]["y"];
+      std::vector<double>& phi = a.concentration_profile.value;
+      const std::vector<double>& y = a.concentration_profile.y;
       for (std::size_t j = 0; j < phi.size(); ++j) {
-        const double yj = y[j].get<double>();
+        const double yj = y[j];
         if (yj < 0.08 || yj > 0.92) continue;
         double v = 0;
         for (const auto& [p, sign] : {std::pair{0.2, 1.0}, std::pair{0.5, -1.0}, std::pair{0.8, 1.0}})
@@ -611,11 +612,11 @@ TEST(ClaimNine, ACentralPeakSplitByAnInsignificantDipCountsOnce) {
   // and 0.14 W in even ones (split): the mean dips at the centre line, not significantly over
   // the seeds, and the profile counts three peaks.
   Evidence e = peaked({0.2, 0.5, 0.8}, {0.5}, 0.002);
-  for (json& a : e.dense_runs)
-    if (a["case"]["adhesion_energy"] == 0.0) {
-      const int s = a["case"]["seed"].get<int>();
+  for (results::Average& a : e.dense_runs)
+    if (a.case_.adhesion_energy == 0.0) {
+      const int s = static_cast<int>(a.case_.seed);
       const double half = s % 2 ? 0.04 : 0.07;
-      a["concentration_profile"] = profile(60, {0.2, 0.5 - half, 0.5 + half, 0.8}, 0.06, 0.002, s);
+      a.concentration_profile = profile(60, {0.2, 0.5 - half, 0.5 + half, 0.8}, 0.06, 0.002, s);
     }
   const Verdict v = judged(e, 9);
   EXPECT_EQ(v.outcome, Outcome::reproduced) << v.measured;

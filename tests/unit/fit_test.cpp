@@ -7,6 +7,7 @@
 #include <cmath>
 #include <random>
 
+#include "average_fixture.hpp"
 #include "fit/optima.hpp"
 #include "fit/polynomial_fit.hpp"
 #include "fit/table_one.hpp"
@@ -30,11 +31,11 @@ TEST(PolynomialFit, RecoversExactCoefficients) {
                std::invalid_argument);  // as many parameters as points
 }
 
-json average(double capillary, double eps, double phi, double q, double err, double eta = 0, double eta_err = 0) {
-  return {{"case", {{"capillary", capillary}, {"adhesion_energy", eps}, {"viscosity_contrast", 1.0}}},
-          {"hematocrit", phi},
-          {"flux_ratio", {{"mean", q}, {"stderr", err}}},
-          {"normalized_viscosity", {{"mean", eta}, {"stderr", eta_err}}}};
+results::Average average(double capillary, double eps, double phi, double q, double err, double eta = 0, double eta_err = 0) {
+  return testing::average({{"case", {{"capillary", capillary}, {"adhesion_energy", eps}, {"viscosity_contrast", 1.0}}},
+                           {"hematocrit", phi},
+                           {"flux_ratio", {{"mean", q}, {"stderr", err}}},
+                           {"normalized_viscosity", {{"mean", eta}, {"stderr", eta_err}}}});
 }
 
 // Qc/Q0 = phi (0.8 - 1.2 phi): phi* = 1/3, max 2/15, sampled at six hematocrits with noise.
@@ -45,7 +46,7 @@ TEST(OptimalHematocrit, OptimumWithinItsErrorAsOftenAsAStandardErrorShould) {
   const int draws = 300;
   int phi_1s = 0, phi_2s = 0, max_1s = 0, max_2s = 0;
   for (int d = 0; d < draws; ++d) {
-    std::vector<json> runs;
+    std::vector<results::Average> runs;
     for (const double phi : phis) runs.push_back(average(25, 0, phi, phi * (0.8 - 1.2 * phi) + noise(rng), sigma));
     const json g = optimal_hematocrit(runs)["groups"][0];
     ASSERT_EQ(g["shape"], "interior");
@@ -69,7 +70,7 @@ TEST(OptimalHematocrit, OptimumWithinItsErrorAsOftenAsAStandardErrorShould) {
 }
 
 TEST(OptimalHematocrit, MonotonicCurvesAreReportedWithoutAnOptimum) {
-  std::vector<json> rising, cellfree;
+  std::vector<results::Average> rising;
   for (const double phi : {0.05, 0.1, 0.2, 0.3})
     rising.push_back(average(9, 0, phi, 0.5 * phi * (1 - 0.3 * phi), 0.002));
   rising.push_back(average(9, 0, 0.0, 0.0, 0.0));  // the cell-free case is not a point
@@ -78,7 +79,7 @@ TEST(OptimalHematocrit, MonotonicCurvesAreReportedWithoutAnOptimum) {
   EXPECT_TRUE(g["phi_star"].is_null());
   EXPECT_EQ(g["points"], 4);
   // Groups are kept apart by their case.
-  std::vector<json> two = rising;
+  std::vector<results::Average> two = rising;
   two.push_back(average(25, 0, 0.1, 0.07, 0.002));
   EXPECT_EQ(optimal_hematocrit(two)["groups"].size(), 2u);
 }
@@ -93,7 +94,7 @@ TEST(OptimalAdhesion, RecoversTheOptimumInLogEpsWithHonestErrors) {
   int within = 0, within_eta = 0;
   for (int d = 0; d < draws; ++d) {
     json fit{{"fit", "optimal_hematocrit"}, {"groups", json::array()}};
-    std::vector<json> runs;
+    std::vector<results::Average> runs;
     for (const double e : eps) {
       const double x = std::log(e);
       fit["groups"].push_back({{"case", {{"capillary", 25.0}, {"adhesion_energy", e}}},

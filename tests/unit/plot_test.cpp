@@ -9,6 +9,7 @@
 
 #include <nlohmann/json.hpp>
 
+#include "average_fixture.hpp"
 #include "plot/figure.hpp"
 
 namespace rbc::plot {
@@ -16,21 +17,12 @@ namespace {
 
 using nlohmann::json;
 
-// An avg.json with what check_average asks for and a two-row concentration profile.
-json average(double eps, int seed, std::vector<double> phi) {
-  const json estimate{{"mean", 0.5}, {"stderr", 0.01}};
-  return {{"case", {{"capillary", 25.0}, {"viscosity_contrast", 1.0}, {"adhesion_energy", eps}, {"seed", seed}}},
-          {"hematocrit", 0.46},
-          {"cells", 33},
-          {"steady_from", 5.0},
-          {"flux_ratio", estimate},
-          {"cell_velocity", estimate},
-          {"relative_viscosity", estimate},
-          {"normalized_viscosity", estimate},
-          {"concentration_profile", {{"y", {0.25, 0.75}}, {"phi", phi}, {"stderr", {0.01, 0.01}}}},
-          {"velocity_profile", {{"y", {0.25, 0.75}}, {"u", {1.0, 1.0}}, {"stderr", {0.0, 0.0}}}},
-          {"aggregation", json::object()},
-          {"quality", json::object()}};
+// An average at phi = 0.46 with a two-row concentration profile.
+results::Average average(double eps, int seed, std::vector<double> phi) {
+  return testing::average({{"case", {{"capillary", 25.0}, {"adhesion_energy", eps}, {"seed", seed}}},
+                           {"hematocrit", 0.46},
+                           {"cells", 33},
+                           {"concentration_profile", {{"y", {0.25, 0.75}}, {"phi", phi}, {"stderr", {0.01, 0.01}}}}});
 }
 
 // Fig. 9 from a replicated study: the two seeds of eps_bar = 0 become one curve (the mean row by
@@ -43,6 +35,8 @@ TEST(ConcentrationFigure, PoolsReplicasRowByRow) {
   ASSERT_TRUE(make);
   const auto vars = make({{average(36.81, 1, {0.2, 0.2}), average(0.0, 1, {0.1, 0.3}), average(0.0, 2, {0.3, 0.5})},
                           {"a.json", "b.json", "c.json"},
+                          {},
+                          {},
                           {}},
                          dir.string());
   EXPECT_EQ(vars.at("runs"), "2");
@@ -64,7 +58,7 @@ TEST(ConcentrationFigure, PoolsReplicasRowByRow) {
   EXPECT_NEAR(rows[2][1], 0.2, 1e-12);
   EXPECT_NEAR(rows[2][2], 0.01, 1e-9);
   // The same seed twice is one run given twice, not two replicas.
-  EXPECT_THROW(make({{average(0.0, 1, {0.1, 0.3}), average(0.0, 1, {0.1, 0.3})}, {"a.json", "b.json"}, {}},
+  EXPECT_THROW(make({{average(0.0, 1, {0.1, 0.3}), average(0.0, 1, {0.1, 0.3})}, {"a.json", "b.json"}, {}, {}, {}},
                     dir.string()),
                std::invalid_argument);
   std::filesystem::remove_all(dir);

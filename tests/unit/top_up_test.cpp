@@ -8,6 +8,7 @@
 #include <filesystem>
 #include <fstream>
 
+#include "average_fixture.hpp"
 #include "study/study.hpp"
 #include "study/top_up.hpp"
 #include "temp_files.hpp"
@@ -20,7 +21,7 @@ namespace fs = std::filesystem;
 struct Files : rbc::testing::TempFiles {
   void avg(const std::string& c, double flux, double stderr_) const {
     write("runs/" + c + "/avg.json",
-          nlohmann::json{{"flux_ratio", {{"mean", flux}, {"stderr", stderr_}}}}.dump());
+          rbc::testing::average_json({{"flux_ratio", {{"mean", flux}, {"stderr", stderr_}}}}).dump());
   }
 };
 

@@ -12,6 +12,7 @@
 
 #include "fit/tradeoff.hpp"
 #include "fit/tradeoff_table.hpp"
+#include "average_fixture.hpp"
 #include "plot/figure.hpp"
 
 namespace rbc::fit {
@@ -19,9 +20,9 @@ namespace {
 
 using nlohmann::json;
 
-json run(double radius, double reynolds, double flux, double cpu, double profile_scale = 1.0,
-         std::int64_t seed = 1, double viscosity = 2.0) {
-  const double width = 7.5 * radius, length = 4 * width;
+results::Average run(double radius, double reynolds, double flux, double cpu, double profile_scale = 1.0,
+                     std::int64_t seed = 1, double viscosity = 2.0) {
+  const auto width = static_cast<long>(7.5 * radius), length = 4 * width;
   json y = json::array(), phi = json::array();
   const int n = static_cast<int>(width);
   for (int j = 0; j < n; ++j) {
@@ -29,7 +30,7 @@ json run(double radius, double reynolds, double flux, double cpu, double profile
     y.push_back(s);
     phi.push_back(profile_scale * 0.3 * (1.0 + 0.5 * s * (1 - s)));
   }
-  return {{"case", {{"capillary", 25.0}, {"viscosity_contrast", 1.0}, {"adhesion_energy", 0.0},
+  return testing::average({{"case", {{"capillary", 25.0}, {"viscosity_contrast", 1.0}, {"adhesion_energy", 0.0},
                     {"radius_lattice", radius}, {"reynolds", reynolds}, {"width", width}, {"length", length},
                     {"kernel", "peskin4"}, {"collision", "trt"}, {"tau_out", 1.0}, {"seed", seed},
                     {"strain", 50.0}}},
@@ -37,13 +38,13 @@ json run(double radius, double reynolds, double flux, double cpu, double profile
           {"strain", 50.0},
           {"flux_ratio", {{"mean", flux}, {"stderr", 0.001}}},
           {"normalized_viscosity", {{"mean", viscosity}, {"stderr", 0.01}}},
-          {"concentration_profile", {{"y", y}, {"phi", phi}}},
-          {"cost", {{"cpu_seconds", cpu}, {"wall_seconds", cpu}}}};
+          {"concentration_profile", {{"y", y}, {"phi", phi}, {"stderr", std::vector<double>(y.size(), 0.0)}}},
+          {"cost", {{"cpu_seconds", cpu}, {"wall_seconds", cpu}}}});
 }
 
 TEST(Tradeoff, EachKnobAgainstItsFinestValueAroundTheCentre) {
   // Centre R0 = 8, Re = 1; R0 series 5, 8, 15 and Re series 0.1, 1.
-  const std::vector<json> runs{run(5, 1, 0.19, 10), run(8, 1, 0.20, 100), run(15, 1, 0.21, 1000, 1.1),
+  const std::vector<results::Average> runs{run(5, 1, 0.19, 10), run(8, 1, 0.20, 100), run(15, 1, 0.21, 1000, 1.1),
                                run(8, 0.1, 0.205, 1000)};
   const json t = tradeoff(runs);
   ASSERT_EQ(t["groups"].size(), 2u);
@@ -62,20 +63,20 @@ TEST(Tradeoff, EachKnobAgainstItsFinestValueAroundTheCentre) {
   EXPECT_NEAR(coarse["concentration_difference"].get<double>(), 1 - 1 / 1.1, 1e-3);
   EXPECT_NEAR(re["runs"][0]["flux_ratio_change"]["mean"].get<double>(), 0.20 / 0.205 - 1, 1e-12);
   EXPECT_NE(tradeoff_markdown(t).find("(finest)"), std::string::npos);
-  // Stability columns come from a run's quality (absent here: a dash).
-  std::vector<json> with_quality = runs;
-  with_quality[0]["quality"] = {{"area_drift", 0.0123}, {"perimeter_drift", 0.0456}, {"max_mach", 0.0789}};
+  // Stability columns come from a run's quality.
+  std::vector<results::Average> with_quality = runs;
+  with_quality[0].quality = {0.0123, 0.0456, 0.0789, 0.0, 20, true};
   EXPECT_NE(tradeoff_markdown(tradeoff(with_quality)).find("1.2e-02 / 4.6e-02, 0.079"), std::string::npos);
 
-  std::vector<json> uncosted = runs;
-  uncosted[0]["cost"] = nullptr;
+  std::vector<results::Average> uncosted = runs;
+  uncosted[0].cost.reset();
   EXPECT_THROW(tradeoff(uncosted), std::invalid_argument);
   EXPECT_THROW(tradeoff({run(8, 1, 0.2, 1)}), std::invalid_argument);  // nothing varied
 }
 
 TEST(Tradeoff, ReplicasAtTheCentreGiveTheRunToRunSpreadAndStayOutOfTheSeries) {
   // Seeds 1-3 at the centre (Qc/Q0 0.20, 0.22, 0.24; [eta] 2, 2, 2.3) and an R0 series at seed 1.
-  const std::vector<json> runs{run(5, 1, 0.19, 10),           run(8, 1, 0.20, 100), run(15, 1, 0.21, 1000),
+  const std::vector<results::Average> runs{run(5, 1, 0.19, 10),           run(8, 1, 0.20, 100), run(15, 1, 0.21, 1000),
                                run(8, 1, 0.22, 100, 1, 2),    run(8, 1, 0.24, 100, 1, 3, 2.3),
                                run(15, 1, 0.30, 1000, 1, 2)};  // another seed's R0 = 15: no finest
   const json t = tradeoff(runs);
@@ -102,25 +103,22 @@ TEST(Tradeoff, ReplicasAtTheCentreGiveTheRunToRunSpreadAndStayOutOfTheSeries) {
   EXPECT_NE(tradeoff_markdown(t).find("| 25, 1, 0, 0.30 | radius_lattice 15 | 2 |"), std::string::npos);
 }
 
-// The run length is a knob like the others (longer is finer); a case without it is refused
-// (run::read_averages gives older files the strain they reached).
+// The run length is a knob like the others (longer is finer).
 TEST(Tradeoff, RunLengthIsAKnob) {
-  std::vector<json> runs{run(8, 1, 0.20, 100), run(8, 1, 0.22, 400), run(5, 1, 0.19, 10)};
-  runs[1]["strain"] = runs[1]["case"]["strain"] = 200.0;
+  std::vector<results::Average> runs{run(8, 1, 0.20, 100), run(8, 1, 0.22, 400), run(5, 1, 0.19, 10)};
+  runs[1].strain = runs[1].case_.strain = 200.0;
   const json t = tradeoff(runs);
   ASSERT_EQ(t["groups"].size(), 2u);
   const json& length = t["groups"][0]["knob"] == "strain" ? t["groups"][0] : t["groups"][1];
   EXPECT_EQ(length["finest"], 200.0);
   EXPECT_NEAR(length["runs"][0]["flux_ratio_change"]["mean"].get<double>(), 0.20 / 0.22 - 1, 1e-12);
-  runs[0]["case"].erase("strain");
-  EXPECT_THROW(tradeoff(runs), std::invalid_argument);
 }
 
 // The summary over cases and seeds: every seed whose own series reaches the knob's finest value
 // gives one pair per coarser value; their mean, sd, the mean's standard error and one pair's
 // error from the block averages.
 TEST(Tradeoff, PairedChangesPoolEverySeedThatReachesTheFinestValue) {
-  const std::vector<json> runs{run(5, 1, 0.19, 10, 1, 1), run(8, 1, 0.20, 100, 1, 1), run(15, 1, 0.21, 1000, 1, 1),
+  const std::vector<results::Average> runs{run(5, 1, 0.19, 10, 1, 1), run(8, 1, 0.20, 100, 1, 1), run(15, 1, 0.21, 1000, 1, 1),
                                run(5, 1, 0.20, 10, 1, 2), run(8, 1, 0.22, 100, 1, 2), run(15, 1, 0.25, 1000, 1, 2),
                                run(8, 1, 0.23, 100, 1, 3),                              // a replica only
                                run(5, 1, 0.50, 10, 1, 4), run(8, 1, 0.60, 100, 1, 4)};  // no R0 = 15: left out
@@ -151,13 +149,13 @@ TEST(Tradeoff, PairedChangesPoolEverySeedThatReachesTheFinestValue) {
 // The figure's tables: one row per non-finest run (|change| in %, its label), the replicas'
 // spread per case; anything but one tradeoff fit is refused.
 TEST(Tradeoff, FigureTablesHoldEveryChangeAndTheReplicaSpread) {
-  const std::vector<json> runs{run(5, 1, 0.19, 10), run(8, 1, 0.20, 100), run(15, 1, 0.21, 1000),
+  const std::vector<results::Average> runs{run(5, 1, 0.19, 10), run(8, 1, 0.20, 100), run(15, 1, 0.21, 1000),
                                run(8, 1, 0.22, 100, 1, 2), run(8, 1, 0.24, 100, 1, 3)};
   const auto dir = std::filesystem::temp_directory_path() / "rbc_tradeoff_figure";
   std::filesystem::create_directories(dir);
   const plot::FigureMaker make = plot::figure_maker("tradeoff");
   ASSERT_TRUE(make);
-  const auto vars = make({{tradeoff(runs)}, {"t.json"}, {}}, dir.string());
+  const auto vars = make({{}, {}, {tradeoff(runs)}, {"t.json"}, {}}, dir.string());
   EXPECT_EQ(vars.at("cases"), "1");
   std::ifstream table(dir / "tradeoff.dat"), replicas(dir / "tradeoff-replicas.dat");
   std::string line, rows;
@@ -175,7 +173,7 @@ TEST(Tradeoff, FigureTablesHoldEveryChangeAndTheReplicaSpread) {
   double flux_sd = 0;
   replicas >> flux_sd;
   EXPECT_NEAR(flux_sd, 100 * 0.02 / 0.22, 1e-4);
-  EXPECT_THROW(make({{runs[0]}, {"avg.json"}, {}}, dir.string()), std::invalid_argument);
+  EXPECT_THROW(make({{runs[0]}, {"avg.json"}, {}, {}, {}}, dir.string()), std::invalid_argument);
   std::filesystem::remove_all(dir);
 }
 

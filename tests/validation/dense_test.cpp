@@ -77,17 +77,16 @@ TEST_P(DenseSuspension, RunsOneHundredStrainUnitsWithoutBreachOrCrossing) {
   RecordProperty("largest_perimeter_drift", fmt::format("{:.3g}", perimeter));
   RecordProperty("mean_cluster_size_at_end", fmt::format("{:.3g}", series.mean_cluster_size.back()));
   // The cell flux by counting crossings of x = 0 agrees with the centroid form within errors.
-  const nlohmann::json avg = run::average(series, {});
-  const double centroid = avg["flux_ratio"]["mean"].get<double>();
-  const double counted = avg["flux_ratio_crossings"]["mean"].get<double>();
-  const double error = std::hypot(avg["flux_ratio"]["stderr"].get<double>(),
-                                  avg["flux_ratio_crossings"]["stderr"].get<double>());
+  const results::Average avg = run::average(series, {});
+  const double centroid = avg.flux_ratio->mean;
+  const double counted = avg.flux_ratio_crossings->mean;
+  const double error = std::hypot(avg.flux_ratio->stderr_, avg.flux_ratio_crossings->stderr_);
   EXPECT_GT(series.crossings.back(), 100.0);
   EXPECT_NEAR(counted, centroid, 2 * error);
   fmt::print("eps_bar {} lambda {}: area drift {:.3g}, perimeter drift {:.3g}, Qc/Q0 {:.4f} +- {:.4f} "
              "(centroids), {:.4f} +- {:.4f} (crossings: {})\n",
-             c.eps_bar, c.lambda, area, perimeter, centroid, avg["flux_ratio"]["stderr"].get<double>(),
-             counted, avg["flux_ratio_crossings"]["stderr"].get<double>(), series.crossings.back());
+             c.eps_bar, c.lambda, area, perimeter, centroid, avg.flux_ratio->stderr_,
+             counted, avg.flux_ratio_crossings->stderr_, series.crossings.back());
 }
 
 INSTANTIATE_TEST_SUITE_P(
