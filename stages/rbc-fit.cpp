@@ -26,6 +26,7 @@
 #include "io/output_file.hpp"
 #include "io/provenance.hpp"
 #include "results/average_file.hpp"
+#include "results/optimum_fit_file.hpp"
 #include "run/stage.hpp"
 #include "units/scene.hpp"
 
@@ -146,16 +147,25 @@ int main(int argc, char** argv) {
     }
     if ((kind == "adhesion" || kind == "table1") && inputs.size() != 1)
       throw std::invalid_argument("rbc-fit " + kind + " takes exactly one input");
-    nlohmann::json fit;
-    if (kind == "hematocrit") fit = rbc::fit::optimal_hematocrit(rbc::results::read_averages(inputs));
-    if (kind == "viscosity") fit = rbc::fit::minimal_viscosity(rbc::results::read_averages(inputs));
-    if (kind == "adhesion") fit = rbc::fit::optimal_adhesion(rbc::io::read_json_file(inputs.front()));
-    if (kind == "table1") fit = table_one(inputs.front(), tolerance);
-    if (kind == "tradeoff") fit = rbc::fit::tradeoff(rbc::results::read_averages(inputs));
     if (!table.empty() && kind != "tradeoff") throw std::invalid_argument("--table is for rbc-fit tradeoff");
     const rbc::io::Provenance p = rbc::io::provenance(argc, argv);
-    fit["inputs"] = inputs;
-    fit["provenance"] = {{"version", p.version}, {"command", p.command}, {"date", p.date}};
+    nlohmann::json fit;
+    if (kind == "hematocrit" || kind == "viscosity" || kind == "adhesion") {
+      using rbc::results::OptimumKind;
+      rbc::results::OptimumFit optimum =
+          kind == "hematocrit" ? rbc::fit::optimal_hematocrit(rbc::results::read_averages(inputs))
+          : kind == "viscosity"
+              ? rbc::fit::minimal_viscosity(rbc::results::read_averages(inputs))
+              : rbc::fit::optimal_adhesion(rbc::results::read_optimum_fit(inputs.front(), OptimumKind::optimal_hematocrit));
+      optimum.inputs = inputs;
+      optimum.provenance = {p.version, p.command, p.date};
+      fit = rbc::results::to_json(optimum);
+    } else {
+      if (kind == "table1") fit = table_one(inputs.front(), tolerance);
+      if (kind == "tradeoff") fit = rbc::fit::tradeoff(rbc::results::read_averages(inputs));
+      fit["inputs"] = inputs;
+      fit["provenance"] = {{"version", p.version}, {"command", p.command}, {"date", p.date}};
+    }
     rbc::io::OutputFile output(out, overwrite);
     std::ofstream(output.partial()) << fit.dump(1) << "\n";
     if (!table.empty()) {

@@ -8,6 +8,7 @@
 #include "io/remake_hint.hpp"
 #include "plot/figure.hpp"
 #include "results/average_file.hpp"
+#include "results/optimum_fit_file.hpp"
 #include "run/stage.hpp"
 
 namespace fs = std::filesystem;
@@ -53,7 +54,10 @@ int main(int argc, char** argv) {
         continue;
       }
       nlohmann::json j = rbc::io::read_json_file(path);
-      if (j.is_object() && j.contains("fit")) {
+      if (rbc::results::is_optimum_fit(j)) {
+        in.optima.push_back(rbc::io::with_remake_hint(path, [&] { return rbc::results::optimum_fit_from_json(j, path); }));
+        in.optimum_origins.push_back(path);
+      } else if (j.is_object() && j.contains("fit")) {
         in.fits.push_back(std::move(j));
         in.fit_origins.push_back(path);
       } else {

@@ -9,6 +9,7 @@
 #include "io/json_file.hpp"
 #include "io/output_file.hpp"
 #include "results/average_file.hpp"
+#include "results/optimum_fit_file.hpp"
 #include "run/stage.hpp"
 #include "study/profile_accuracy.hpp"
 
@@ -37,17 +38,14 @@ int main(int argc, char** argv) {
   return rbc::run::stage_main("rbc-validate", argc, argv, app, [&] {
     // An option not given is an empty fit: its claims come out "not resolved". A file given
     // must be the rbc-fit output its option names.
-    const auto fit = [](const std::string& path, const std::string& kind) {
-      if (path.empty()) return nlohmann::json(nullptr);
-      nlohmann::json j = rbc::io::read_json_file(path);
-      if (!j.is_object() || !j.contains("fit") || j["fit"] != kind)
-        throw std::invalid_argument(path + ": not an rbc-fit output of kind " + kind);
-      return j;
+    using rbc::results::OptimumKind;
+    const auto fit = [](const std::string& path, OptimumKind kind) {
+      return path.empty() ? rbc::results::OptimumFit{kind, {}, {}, {}, {}} : rbc::results::read_optimum_fit(path, kind);
     };
-    rbc::claims::Evidence e{fit(flux_fit, "optimal_hematocrit"),
-                            fit(adhesion_fit, "optimal_adhesion"),
-                            fit(viscosity_fit, "minimal_viscosity"),
-                            fit(lambda10_fit, "optimal_hematocrit"),
+    rbc::claims::Evidence e{fit(flux_fit, OptimumKind::optimal_hematocrit),
+                            fit(adhesion_fit, OptimumKind::optimal_adhesion),
+                            fit(viscosity_fit, OptimumKind::minimal_viscosity),
+                            fit(lambda10_fit, OptimumKind::optimal_hematocrit),
                             rbc::results::read_averages(flux_runs),
                             rbc::results::read_averages(lambda10_runs),
                             rbc::results::read_averages(dense_runs),

@@ -12,7 +12,6 @@
 namespace rbc::claims {
 namespace {
 
-using nlohmann::json;
 namespace c = criteria;
 using Runs = std::vector<const results::Average*>;
 
@@ -139,8 +138,8 @@ Verdict lambda_ten_aggregates_persist(const Judged& j) {
   int lower = 0, higher = 0, pairs = 0;
   for (const auto& [eps, g] : l10.at(c::gain_capillary)) {
     if (!l1.at(c::gain_capillary).count(eps)) continue;
-    const json& g1 = *l1.at(c::gain_capillary).at(eps);
-    const Measured a = of_fit(*g, "flux_ratio_extreme", fit_dof(*g)), b = of_fit(g1, "flux_ratio_extreme", fit_dof(g1));
+    const results::FitGroup& g1 = *l1.at(c::gain_capillary).at(eps);
+    const Measured a = of_fit(g->extreme, fit_dof(*g)), b = of_fit(g1.extreme, fit_dof(g1));
     if (!a.ok() || !b.ok()) continue;
     ++pairs;
     lower += compare(a, b) < 0;

@@ -6,20 +6,21 @@
 // and test is two-sided at claims::confidence with Student's t over the seeds
 // (claims/significance.hpp); the thresholds are the named constants of claims/criteria.hpp, and
 // each criterion's text is written from them.
-#include <nlohmann/json.hpp>
 #include <string>
 #include <vector>
 
 #include "analysis/resolution_bias.hpp"
 #include "results/average.hpp"
+#include "results/optimum_fit.hpp"
 
 namespace rbc::claims {
 
 struct Evidence {
-  nlohmann::json flux_fit;        ///< rbc-fit hematocrit of study flux-hematocrit (lambda = 1)
-  nlohmann::json adhesion_fit;    ///< rbc-fit adhesion of that fit
-  nlohmann::json viscosity_fit;   ///< rbc-fit viscosity of the flux-hematocrit averages
-  nlohmann::json lambda10_fit;    ///< rbc-fit hematocrit of study flux-hematocrit-lambda10
+  // A fit not made has no groups: its claims come out "not resolved".
+  results::OptimumFit flux_fit;      ///< rbc-fit hematocrit of study flux-hematocrit (lambda = 1)
+  results::OptimumFit adhesion_fit;  ///< rbc-fit adhesion of that fit
+  results::OptimumFit viscosity_fit; ///< rbc-fit viscosity of the flux-hematocrit averages
+  results::OptimumFit lambda10_fit;  ///< rbc-fit hematocrit of study flux-hematocrit-lambda10
   std::vector<results::Average> flux_runs;      ///< averages of flux-hematocrit
   std::vector<results::Average> lambda10_runs;  ///< averages of flux-hematocrit-lambda10
   std::vector<results::Average> dense_runs;     ///< averages of concentration-dense (phi = 0.46, Ca = 25)

@@ -7,13 +7,12 @@
 
 namespace rbc::claims {
 
-Curve curve_of(const nlohmann::json& group, const std::string& variable, const std::string& value, double dof) {
+Curve curve_of(const results::FitGroup& group, double dof) {
   Curve c;
-  if (!group.contains("data")) return c;
-  for (const nlohmann::json& d : group["data"]) {
-    Measured m = of_point(d, value);
+  for (const results::FitPoint& d : group.data) {
+    Measured m = of_point(d);
     if (!std::isnan(dof)) m.dof = dof;
-    c.x.push_back(d[variable].get<double>());
+    c.x.push_back(d.x);
     c.y.push_back(m);
   }
   return c;

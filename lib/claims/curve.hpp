@@ -3,11 +3,11 @@
 // interior extreme is shown when some inner point lies significantly beyond both end points; a
 // monotonic curve when an end point lies significantly beyond every other point. A fit puts
 // its vertex inside the range whenever it curves the right way, even over data that only rise.
-#include <nlohmann/json.hpp>
-#include <string>
+#include <cmath>
 #include <vector>
 
 #include "claims/significance.hpp"
+#include "results/optimum_fit.hpp"
 
 namespace rbc::claims {
 
@@ -16,10 +16,9 @@ struct Curve {
   std::vector<Measured> y;
 };
 
-/// A fit group's data as a curve of `value` against `variable`, each point with its own seeds'
-/// dof, or with `dof` where that is given (points made from other fits carry no seeds).
-Curve curve_of(const nlohmann::json& group, const std::string& variable, const std::string& value,
-               double dof = NAN);
+/// A fit group's data as a curve of its observable against its variable, each point with its own
+/// seeds' dof, or with `dof` where that is given (points made from other fits carry no seeds).
+Curve curve_of(const results::FitGroup& group, double dof = NAN);
 
 struct Extremum {
   bool shown = false;      ///< an inner point significantly beyond both ends

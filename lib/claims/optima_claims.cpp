@@ -12,10 +12,9 @@
 namespace rbc::claims {
 namespace {
 
-using nlohmann::json;
 namespace c = criteria;
 
-const json* groups(const json& fit) { return fit.is_object() && fit.contains("groups") ? &fit["groups"] : nullptr; }
+const std::vector<results::FitGroup>* groups(const results::OptimumFit& fit) { return &fit.groups; }
 
 int seeds_of(double dof) { return std::isfinite(dof) ? static_cast<int>(dof) + 1 : 1; }
 
@@ -27,15 +26,15 @@ std::string seeds_phrase(int needed) {
 
 Verdict optimal_hematocrit_exists(const Judged& j) {
   const std::string s = "Qc/Q0(phi) has an interior maximum (an optimal hematocrit) for every Ca and eps_bar studied";
-  const json* g = groups(j.pooled.flux_fit);
+  const std::vector<results::FitGroup>* g = groups(j.pooled.flux_fit);
   if (!g || g->empty()) return missing(1, s, "no optimal-hematocrit fit");
   const analysis::BiasRange& bias = j.runs.bias.flux_ratio;
   int shown = 0, beyond = 0, monotonic = 0, total = 0, needed = 0;
   std::string weakest;
   double weakest_excess = INFINITY;
-  for (const json& x : *g) {
+  for (const results::FitGroup& x : *g) {
     ++total;
-    const Extremum e = extremum_of(curve_of(x, "phi", "flux_ratio"), +1);
+    const Extremum e = extremum_of(curve_of(x), +1);
     shown += e.shown;
     beyond += e.shown && !within_bias(e.excess, bias);
     monotonic += e.monotonic && !within_bias(e.end_excess, bias);
@@ -74,14 +73,14 @@ Verdict optimal_hematocrit_moves(const Judged& j) {
   const auto it = m.find(c::claim2_capillary);
   if (it == m.end() || !it->second.count(0.0) || it->second.size() < 2)
     return missing(2, s, fmt::format("Ca = {} groups at eps_bar = 0 and above", c::claim2_capillary));
-  const json &g0 = *it->second.at(0.0), &g1 = *it->second.rbegin()->second;
+  const results::FitGroup &g0 = *it->second.at(0.0), &g1 = *it->second.rbegin()->second;
   const double eps1 = it->second.rbegin()->first;
-  const Curve c0 = curve_of(g0, "phi", "flux_ratio"), c1 = curve_of(g1, "phi", "flux_ratio");
+  const Curve c0 = curve_of(g0), c1 = curve_of(g1);
   const Extremum e0 = extremum_of(c0, +1), e1 = extremum_of(c1, +1);
-  const Measured p0 = of_fit(g0, "phi_star", fit_dof(g0)), p1 = of_fit(g1, "phi_star", fit_dof(g1));
+  const Measured p0 = of_fit(g0.star, fit_dof(g0)), p1 = of_fit(g1.star, fit_dof(g1));
   std::string all;
   for (const auto& [eps, g] : it->second)
-    all += fmt::format("{}eps_bar {}: {}", all.empty() ? "" : "; ", eps, show(of_fit(*g, "phi_star", fit_dof(*g))));
+    all += fmt::format("{}eps_bar {}: {}", all.empty() ? "" : "; ", eps, show(of_fit(g->star, fit_dof(*g))));
   Verdict v{2, s, "phi* at Ca = 0.9: " + all,
             fmt::format("phi* (where the data show the maximum, claim 1's rule) at the largest eps_bar against eps_bar = 0 at {:.0f} %: reproduced if significantly higher, "
                         "or if the flux still rises significantly at the largest phi there (phi* beyond the range) while phi* at eps_bar = 0 lies significantly inside it; "
@@ -107,7 +106,7 @@ Verdict optimal_hematocrit_moves(const Judged& j) {
 
 Verdict optimal_adhesion_exists(const Judged& j) {
   const std::string s = "max Qc/Q0 is non-monotonic in eps_bar: it rises, peaks at an optimal eps_bar*, then falls; eps_bar* grows with Ca";
-  const json* g = groups(j.pooled.adhesion_fit);
+  const std::vector<results::FitGroup>* g = groups(j.pooled.adhesion_fit);
   if (!g || g->empty()) return missing(3, s, "no optimal-adhesion fit");
   const analysis::BiasRange& bias = j.runs.bias.flux_ratio;
   // The adhesion fit's points are other fits' maxima: their dof are those fits'.
@@ -115,14 +114,14 @@ Verdict optimal_adhesion_exists(const Judged& j) {
   std::vector<std::pair<double, Measured>> stars;
   int shown = 0, beyond = 0, monotonic = 0;
   std::string measured;
-  for (const json& x : *g) {
+  for (const results::FitGroup& x : *g) {
     const double ca = capillary(x);
     double dof = INFINITY;
     if (flux.count(ca))
       for (const auto& [eps, fg] : flux.at(ca))
         if (eps > 0) dof = std::min(dof, fit_dof(*fg));
-    const Extremum e = extremum_of(curve_of(x, "adhesion_energy", "max_flux_ratio", dof), +1);
-    const Measured star = of_fit(x, "adhesion_energy_star", dof);
+    const Extremum e = extremum_of(curve_of(x, dof), +1);
+    const Measured star = of_fit(x.star, dof);
     shown += e.shown;
     beyond += e.shown && !within_bias(e.excess, bias);
     monotonic += e.monotonic && !within_bias(e.end_excess, bias);
@@ -162,7 +161,7 @@ Verdict adhesion_lifts_flux(const Judged& j) {
                                     c::smallest_max_flux, c::best_adhesive_max_flux, c::gain_capillary, c::gain_adhesion,
                                     100 * c::gain_results, 100 * c::gain_introduction);
   const auto m = by_ca_eps(j.pooled.flux_fit);
-  const auto max_of = [](const json& g) { return of_fit(g, "flux_ratio_extreme", fit_dof(g)); };
+  const auto max_of = [](const results::FitGroup& g) { return of_fit(g.extreme, fit_dof(g)); };
   Measured smallest, best;
   double smallest_ca = NAN, best_ca = NAN, best_eps = NAN;
   for (const auto& [ca, by_eps] : m)
@@ -175,7 +174,7 @@ Verdict adhesion_lifts_flux(const Judged& j) {
   const auto ca25 = m.find(c::gain_capillary);
   if (!smallest.ok() || ca25 == m.end() || !ca25->second.count(0.0))
     return missing(4, s, fmt::format("maxima without adhesion, at Ca = {} among them", c::gain_capillary));
-  const json* near = nullptr;
+  const results::FitGroup* near = nullptr;
   for (const auto& [eps, g] : ca25->second)
     if (eps > 0 && max_of(*g).ok() &&
         (!near || std::abs(eps - c::gain_adhesion) < std::abs(adhesion(*near) - c::gain_adhesion)))

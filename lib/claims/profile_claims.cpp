@@ -11,7 +11,6 @@
 namespace rbc::claims {
 namespace {
 
-using nlohmann::json;
 namespace c = criteria;
 
 // A run's profile smoothed by a running mean over |y_i - y_j| <= h (h in units of W, so the

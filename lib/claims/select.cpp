@@ -9,48 +9,29 @@
 
 namespace rbc::claims {
 
-using nlohmann::json;
-
-double seeds_dof(const json& record) {
-  const std::size_t n = record.contains("seeds") && record["seeds"].is_array() ? record["seeds"].size() : 0;
-  return n >= 2 ? static_cast<double>(n - 1) : std::numeric_limits<double>::infinity();
+double seeds_dof(const std::vector<long>& seeds) {
+  return seeds.size() >= 2 ? static_cast<double>(seeds.size() - 1) : std::numeric_limits<double>::infinity();
 }
-
-double seeds_dof(const results::Average& a) {
-  return a.seeds.size() >= 2 ? static_cast<double>(a.seeds.size() - 1) : std::numeric_limits<double>::infinity();
-}
-
-namespace {
-Measured estimate(const json& e, double dof) {
-  if (!e.is_object() || !e.contains("mean") || !e["mean"].is_number() || !e["stderr"].is_number()) return {};
-  return {e["mean"].get<double>(), e["stderr"].get<double>(), dof};
-}
-}  // namespace
 
 Measured of_average(const results::Average& average, const std::optional<results::Estimate>& e) {
-  return e ? Measured{e->mean, e->stderr_, seeds_dof(average)} : Measured{};
+  return e ? Measured{e->mean, e->stderr_, seeds_dof(average.seeds)} : Measured{};
 }
 
-Measured of_point(const json& point, const std::string& value) {
-  if (!point.contains(value) || !point[value].is_number()) return {};
-  return {point[value].get<double>(), point["stderr"].get<double>(), seeds_dof(point)};
-}
+Measured of_point(const results::FitPoint& point) { return {point.y, point.stderr_, seeds_dof(point.seeds)}; }
 
-double fit_dof(const json& group) {
+double fit_dof(const results::FitGroup& group) {
   double dof = std::numeric_limits<double>::infinity();
-  if (group.contains("data"))
-    for (const json& d : group["data"]) dof = std::min(dof, seeds_dof(d));
+  for (const results::FitPoint& d : group.data) dof = std::min(dof, seeds_dof(d.seeds));
   return dof;
 }
 
-Measured of_fit(const json& group, const std::string& field, double dof) {
-  return group.contains(field) ? estimate(group[field], dof) : Measured{};
+Measured of_fit(const std::optional<results::Estimate>& e, double dof) {
+  return e ? Measured{e->mean, e->stderr_, dof} : Measured{};
 }
 
-std::map<double, std::map<double, const json*>> by_ca_eps(const json& fit) {
-  std::map<double, std::map<double, const json*>> m;
-  if (fit.is_object() && fit.contains("groups"))
-    for (const json& g : fit["groups"]) m[capillary(g)][adhesion(g)] = &g;
+std::map<double, std::map<double, const results::FitGroup*>> by_ca_eps(const results::OptimumFit& fit) {
+  std::map<double, std::map<double, const results::FitGroup*>> m;
+  for (const results::FitGroup& g : fit.groups) m[capillary(g)][adhesion(g)] = &g;
   return m;
 }
 
@@ -66,9 +47,9 @@ std::map<std::string, std::vector<const results::Average*>> points_of(const std:
   return points;
 }
 
-double capillary(const json& a) { return a["case"]["capillary"].get<double>(); }
-double adhesion(const json& a) { return a["case"]["adhesion_energy"].get<double>(); }
-double contrast(const json& a) { return a["case"].value("viscosity_contrast", 1.0); }
+double capillary(const results::FitGroup& g) { return g.key.case_.capillary; }
+double adhesion(const results::FitGroup& g) { return g.key.case_.adhesion_energy; }
+double contrast(const results::FitGroup& g) { return g.key.case_.viscosity_contrast; }
 double capillary(const results::Average& a) { return a.case_.capillary; }
 double adhesion(const results::Average& a) { return a.case_.adhesion_energy; }
 double contrast(const results::Average& a) { return a.case_.viscosity_contrast; }

@@ -13,7 +13,6 @@
 namespace rbc::claims {
 namespace {
 
-using nlohmann::json;
 namespace c = criteria;
 
 }  // namespace
@@ -85,17 +84,16 @@ Verdict adhesion_lowers_then_raises_viscosity(const Judged& j) {
 
 Verdict dense_viscosity_minimum(const Judged& j) {
   const std::string s = fmt::format("At phi = {}, [eta](eps_bar) has a minimum whose position depends on Ca", c::dense_hematocrit);
-  const json& fit = j.pooled.viscosity_fit;
+  const results::OptimumFit& fit = j.pooled.viscosity_fit;
   const analysis::BiasRange& bias = j.runs.bias.viscosity;
   std::vector<std::pair<double, Measured>> minima;
   std::string measured;
   int count = 0, shown = 0, beyond = 0, monotonic = 0;
-  if (fit.is_object() && fit.contains("groups"))
-    for (const json& x : fit["groups"]) {
-      if (std::abs(x["case"]["hematocrit"].get<double>() - c::dense_hematocrit) > 0.01) continue;
+  for (const results::FitGroup& x : fit.groups) {
+      if (!x.key.hematocrit || std::abs(*x.key.hematocrit - c::dense_hematocrit) > 0.01) continue;
       ++count;
-      const Extremum e = extremum_of(curve_of(x, "adhesion_energy", "normalized_viscosity"), -1);
-      const Measured star = of_fit(x, "adhesion_energy_star", fit_dof(x));
+      const Extremum e = extremum_of(curve_of(x), -1);
+      const Measured star = of_fit(x.star, fit_dof(x));
       shown += e.shown;
       beyond += e.shown && !within_bias(e.excess, bias);
       monotonic += e.monotonic && !within_bias(e.end_excess, bias);

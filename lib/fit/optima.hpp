@@ -1,7 +1,7 @@
 #pragma once
 // The seed's fitted optima (docs/design.md, "fits"), from avg.json files or from other fits.
-// Each result is a JSON document {"fit": kind, "model": ..., "groups": [...]}, one group per
-// set of runs that differ only in the fitted variable, every fitted value {"mean", "stderr"}.
+// Each result is a results::OptimumFit (results/optimum_fit.hpp): one group per set of runs
+// that differ only in the fitted variable.
 //
 //   optimal_hematocrit  per (Ca, eps_bar, lambda, numerics): Qc/Q0 = phi (a0 + a1 phi [+ a2
 //                       phi^2]) weighted by the flux errors. The form is exact at phi -> 0 (no
@@ -15,18 +15,18 @@
 //                       ln eps_bar, quadratic; the eps_bar of minimal [eta].
 // The eps_bar fits group over the channel Reynolds number too: Re is a numerical parameter
 // (docs/design.md), lowered where strong adhesion stiffens the membrane (study/flux-hematocrit).
-// A curve whose extreme lies at an end of its range is reported with "shape" "rising" or
-// "falling" and a null optimum. Runs that differ only in the placement seed are pooled into one
+// A curve whose extreme lies at an end of its range is reported with the shape "rising" or
+// "falling" and no optimum. Runs that differ only in the placement seed are pooled into one
 // point first (results/pool.hpp); each group's data then lists the pooled points.
-#include <nlohmann/json.hpp>
 #include <vector>
 
 #include "results/average.hpp"
+#include "results/optimum_fit.hpp"
 
 namespace rbc::fit {
 
-nlohmann::json optimal_hematocrit(const std::vector<results::Average>& averages);
-nlohmann::json optimal_adhesion(const nlohmann::json& hematocrit_fit);
-nlohmann::json minimal_viscosity(const std::vector<results::Average>& averages);
+results::OptimumFit optimal_hematocrit(const std::vector<results::Average>& averages);
+results::OptimumFit optimal_adhesion(const results::OptimumFit& hematocrit_fit);
+results::OptimumFit minimal_viscosity(const std::vector<results::Average>& averages);
 
 }  // namespace rbc::fit

@@ -11,12 +11,11 @@
 
 #include "plot/curves_figure.hpp"
 #include "results/average_file.hpp"
+#include "results/optimum_fit_file.hpp"
 #include "results/pool.hpp"
 
 namespace rbc::plot {
 namespace {
-
-using nlohmann::json;
 
 // Case values as printed in the seed (shortest form); the achieved hematocrit to 3 digits.
 std::string label(const std::string& key, double v) {
@@ -25,12 +24,11 @@ std::string label(const std::string& key, double v) {
 
 // Whether fit group g is the one of (panel p, curve c): matched on the curve key and, where the
 // group names it, the panel key (a hematocrit to 0.01: fits record the achieved phi rounded).
-bool fitted_group(const json& g, const CurvesSpec& spec, double p, double c) {
-  if (!g.contains("coefficients") || !g["case"].contains(spec.curve) || g["case"][spec.curve] != c)
-    return false;
-  if (!g["case"].contains(spec.panel)) return true;
-  const double gp = g["case"][spec.panel].get<double>();
-  return spec.panel == "hematocrit" ? std::abs(gp - p) < 0.01 : gp == p;
+bool fitted_group(const results::FitGroup& g, const CurvesSpec& spec, double p, double c) {
+  const std::optional<double> gc = results::parameter(g.key, spec.curve), gp = results::parameter(g.key, spec.panel);
+  if (g.coefficients.empty() || gc != c) return false;
+  if (!gp) return true;
+  return spec.panel == "hematocrit" ? std::abs(*gp - p) < 0.01 : *gp == p;
 }
 
 double first_positive(const std::vector<std::array<double, 3>>& sorted) {
@@ -53,11 +51,13 @@ std::map<std::string, std::string> curves_figure(const CurvesSpec& spec, const I
     throw std::invalid_argument("figure " + spec.name + " takes avg.json files (and a fit file)");
   // panel value -> curve value -> points (x, y, err)
   std::map<double, std::map<double, std::vector<std::array<double, 3>>>> panels;
-  const json* fit = nullptr;
-  for (std::size_t i = 0; i < in.fits.size(); ++i) {
-    const json& d = in.fits[i];
-    if ((d["fit"] != "optimal_hematocrit" && d["fit"] != "minimal_viscosity") || fit)
-      throw std::invalid_argument(in.fit_origins[i] + ": figure " + spec.name +
+  const results::OptimumFit* fit = nullptr;
+  if (!in.fits.empty())
+    throw std::invalid_argument(in.fit_origins.front() + ": figure " + spec.name + " takes no " + in.fits.front().value("fit", "") + " fit");
+  for (std::size_t i = 0; i < in.optima.size(); ++i) {
+    const results::OptimumFit& d = in.optima[i];
+    if (d.kind == results::OptimumKind::optimal_adhesion || fit)
+      throw std::invalid_argument(in.optimum_origins[i] + ": figure " + spec.name +
                                   " takes at most one fit, optimal_hematocrit or minimal_viscosity");
     fit = &d;
   }
@@ -89,30 +89,26 @@ std::map<std::string, std::string> curves_figure(const CurvesSpec& spec, const I
       // The fitted curve of this group, if the fit has it with an interior optimum or not.
       bool drawn = false;
       if (fit)
-        for (const json& g : (*fit)["groups"]) {
+        for (const results::FitGroup& g : fit->groups) {
           if (!fitted_group(g, spec, p, c)) continue;
-          const bool in_phi = (*fit)["fit"] == "optimal_hematocrit";
+          const bool in_phi = fit->kind == results::OptimumKind::optimal_hematocrit;
           // phi (a0 + a1 phi + ...) over the data, or b0 + b1 ln x + ... over its eps_bar > 0.
           double lo = points.front()[0], hi = points.back()[0];
           if (!in_phi) lo = first_positive(points);
           if (!(lo > 0) && !in_phi) continue;
-          const auto& k = g["coefficients"];
           for (int s = 0; s <= 60; ++s) {
             const double x = in_phi ? lo + (hi - lo) * s / 60.0 : lo * std::pow(hi / lo, s / 60.0);
             const double t = in_phi ? x : std::log(x);
             double y = 0, tp = in_phi ? t : 1.0;
-            for (const auto& a : k) {
-              y += a.get<double>() * tp;
+            for (const double a : g.coefficients) {
+              y += a * tp;
               tp *= t;
             }
             curves << fmt::format("{:.6g} {:.6g}\n", x, y);
           }
           curves << "\n\n";
-          const char* star = in_phi ? "phi_star" : "adhesion_energy_star";
-          const char* extreme = in_phi ? "flux_ratio_extreme" : "normalized_viscosity_extreme";
-          if (!g[star].is_null())
-            curves << fmt::format("{:.6g} {:.6g} {:.4g}\n", g[star]["mean"].get<double>(),
-                                  g[extreme]["mean"].get<double>(), g[star]["stderr"].get<double>());
+          if (g.star && g.extreme)
+            curves << fmt::format("{:.6g} {:.6g} {:.4g}\n", g.star->mean, g.extreme->mean, g.star->stderr_);
           else
             curves << "nan nan nan\n";
           curves << "\n\n";

@@ -8,16 +8,19 @@
 #include <vector>
 
 #include "results/average.hpp"
+#include "results/optimum_fit.hpp"
 
 namespace rbc::plot {
 
 struct Inputs {
-  std::vector<results::Average> averages;  ///< the avg.json files, in command-line order
+  std::vector<results::Average> averages;    ///< the avg.json files, in command-line order
   std::vector<std::string> average_origins;  ///< their paths
-  std::vector<nlohmann::json> fits;          ///< the rbc-fit files, in command-line order
+  std::vector<results::OptimumFit> optima;   ///< fits of the optima (rbc-fit hematocrit, ...)
+  std::vector<std::string> optimum_origins;  ///< their paths
+  std::vector<nlohmann::json> fits;          ///< other rbc-fit files (tradeoff), in order
   std::vector<std::string> fit_origins;      ///< their paths
   std::vector<std::string> raws;             ///< raw.h5 files, in command-line order
-  bool no_tables() const { return averages.empty() && fits.empty(); }
+  bool no_tables() const { return averages.empty() && optima.empty() && fits.empty(); }
 };
 
 /// Writes the figure's tables into `table_dir`; returns gnuplot variables (name -> value text).

@@ -14,29 +14,23 @@
 
 namespace rbc::plot {
 
-using nlohmann::json;
-
 std::map<std::string, std::string> flux_adhesion_figure(const std::string& name, const Inputs& in, const std::string& dir) {
-  const auto kind = [](const json& d) {
-    return d.contains("fit") && d["fit"].is_string() ? d["fit"].get<std::string>() : std::string();
-  };
-  if (in.fits.size() != 2 || !in.averages.empty() || !in.raws.empty() || kind(in.fits[0]) == kind(in.fits[1]))
+  using results::OptimumKind;
+  if (in.optima.size() != 2 || !in.fits.empty() || !in.averages.empty() || !in.raws.empty() ||
+      in.optima[0].kind == in.optima[1].kind)
     throw std::invalid_argument("figure " + name + " takes one optimal_hematocrit and one optimal_adhesion fit");
-  const bool first_maxima = kind(in.fits[0]) == "optimal_hematocrit";
-  const json& maxima_file = in.fits[first_maxima ? 0 : 1];
-  const json& adhesion_file = in.fits[first_maxima ? 1 : 0];
-  if (kind(maxima_file) != "optimal_hematocrit" || kind(adhesion_file) != "optimal_adhesion")
+  const bool first_maxima = in.optima[0].kind == OptimumKind::optimal_hematocrit;
+  const results::OptimumFit& maxima = in.optima[first_maxima ? 0 : 1];
+  const results::OptimumFit& adhesion = in.optima[first_maxima ? 1 : 0];
+  if (maxima.kind != OptimumKind::optimal_hematocrit || adhesion.kind != OptimumKind::optimal_adhesion)
     throw std::invalid_argument("figure " + name + " takes one optimal_hematocrit and one optimal_adhesion fit");
-  const json* maxima = &maxima_file;
-  const json* adhesion = &adhesion_file;
 
   std::map<double, std::vector<std::array<double, 3>>> points;  // Ca -> (eps_bar, max, err)
   double min_positive = 0.0;
-  for (const json& g : (*maxima)["groups"]) {
-    if (g["flux_ratio_extreme"].is_null()) continue;
-    const double eps = g["case"]["adhesion_energy"].get<double>();
-    points[g["case"]["capillary"].get<double>()].push_back(
-        {eps, g["flux_ratio_extreme"]["mean"].get<double>(), g["flux_ratio_extreme"]["stderr"].get<double>()});
+  for (const results::FitGroup& g : maxima.groups) {
+    if (!g.extreme) continue;
+    const double eps = g.key.case_.adhesion_energy;
+    points[g.key.case_.capillary].push_back({eps, g.extreme->mean, g.extreme->stderr_});
     if (eps > 0 && (min_positive == 0.0 || eps < min_positive)) min_positive = eps;
   }
   if (points.empty())
@@ -51,18 +45,16 @@ std::map<std::string, std::string> flux_adhesion_figure(const std::string& name,
     for (const auto& [x, y, e] : list) data << fmt::format("{:.8g} {:.8g} {:.4g}\n", x, y, e);
     data << "\n\n";
     labels += fmt::format("{}{}", labels.empty() ? "" : " ", ca);
-    const json* group = nullptr;
-    for (const json& g : (*adhesion)["groups"])
-      if (g["case"]["capillary"] == ca && g.contains("coefficients")) group = &g;
+    const results::FitGroup* group = nullptr;
+    for (const results::FitGroup& g : adhesion.groups)
+      if (g.key.case_.capillary == ca && !g.coefficients.empty()) group = &g;
     if (group) {
-      const auto& data_points = (*group)["data"];
-      const double lo = data_points.front()["adhesion_energy"].get<double>();
-      const double hi = data_points.back()["adhesion_energy"].get<double>();
+      const double lo = group->data.front().x, hi = group->data.back().x;
       for (int s = 0; s <= 60; ++s) {
         const double x = lo * std::pow(hi / lo, s / 60.0), t = std::log(x);
         double y = 0, tp = 1;
-        for (const auto& b : (*group)["coefficients"]) {
-          y += b.get<double>() * tp;
+        for (const double b : group->coefficients) {
+          y += b * tp;
           tp *= t;
         }
         curves << fmt::format("{:.6g} {:.6g}\n", x, y);
@@ -71,10 +63,8 @@ std::map<std::string, std::string> flux_adhesion_figure(const std::string& name,
       curves << "nan nan\n";
     }
     curves << "\n\n";
-    if (group && !(*group)["adhesion_energy_star"].is_null())
-      curves << fmt::format("{:.6g} {:.6g} {:.4g}\n", (*group)["adhesion_energy_star"]["mean"].get<double>(),
-                            (*group)["max_flux_ratio_extreme"]["mean"].get<double>(),
-                            (*group)["adhesion_energy_star"]["stderr"].get<double>());
+    if (group && group->star && group->extreme)
+      curves << fmt::format("{:.6g} {:.6g} {:.4g}\n", group->star->mean, group->extreme->mean, group->star->stderr_);
     else
       curves << "nan nan nan\n";
     curves << "\n\n";

@@ -8,83 +8,12 @@
 #include "io/json_file.hpp"
 #include "io/output_file.hpp"
 #include "io/remake_hint.hpp"
+#include "results/json_reader.hpp"
 
 namespace rbc::results {
 namespace {
 
 using nlohmann::json;
-
-// Reading one document, with the path of each key for the refusal.
-class Reader {
- public:
-  Reader(const json& j, std::string origin, std::string path = "")
-      : j_(j), origin_(std::move(origin)), path_(std::move(path)) {}
-
-  bool has(const char* key) const { return j_.contains(key) && !j_[key].is_null(); }
-  Reader at(const char* key) const {
-    if (!j_.contains(key)) fail(key, "lacks");
-    return {j_[key], origin_, path_ + key + "."};
-  }
-  double number(const char* key) const {
-    const json& v = present(key);
-    if (!v.is_number()) fail(key, "is not a number in");
-    return v.get<double>();
-  }
-  long integer(const char* key) const {
-    const json& v = present(key);
-    if (!v.is_number_integer()) fail(key, "is not an integer in");
-    return v.get<long>();
-  }
-  bool boolean(const char* key) const {
-    const json& v = present(key);
-    if (!v.is_boolean()) fail(key, "is not true or false in");
-    return v.get<bool>();
-  }
-  std::string text(const char* key) const {
-    const json& v = present(key);
-    if (!v.is_string()) fail(key, "is not a string in");
-    return v.get<std::string>();
-  }
-  std::vector<double> numbers(const char* key) const {
-    const json& v = present(key);
-    if (!v.is_array()) fail(key, "is not an array in");
-    std::vector<double> out;
-    for (const json& x : v) {
-      if (!x.is_number()) fail(key, "holds a value that is not a number in");
-      out.push_back(x.get<double>());
-    }
-    return out;
-  }
-  std::optional<double> optional_number(const char* key) const {
-    if (!has(key)) return std::nullopt;
-    return number(key);
-  }
-  Estimate estimate() const {
-    return {number("mean"), number("stderr"), optional_number("replica_sd")};
-  }
-  std::optional<Estimate> optional_estimate(const char* key) const {
-    if (!has(key)) return std::nullopt;
-    return at(key).estimate();
-  }
-  Estimate required_estimate(const char* key) const { return at(key).estimate(); }
-
- private:
-  const json& present(const char* key) const {
-    if (!j_.contains(key)) fail(key, "lacks");
-    return j_[key];
-  }
-  // "lacks" or "is not ... in": the refusal reads "avg.json lacks "a.b"" or "avg.json key "a.b" is not ...".
-  [[noreturn]] void fail(const char* key, const std::string& what) const {
-    const std::string name = path_ + key;
-    if (what == "lacks") throw std::invalid_argument(fmt::format("{}: avg.json lacks \"{}\"", origin_, name));
-    throw std::invalid_argument(
-        fmt::format("{}: avg.json key \"{}\" {}", origin_, name, what.substr(0, what.size() - 3)));
-  }
-
-  const json& j_;
-  std::string origin_;
-  std::string path_;
-};
 
 Profile profile_of(const Reader& r, const char* value) {
   Profile p{r.numbers("y"), r.numbers(value), r.numbers("stderr")};
@@ -190,7 +119,7 @@ json to_json(const Average& a) {
 
 Average average_from_json(const json& j, const std::string& origin) {
   if (!j.is_object()) throw std::invalid_argument(origin + ": not an avg.json (not a JSON object)");
-  const Reader r(j, origin);
+  const Reader r(j, origin, "avg.json");
   const int schema = j.contains("schema") ? static_cast<int>(r.integer("schema")) : 1;
   if (schema != average_schema)
     throw std::invalid_argument(fmt::format(

@@ -48,11 +48,10 @@ TEST(OptimalHematocrit, OptimumWithinItsErrorAsOftenAsAStandardErrorShould) {
   for (int d = 0; d < draws; ++d) {
     std::vector<results::Average> runs;
     for (const double phi : phis) runs.push_back(average(25, 0, phi, phi * (0.8 - 1.2 * phi) + noise(rng), sigma));
-    const json g = optimal_hematocrit(runs)["groups"][0];
-    ASSERT_EQ(g["shape"], "interior");
-    const double dphi = std::abs(g["phi_star"]["mean"].get<double>() - 1.0 / 3.0) / g["phi_star"]["stderr"].get<double>();
-    const double dmax = std::abs(g["flux_ratio_extreme"]["mean"].get<double>() - 2.0 / 15.0) /
-                        g["flux_ratio_extreme"]["stderr"].get<double>();
+    const results::FitGroup g = optimal_hematocrit(runs).groups[0];
+    ASSERT_EQ(g.shape, "interior");
+    const double dphi = std::abs(g.star->mean - 1.0 / 3.0) / g.star->stderr_;
+    const double dmax = std::abs(g.extreme->mean - 2.0 / 15.0) / g.extreme->stderr_;
     phi_1s += dphi < 1;
     phi_2s += dphi < 2;
     max_1s += dmax < 1;
@@ -74,14 +73,14 @@ TEST(OptimalHematocrit, MonotonicCurvesAreReportedWithoutAnOptimum) {
   for (const double phi : {0.05, 0.1, 0.2, 0.3})
     rising.push_back(average(9, 0, phi, 0.5 * phi * (1 - 0.3 * phi), 0.002));
   rising.push_back(average(9, 0, 0.0, 0.0, 0.0));  // the cell-free case is not a point
-  const json g = optimal_hematocrit(rising)["groups"][0];
-  EXPECT_EQ(g["shape"], "rising");
-  EXPECT_TRUE(g["phi_star"].is_null());
-  EXPECT_EQ(g["points"], 4);
+  const results::FitGroup g = optimal_hematocrit(rising).groups[0];
+  EXPECT_EQ(g.shape, "rising");
+  EXPECT_FALSE(g.star.has_value());
+  EXPECT_EQ(g.data.size(), 4u);
   // Groups are kept apart by their case.
   std::vector<results::Average> two = rising;
   two.push_back(average(25, 0, 0.1, 0.07, 0.002));
-  EXPECT_EQ(optimal_hematocrit(two)["groups"].size(), 2u);
+  EXPECT_EQ(optimal_hematocrit(two).groups.size(), 2u);
 }
 
 // max Qc/Q0 = 0.3 + 0.05 x - 0.01 x^2, x = ln eps_bar: eps_bar* = e^2.5; and [eta] with a
@@ -93,26 +92,27 @@ TEST(OptimalAdhesion, RecoversTheOptimumInLogEpsWithHonestErrors) {
   const int draws = 300;
   int within = 0, within_eta = 0;
   for (int d = 0; d < draws; ++d) {
-    json fit{{"fit", "optimal_hematocrit"}, {"groups", json::array()}};
+    results::OptimumFit fit;
+    const auto maximum = [&](double e, double mean) {
+      results::FitGroup g;
+      g.key.case_ = average(25, e, 0.3, 0, 0).case_;
+      g.extreme = results::Estimate{mean, sigma, std::nullopt};
+      return g;
+    };
     std::vector<results::Average> runs;
     for (const double e : eps) {
       const double x = std::log(e);
-      fit["groups"].push_back({{"case", {{"capillary", 25.0}, {"adhesion_energy", e}}},
-                               {"flux_ratio_extreme",
-                                {{"mean", 0.3 + 0.05 * x - 0.01 * x * x + noise(rng)}, {"stderr", sigma}}}});
+      fit.groups.push_back(maximum(e, 0.3 + 0.05 * x - 0.01 * x * x + noise(rng)));
       runs.push_back(average(25, e, 0.46, 0.2, 0.01, 2.0 - 0.1 * x + 0.02 * x * x + noise(rng), sigma));
     }
-    fit["groups"].push_back({{"case", {{"capillary", 25.0}, {"adhesion_energy", 0.0}}},
-                             {"flux_ratio_extreme", {{"mean", 0.3}, {"stderr", sigma}}}});
-    const json g = optimal_adhesion(fit)["groups"][0];
-    ASSERT_EQ(g["shape"], "interior");
-    EXPECT_EQ(g["points"], 5);  // eps_bar = 0 has no logarithm: left out
-    const json& star = g["adhesion_energy_star"];
-    within += std::abs(star["mean"].get<double>() - std::exp(2.5)) < star["stderr"].get<double>();
-    const json v = minimal_viscosity(runs)["groups"][0];
-    ASSERT_EQ(v["shape"], "interior");
-    const json& low = v["adhesion_energy_star"];
-    within_eta += std::abs(low["mean"].get<double>() - std::exp(2.5)) < low["stderr"].get<double>();
+    fit.groups.push_back(maximum(0.0, 0.3));
+    const results::FitGroup g = optimal_adhesion(fit).groups[0];
+    ASSERT_EQ(g.shape, "interior");
+    EXPECT_EQ(g.data.size(), 5u);  // eps_bar = 0 has no logarithm: left out
+    within += std::abs(g.star->mean - std::exp(2.5)) < g.star->stderr_;
+    const results::FitGroup v = minimal_viscosity(runs).groups[0];
+    ASSERT_EQ(v.shape, "interior");
+    within_eta += std::abs(v.star->mean - std::exp(2.5)) < v.star->stderr_;
   }
   RecordProperty("eps_star_within_1_stderr", std::to_string(within) + " " + std::to_string(within_eta));
   EXPECT_GT(within, 0.58 * draws);

@@ -25,6 +25,13 @@ results::Average average(double eps, int seed, std::vector<double> phi) {
                            {"concentration_profile", {{"y", {0.25, 0.75}}, {"phi", phi}, {"stderr", {0.01, 0.01}}}}});
 }
 
+Inputs averages_in(std::vector<results::Average> averages, std::vector<std::string> origins) {
+  Inputs in;
+  in.averages = std::move(averages);
+  in.average_origins = std::move(origins);
+  return in;
+}
+
 // Fig. 9 from a replicated study: the two seeds of eps_bar = 0 become one curve (the mean row by
 // row, the band their pooled error: here their spread, sqrt(0.02 / 2) = 0.1, not the runs' own
 // 0.01), beside the single run of eps_bar = 36.81; energies ascending.
@@ -33,11 +40,8 @@ TEST(ConcentrationFigure, PoolsReplicasRowByRow) {
   std::filesystem::create_directories(dir);
   const FigureMaker make = figure_maker("concentration-dense");
   ASSERT_TRUE(make);
-  const auto vars = make({{average(36.81, 1, {0.2, 0.2}), average(0.0, 1, {0.1, 0.3}), average(0.0, 2, {0.3, 0.5})},
-                          {"a.json", "b.json", "c.json"},
-                          {},
-                          {},
-                          {}},
+  const auto vars = make(averages_in({average(36.81, 1, {0.2, 0.2}), average(0.0, 1, {0.1, 0.3}), average(0.0, 2, {0.3, 0.5})},
+                                     {"a.json", "b.json", "c.json"}),
                          dir.string());
   EXPECT_EQ(vars.at("runs"), "2");
   EXPECT_EQ(vars.at("energies"), "'0 36.81'");
@@ -58,7 +62,7 @@ TEST(ConcentrationFigure, PoolsReplicasRowByRow) {
   EXPECT_NEAR(rows[2][1], 0.2, 1e-12);
   EXPECT_NEAR(rows[2][2], 0.01, 1e-9);
   // The same seed twice is one run given twice, not two replicas.
-  EXPECT_THROW(make({{average(0.0, 1, {0.1, 0.3}), average(0.0, 1, {0.1, 0.3})}, {"a.json", "b.json"}, {}, {}, {}},
+  EXPECT_THROW(make(averages_in({average(0.0, 1, {0.1, 0.3}), average(0.0, 1, {0.1, 0.3})}, {"a.json", "b.json"}),
                     dir.string()),
                std::invalid_argument);
   std::filesystem::remove_all(dir);

@@ -131,14 +131,14 @@ TEST(Replicas, FitsPoolThemIntoOnePointPerHematocrit) {
   for (const double phi : phis)
     for (std::int64_t s = 1; s <= 3; ++s)
       runs.push_back(run(s, phi, static_cast<int>(phi * 45), phi * (0.8 - 1.2 * phi) + 0.002 * double(s - 2), 0.001));
-  const json fit = fit::optimal_hematocrit(runs);
-  ASSERT_EQ(fit["groups"].size(), 1u);
-  EXPECT_EQ(fit["groups"][0]["points"], 5);
+  const results::OptimumFit fit = fit::optimal_hematocrit(runs);
+  ASSERT_EQ(fit.groups.size(), 1u);
+  EXPECT_EQ(fit.groups[0].data.size(), 5u);
   // Each fitted point names its seeds and their spread (here 0.002 between neighbouring seeds).
-  const json& point = fit["groups"][0]["data"][0];
-  EXPECT_EQ(point["seeds"], json({1, 2, 3}));
-  EXPECT_NEAR(point["replica_sd"].get<double>(), 0.002, 1e-12);
-  EXPECT_NEAR(fit["groups"][0]["phi_star"]["mean"].get<double>(), 1.0 / 3.0, 1e-6);
+  const results::FitPoint& point = fit.groups[0].data[0];
+  EXPECT_EQ(point.seeds, (std::vector<long>{1, 2, 3}));
+  EXPECT_NEAR(*point.replica_sd, 0.002, 1e-12);
+  EXPECT_NEAR(fit.groups[0].star->mean, 1.0 / 3.0, 1e-6);
 }
 
 }  // namespace

@@ -155,7 +155,10 @@ TEST(Tradeoff, FigureTablesHoldEveryChangeAndTheReplicaSpread) {
   std::filesystem::create_directories(dir);
   const plot::FigureMaker make = plot::figure_maker("tradeoff");
   ASSERT_TRUE(make);
-  const auto vars = make({{}, {}, {tradeoff(runs)}, {"t.json"}, {}}, dir.string());
+  plot::Inputs fit_in;
+  fit_in.fits = {tradeoff(runs)};
+  fit_in.fit_origins = {"t.json"};
+  const auto vars = make(fit_in, dir.string());
   EXPECT_EQ(vars.at("cases"), "1");
   std::ifstream table(dir / "tradeoff.dat"), replicas(dir / "tradeoff-replicas.dat");
   std::string line, rows;
@@ -173,7 +176,10 @@ TEST(Tradeoff, FigureTablesHoldEveryChangeAndTheReplicaSpread) {
   double flux_sd = 0;
   replicas >> flux_sd;
   EXPECT_NEAR(flux_sd, 100 * 0.02 / 0.22, 1e-4);
-  EXPECT_THROW(make({{runs[0]}, {"avg.json"}, {}, {}, {}}, dir.string()), std::invalid_argument);
+  plot::Inputs average_in;
+  average_in.averages = {runs[0]};
+  average_in.average_origins = {"avg.json"};
+  EXPECT_THROW(make(average_in, dir.string()), std::invalid_argument);
   std::filesystem::remove_all(dir);
 }
 

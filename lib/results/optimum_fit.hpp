@@ -1,0 +1,63 @@
+#pragma once
+// The seed's fitted optima (fit/optima.hpp) as types: one group per set of runs that differ only
+// in the fitted variable, with its pooled data points, the fitted polynomial and, for an
+// interior extreme, where it lies and its value. results/optimum_fit_file.hpp reads and writes
+// them.
+#include <optional>
+#include <string>
+#include <vector>
+
+#include "results/average.hpp"
+
+namespace rbc::results {
+
+enum class OptimumKind {
+  optimal_hematocrit,  ///< Qc/Q0 against phi, per (Ca, eps_bar, lambda, numerics)
+  optimal_adhesion,    ///< max Qc/Q0 against eps_bar, per (Ca, lambda, numerics)
+  minimal_viscosity,   ///< [eta] against eps_bar, per (Ca, lambda, phi, numerics)
+};
+
+/// What a group's runs share: their case without the seed. The eps_bar fits span adhesion_energy
+/// and reynolds (Re is lowered where strong adhesion stiffens the membrane); the viscosity fit
+/// fixes the achieved hematocrit instead (to 0.001).
+struct GroupCase {
+  Case case_;
+  bool spans_adhesion = false;
+  std::optional<double> hematocrit;
+};
+
+/// A pooled point of the group's data: x is phi or eps_bar, y the fitted observable.
+struct FitPoint {
+  double x = 0;
+  double y = 0;
+  double stderr_ = 0;
+  std::vector<long> seeds;           ///< placement seeds pooled (points made of averages)
+  std::optional<double> replica_sd;  ///< their spread, with two seeds or more
+};
+
+struct FitGroup {
+  GroupCase key;
+  std::vector<FitPoint> data;        ///< ascending x
+  std::string shape;                 ///< "interior", "rising", "falling" or "too few points"
+  std::vector<double> coefficients;  ///< in powers of x (or ln x); empty with too few points
+  std::optional<double> chi2_per_dof;
+  std::optional<Estimate> star;      ///< where an interior extreme lies (phi* or eps_bar*)
+  std::optional<Estimate> extreme;   ///< the observable there
+};
+
+/// What rbc-fit records of the command that made a file.
+struct FitProvenance {
+  std::string version;
+  std::string command;
+  std::string date;
+};
+
+struct OptimumFit {
+  OptimumKind kind = OptimumKind::optimal_hematocrit;
+  std::string model;
+  std::vector<FitGroup> groups;
+  std::vector<std::string> inputs;
+  FitProvenance provenance;
+};
+
+}  // namespace rbc::results
