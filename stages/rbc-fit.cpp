@@ -27,13 +27,15 @@
 #include "io/provenance.hpp"
 #include "results/average_file.hpp"
 #include "results/optimum_fit_file.hpp"
+#include "results/table_one_file.hpp"
+#include "results/tradeoff_file.hpp"
 #include "run/stage.hpp"
 #include "units/scene.hpp"
 
 namespace {
 
 
-nlohmann::json table_one(const std::string& path, double tolerance) {
+rbc::results::TableOneFit table_one(const std::string& path, double tolerance) {
   toml::table t;
   try {
     t = toml::parse_file(path);
@@ -161,8 +163,8 @@ int main(int argc, char** argv) {
       optimum.provenance = {p.version, p.command, p.date};
       fit = rbc::results::to_json(optimum);
     } else {
-      if (kind == "table1") fit = table_one(inputs.front(), tolerance);
-      if (kind == "tradeoff") fit = rbc::fit::tradeoff(rbc::results::read_averages(inputs));
+      if (kind == "table1") fit = rbc::results::to_json(table_one(inputs.front(), tolerance));
+      if (kind == "tradeoff") fit = rbc::results::to_json(rbc::fit::tradeoff(rbc::results::read_averages(inputs)));
       fit["inputs"] = inputs;
       fit["provenance"] = {{"version", p.version}, {"command", p.command}, {"date", p.date}};
     }
@@ -170,7 +172,7 @@ int main(int argc, char** argv) {
     std::ofstream(output.partial()) << fit.dump(1) << "\n";
     if (!table.empty()) {
       rbc::io::OutputFile markdown(table, overwrite);
-      std::ofstream(markdown.partial()) << rbc::fit::tradeoff_markdown(fit);
+      std::ofstream(markdown.partial()) << rbc::fit::tradeoff_markdown(rbc::results::tradeoff_from_json(fit, out));
       markdown.commit();
     }
     output.commit();

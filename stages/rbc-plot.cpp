@@ -9,6 +9,7 @@
 #include "plot/figure.hpp"
 #include "results/average_file.hpp"
 #include "results/optimum_fit_file.hpp"
+#include "results/tradeoff_file.hpp"
 #include "run/stage.hpp"
 
 namespace fs = std::filesystem;
@@ -58,8 +59,8 @@ int main(int argc, char** argv) {
         in.optima.push_back(rbc::io::with_remake_hint(path, [&] { return rbc::results::optimum_fit_from_json(j, path); }));
         in.optimum_origins.push_back(path);
       } else if (j.is_object() && j.contains("fit")) {
-        in.fits.push_back(std::move(j));
-        in.fit_origins.push_back(path);
+        // Another fit: the tradeoff's, or a kind no figure takes (refused by the reader).
+        in.tradeoffs.push_back(rbc::io::with_remake_hint(path, [&] { return rbc::results::tradeoff_from_json(j, path); }));
       } else {
         in.averages.push_back(rbc::io::with_remake_hint(path, [&] { return rbc::results::average_from_json(j, path); }));
         in.average_origins.push_back(path);

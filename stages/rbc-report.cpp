@@ -13,6 +13,7 @@
 #include "io/output_file.hpp"
 #include "plot/figure.hpp"
 #include "results/average_file.hpp"
+#include "results/table_one_file.hpp"
 #include "run/stage.hpp"
 #include "study/products.hpp"
 
@@ -89,40 +90,34 @@ std::string cost_html(const std::vector<std::string>& runs, const std::string& p
 
 // Table 1 of the seed with our fit of eps_bar against the AFM energy (rbc-fit table1).
 // Table 1 read exactly: the ratio most rows share, and which printed eps_bar match an energy at it.
-std::string exact_reading_html(const nlohmann::json& t) {
-  if (!t.contains("exact_reading")) return "";
-  const nlohmann::json& x = t["exact_reading"];
+std::string exact_reading_html(const rbc::results::TableOneFit& t) {
+  const rbc::results::ExactReading& x = t.exact_reading;
   std::string where;
-  for (const auto& m : x["eps_bar"])
-    where += fmt::format("{}{} (row {}): {}", where.empty() ? "" : "; ", m["eps_bar"].get<double>(), m["printed_in_row"].get<int>() + 1,
-                         m["energy_of_row"].is_null() ? fmt::format("no row's energy (it would be {:.4g} uJ/m^2)",
-                                                                    m["energy_at_exact_ratio_uJ_m2"].get<double>())
-                                                      : fmt::format("row {}'s energy", m["energy_of_row"].get<int>() + 1));
+  for (const auto& m : x.eps_bar)
+    where += fmt::format("{}{} (row {}): {}", where.empty() ? "" : "; ", m.eps_bar, m.printed_in_row + 1,
+                         m.energy_of_row ? fmt::format("row {}'s energy", *m.energy_of_row + 1)
+                                         : fmt::format("no row's energy (it would be {:.4g} uJ/m^2)", m.energy_at_exact_ratio_uj_m2));
   return fmt::format("<p>Read exactly, {} rows share eps_bar / |E| = {:.4g} (kappa = {:.3g} J), and {} of the {} printed eps_bar "
                      "match some row's energy at that ratio: {}.</p>\n",
-                     x["rows_sharing_it"].get<int>(), x["eps_bar_per_uJ_m2"].get<double>(), x["implied_kappa_J"].get<double>(),
-                     x["eps_bar_matching_some_energy"].get<int>(), x["eps_bar"].size(), where);
+                     x.rows_sharing_it, x.eps_bar_per_uj_m2, x.implied_kappa_j, x.eps_bar_matching_some_energy, x.eps_bar.size(), where);
 }
 
 std::string table1_html(const std::string& path) {
   if (path.empty()) return "";
-  const nlohmann::json t = rbc::io::read_json_file(path);
+  const rbc::results::TableOneFit t = rbc::results::read_table_one(path);
   std::string rows;
-  for (const auto& r : t["rows"])
+  for (const auto& r : t.rows)
     rows += fmt::format("<tr><td>{}</td><td>{}</td><td>{}</td><td>{:.1f}</td><td>{:.3g}</td><td>{:.0f} %</td><td>{}</td></tr>\n",
-                        r["fibrinogen_mg_ml"].get<double>(), r["energy_uJ_m2"].get<double>(),
-                        r["eps_bar"].get<double>(), r["eps_bar_per_uJ_m2"].get<double>(),
-                        r["fitted"].get<double>(), 100 * r["relative_residual"].get<double>(),
-                        r["off_the_line"].get<bool>() ? "off the line" : "on it");
+                        r.fibrinogen_mg_ml, r.energy_uj_m2, r.eps_bar, r.eps_bar_per_uj_m2, r.fitted, 100 * r.relative_residual,
+                        r.off_the_line ? "off the line" : "on it");
   return fmt::format(
       "<h2>Table 1: fibrinogen, adhesion energy, eps_bar</h2>\n<p>The seed's rows with eps_bar / |E| "
       "and a fit through the origin, k = {:.4g} per uJ/m^2 (bending rigidity implied at R0 = {} um: "
       "{:.3g} J = {:.3g} kT): rows more than {:.0f} % off the line are flagged ({} of {}).</p>\n"
       "<table>\n<tr><th>fibrinogen (mg/ml)</th><th>E (uJ/m^2)</th><th>eps_bar (seed)</th>"
       "<th>eps_bar / |E|</th><th>k |E| (fit)</th><th>off by</th><th></th></tr>\n{}</table>\n",
-      t["k_per_uJ_m2"]["mean"].get<double>(), t["radius_um"].get<double>(),
-      t["implied_kappa_J"].get<double>(), t["implied_kappa_kT_310K"].get<double>(),
-      100 * t["tolerance"].get<double>(), t["rows_off_the_line"].get<int>(), t["rows"].size(), rows) +
+      t.k_per_uj_m2.mean, t.radius_um, t.implied_kappa_j, t.implied_kappa_kt_310k, 100 * t.tolerance, t.rows_off_the_line,
+      t.rows.size(), rows) +
          exact_reading_html(t);
 }
 

@@ -9,8 +9,9 @@
 // uJ/m^2, kappa = 4.0e-19 J at R0 = 3 um), and for every printed eps_bar the row, if any, whose
 // energy it matches at that ratio -- so a column shifted against the energies shows as eps_bar
 // values that match another row's energy.
-#include <nlohmann/json.hpp>
 #include <span>
+
+#include "results/table_one.hpp"
 
 namespace rbc::fit {
 
@@ -21,6 +22,6 @@ struct TableOneRow {
 };
 
 /// radius_um: the R0 the seed's mapping used (its W = 22.5 um with W/R0 = 7.5: 3 um).
-nlohmann::json table_one_fit(std::span<const TableOneRow> rows, double radius_um, double tolerance);
+results::TableOneFit table_one_fit(std::span<const TableOneRow> rows, double radius_um, double tolerance);
 
 }  // namespace rbc::fit

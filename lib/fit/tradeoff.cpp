@@ -8,6 +8,7 @@
 
 #include "analysis/replicas.hpp"
 #include "results/average_file.hpp"
+#include "results/tradeoff.hpp"
 
 namespace rbc::fit {
 namespace {
@@ -60,72 +61,76 @@ double profile_difference(const results::Profile& a, const results::Profile& b) 
   return mean > 0 ? std::sqrt(sum / static_cast<double>(ya.size())) / mean : NAN;
 }
 
-json relative_change(const std::optional<results::Estimate>& x, const std::optional<results::Estimate>& reference) {
-  if (!x || !reference) return nullptr;
+std::optional<results::Estimate> relative_change(const std::optional<results::Estimate>& x,
+                                                 const std::optional<results::Estimate>& reference) {
+  if (!x || !reference) return std::nullopt;
   const double r = reference->mean;
-  return {{"mean", (x->mean - r) / r}, {"stderr", std::hypot(x->stderr_, reference->stderr_) / std::abs(r)}};
+  return results::Estimate{(x->mean - r) / r, std::hypot(x->stderr_, reference->stderr_) / std::abs(r), std::nullopt};
 }
 
 using Observable = std::optional<results::Estimate> results::Average::*;
 
-json optional_json(const std::optional<results::Estimate>& e) { return e ? results::to_json(*e) : json(nullptr); }
+// Knob values are numbers or names; inside the analysis they stay JSON values (compared and
+// ordered by their text), in the result they are results::KnobValue.
+results::KnobValue knob_of(const json& v) {
+  if (v.is_string()) return v.get<std::string>();
+  return v.get<double>();
+}
 
 // Replicas: the runs at the centre that differ only in the placement seed. Their spread is
 // the run-to-run variation of one realisation (the arrangement of a few cells), the floor below
 // which a knob's change is not resolved by single runs.
-json replica_spread(const std::vector<Run>& runs, Observable observable) {
+std::optional<results::ReplicaSpread> replica_spread(const std::vector<Run>& runs, Observable observable) {
   std::vector<double> x, stderrs;
   for (Run r : runs)
     if (const auto& e = r->*observable) {
       x.push_back(e->mean);
       stderrs.push_back(e->stderr_);
     }
-  if (x.size() < 2) return nullptr;
+  if (x.size() < 2) return std::nullopt;
   const analysis::Pooled p = analysis::pool_estimate(x, stderrs);
-  return {{"mean", p.mean},
-          {"relative_sd", p.spread / std::abs(p.mean)},
-          {"relative_stderr", p.typical / std::abs(p.mean)}};
+  return results::ReplicaSpread{p.mean, p.spread / std::abs(p.mean), p.typical / std::abs(p.mean)};
 }
 
 // One knob value against the knob's finest value, over every case and seed that has both.
 struct PairedChanges {
   std::string knob;
   json value, finest;
-  std::vector<json> flux, viscosity;  // relative_change of each pair (null where unmeasured)
+  std::vector<std::optional<results::Estimate>> flux, viscosity;  // each pair's relative change
   std::size_t cases = 0;
 };
 
 // Mean of the pairs' changes with its standard error (sample sd / sqrt(pairs)), the sd, and one
 // pair's typical error from its two runs' block averages (root mean square): an sd far above
 // that error is the runs' trajectories parting, not the knob.
-json paired_summary(const std::vector<json>& changes) {
+std::optional<results::PairedSummary> paired_summary(const std::vector<std::optional<results::Estimate>>& changes) {
   std::vector<double> x, e;
-  for (const json& c : changes)
-    if (c.is_object()) {
-      x.push_back(c["mean"].get<double>());
-      e.push_back(c["stderr"].get<double>());
+  for (const auto& c : changes)
+    if (c) {
+      x.push_back(c->mean);
+      e.push_back(c->stderr_);
     }
-  if (x.empty()) return nullptr;
+  if (x.empty()) return std::nullopt;
   const double n = static_cast<double>(x.size());
   double mean = 0, e2 = 0;
   for (std::size_t k = 0; k < x.size(); ++k) {
     mean += x[k] / n;
     e2 += e[k] * e[k] / n;
   }
-  json out = {{"mean", mean}, {"pair_stderr", std::sqrt(e2)}, {"sd", nullptr}, {"stderr", nullptr}};
+  results::PairedSummary out{mean, std::sqrt(e2), std::nullopt, std::nullopt};
   if (x.size() > 1) {
     double ss = 0;
     for (const double v : x) ss += (v - mean) * (v - mean);
     const double sd = std::sqrt(ss / (n - 1));
-    out["sd"] = sd;
-    out["stderr"] = sd / std::sqrt(n);
+    out.sd = sd;
+    out.stderr_ = sd / std::sqrt(n);
   }
   return out;
 }
 
 }  // namespace
 
-json tradeoff(const std::vector<results::Average>& averages) {
+results::Tradeoff tradeoff(const std::vector<results::Average>& averages) {
   // Physical cases: runs alike in Ca, lambda, eps_bar and (to 0.02) phi.
   std::map<std::vector<double>, std::vector<Run>> cases;
   for (const results::Average& a : averages) {
@@ -133,7 +138,8 @@ json tradeoff(const std::vector<results::Average>& averages) {
     cases[{a.case_.capillary, a.case_.viscosity_contrast, a.case_.adhesion_energy, std::round(a.hematocrit / 0.02)}]
         .push_back(&a);
   }
-  json groups = json::array(), replica_groups = json::array();
+  results::Tradeoff out;
+  out.model = "one knob at a time around the centre; changes relative to the knob's finest value";
   std::vector<PairedChanges> paired;  // in order of first appearance
   for (const auto& [key, runs] : cases) {
     // The centre: each knob's most frequent value (every knob's series passes through it).
@@ -159,8 +165,7 @@ json tradeoff(const std::vector<results::Average>& averages) {
     std::int64_t centre_seed = by_seed.begin()->first;
     for (const auto& [seed, list] : by_seed)
       if (list.size() > by_seed[centre_seed].size()) centre_seed = seed;
-    const json case_json = {{"capillary", key[0]}, {"viscosity_contrast", key[1]}, {"adhesion_energy", key[2]},
-                            {"hematocrit", runs.front()->hematocrit}};
+    const results::TradeoffCase physical{key[0], key[1], key[2], runs.front()->hematocrit};
     // Replicas at the centre, then at each knob value away from it that has several seeds
     // (whether a longer run or a longer channel narrows the spread).
     std::vector<std::pair<std::string, json>> settings{{"", nullptr}};
@@ -182,12 +187,12 @@ json tradeoff(const std::vector<results::Average>& averages) {
         if (alike) replicas.push_back(r);
       }
       if (replicas.size() > 1)
-        replica_groups.push_back({{"case", case_json},
-                                  {"knob", knob.empty() ? json(nullptr) : json(knob)},
-                                  {"value", value},
-                                  {"seeds", replicas.size()},
-                                  {"flux_ratio", replica_spread(replicas, &results::Average::flux_ratio)},
-                                  {"normalized_viscosity", replica_spread(replicas, &results::Average::normalized_viscosity)}});
+        out.replicas.push_back({physical,
+                                knob.empty() ? std::nullopt : std::optional<std::string>(knob),
+                                knob.empty() ? std::nullopt : std::optional<results::KnobValue>(knob_of(value)),
+                                replicas.size(),
+                                replica_spread(replicas, &results::Average::flux_ratio),
+                                replica_spread(replicas, &results::Average::normalized_viscosity)});
     }
     for (const Knob& k : knobs()) {
       // The runs of one seed that differ from the centre in this knob only, coarsest first.
@@ -229,41 +234,25 @@ json tradeoff(const std::vector<results::Average>& averages) {
           }
         }
       }
-      json list = json::array();
+      results::KnobSeries group{physical, k.key, {}, knob_of(knob_value(finest, k.key)), {}};
+      for (const auto& [name, value] : centre) group.centre[name] = knob_of(value);
       for (Run r : series) {
         const double strain = r->strain;
-        list.push_back({{"value", knob_value(*r, k.key)},
-                        {"flux_ratio", optional_json(r->flux_ratio)},
-                        {"normalized_viscosity", optional_json(r->normalized_viscosity)},
-                        {"flux_ratio_change", relative_change(r->flux_ratio, finest.flux_ratio)},
-                        {"viscosity_change", relative_change(r->normalized_viscosity, finest.normalized_viscosity)},
-                        {"concentration_difference", profile_difference(r->concentration_profile, finest.concentration_profile)},
-                        {"cpu_seconds_per_strain", r->cost->cpu_seconds / strain},
-                        {"quality", results::to_json(r->quality)},
-                        {"strain", strain}});
+        const double l2 = profile_difference(r->concentration_profile, finest.concentration_profile);
+        group.runs.push_back({knob_of(knob_value(*r, k.key)), r->flux_ratio, r->normalized_viscosity,
+                              relative_change(r->flux_ratio, finest.flux_ratio),
+                              relative_change(r->normalized_viscosity, finest.normalized_viscosity),
+                              std::isfinite(l2) ? std::optional<double>(l2) : std::nullopt,
+                              r->cost->cpu_seconds / strain, r->quality, strain});
       }
-      groups.push_back({{"case", case_json},
-                        {"knob", k.key},
-                        {"centre", centre},
-                        {"finest", knob_value(finest, k.key)},
-                        {"runs", list}});
+      out.groups.push_back(std::move(group));
     }
   }
-  if (groups.empty()) throw std::invalid_argument("tradeoff: no knob is varied around a common centre");
-  json paired_json = json::array();
+  if (out.groups.empty()) throw std::invalid_argument("tradeoff: no knob is varied around a common centre");
   for (const PairedChanges& p : paired)
-    paired_json.push_back({{"knob", p.knob},
-                           {"value", p.value},
-                           {"finest", p.finest},
-                           {"pairs", p.flux.size()},
-                           {"cases", p.cases},
-                           {"flux_ratio_change", paired_summary(p.flux)},
-                           {"viscosity_change", paired_summary(p.viscosity)}});
-  return {{"fit", "tradeoff"},
-          {"model", "one knob at a time around the centre; changes relative to the knob's finest value"},
-          {"groups", groups},
-          {"replicas", replica_groups},
-          {"paired", paired_json}};
+    out.paired.push_back({p.knob, knob_of(p.value), knob_of(p.finest), p.flux.size(), p.cases,
+                          paired_summary(p.flux), paired_summary(p.viscosity)});
+  return out;
 }
 
 }  // namespace rbc::fit

@@ -13,19 +13,15 @@
 // Qc/Q0 and [eta]) is the run-to-run variation of single runs, at the centre and at any knob
 // value run with several seeds. The knobs' series stay at the centre's seed; the paired summary
 // pools every seed whose own series reaches the finest value, over all cases, per knob value.
-#include <nlohmann/json.hpp>
 #include <string>
 #include <vector>
 
 #include "results/average.hpp"
+#include "results/tradeoff.hpp"
 
 namespace rbc::fit {
 
-/// {"fit": "tradeoff", "groups": [{"case", "knob", "centre", "finest", "runs": [...]}],
-///  "replicas": [{"case", "knob" (null at the centre), "value", "seeds", "flux_ratio",
-///                "normalized_viscosity"}],
-///  "paired": [{"knob", "value", "finest", "pairs", "cases", "flux_ratio_change",
-///              "viscosity_change"}]}  (changes: mean, sd, stderr of the mean, pair_stderr).
-nlohmann::json tradeoff(const std::vector<results::Average>& averages);
+/// The knobs' series per case, the replicas' spread and the paired summary (results/tradeoff.hpp).
+results::Tradeoff tradeoff(const std::vector<results::Average>& averages);
 
 }  // namespace rbc::fit

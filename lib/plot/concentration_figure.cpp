@@ -15,7 +15,7 @@
 namespace rbc::plot {
 
 std::map<std::string, std::string> concentration_figure(const Inputs& in, const std::string& dir) {
-  if (in.averages.empty() || !in.fits.empty() || !in.raws.empty())
+  if (in.averages.empty() || !in.optima.empty() || !in.tradeoffs.empty() || !in.raws.empty())
     throw std::invalid_argument("figure concentration-dense takes avg.json files");
   for (std::size_t i = 0; i < in.averages.size(); ++i)
     if (in.averages[i].cells == 0)

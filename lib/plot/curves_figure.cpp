@@ -52,8 +52,7 @@ std::map<std::string, std::string> curves_figure(const CurvesSpec& spec, const I
   // panel value -> curve value -> points (x, y, err)
   std::map<double, std::map<double, std::vector<std::array<double, 3>>>> panels;
   const results::OptimumFit* fit = nullptr;
-  if (!in.fits.empty())
-    throw std::invalid_argument(in.fit_origins.front() + ": figure " + spec.name + " takes no " + in.fits.front().value("fit", "") + " fit");
+  if (!in.tradeoffs.empty()) throw std::invalid_argument("figure " + spec.name + " takes no tradeoff fit");
   for (std::size_t i = 0; i < in.optima.size(); ++i) {
     const results::OptimumFit& d = in.optima[i];
     if (d.kind == results::OptimumKind::optimal_adhesion || fit)

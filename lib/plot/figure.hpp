@@ -1,7 +1,6 @@
 #pragma once
 // A figure: the tables behind it, written from avg.json/fit files (or, for figures of shapes
 // and time series, raw.h5 files), and the gnuplot variables its script figures/<name>.gp reads.
-#include <nlohmann/json.hpp>
 #include <functional>
 #include <map>
 #include <string>
@@ -9,6 +8,7 @@
 
 #include "results/average.hpp"
 #include "results/optimum_fit.hpp"
+#include "results/tradeoff.hpp"
 
 namespace rbc::plot {
 
@@ -17,10 +17,9 @@ struct Inputs {
   std::vector<std::string> average_origins;  ///< their paths
   std::vector<results::OptimumFit> optima;   ///< fits of the optima (rbc-fit hematocrit, ...)
   std::vector<std::string> optimum_origins;  ///< their paths
-  std::vector<nlohmann::json> fits;          ///< other rbc-fit files (tradeoff), in order
-  std::vector<std::string> fit_origins;      ///< their paths
+  std::vector<results::Tradeoff> tradeoffs;  ///< rbc-fit tradeoff files
   std::vector<std::string> raws;             ///< raw.h5 files, in command-line order
-  bool no_tables() const { return averages.empty() && optima.empty() && fits.empty(); }
+  bool no_tables() const { return averages.empty() && optima.empty() && tradeoffs.empty(); }
 };
 
 /// Writes the figure's tables into `table_dir`; returns gnuplot variables (name -> value text).

@@ -16,7 +16,7 @@ namespace rbc::plot {
 
 std::map<std::string, std::string> flux_adhesion_figure(const std::string& name, const Inputs& in, const std::string& dir) {
   using results::OptimumKind;
-  if (in.optima.size() != 2 || !in.fits.empty() || !in.averages.empty() || !in.raws.empty() ||
+  if (in.optima.size() != 2 || !in.tradeoffs.empty() || !in.averages.empty() || !in.raws.empty() ||
       in.optima[0].kind == in.optima[1].kind)
     throw std::invalid_argument("figure " + name + " takes one optimal_hematocrit and one optimal_adhesion fit");
   const bool first_maxima = in.optima[0].kind == OptimumKind::optimal_hematocrit;

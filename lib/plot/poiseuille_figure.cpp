@@ -11,7 +11,7 @@
 namespace rbc::plot {
 
 std::map<std::string, std::string> poiseuille_figure(const Inputs& in, const std::string& dir) {
-  if (in.averages.size() != 1 || !in.fits.empty() || !in.raws.empty())
+  if (in.averages.size() != 1 || !in.optima.empty() || !in.tradeoffs.empty() || !in.raws.empty())
     throw std::invalid_argument("figure poiseuille takes exactly one avg.json");
   const results::Average& avg = in.averages.front();
   if (avg.cells != 0)

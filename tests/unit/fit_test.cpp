@@ -11,6 +11,7 @@
 #include "fit/optima.hpp"
 #include "fit/polynomial_fit.hpp"
 #include "fit/table_one.hpp"
+#include "results/table_one_file.hpp"
 
 namespace rbc::fit {
 namespace {
@@ -123,14 +124,20 @@ TEST(OptimalAdhesion, RecoversTheOptimumInLogEpsWithHonestErrors) {
 
 TEST(TableOne, AProportionalTableFitsAndTheSeedsDoesNot) {
   const std::vector<TableOneRow> exact{{1, -2.0, 40.0}, {2, -3.0, 60.0}, {3, -5.0, 100.0}};
-  const json e = table_one_fit(exact, 3.0, 0.1);
+  // As the fit file holds it (results/table_one_file.hpp), which reads back unchanged.
+  const auto as_file = [](const results::TableOneFit& t) {
+    const json j = results::to_json(t);
+    EXPECT_EQ(results::to_json(results::table_one_from_json(j, "round trip")), j);
+    return j;
+  };
+  const json e = as_file(table_one_fit(exact, 3.0, 0.1));
   EXPECT_NEAR(e["k_per_uJ_m2"]["mean"].get<double>(), 20.0, 1e-12);
   EXPECT_EQ(e["rows_off_the_line"], 0);
   // kappa = R0^2 / k = 9 um^2 / (20 per uJ/m^2) = 4.5e-19 J.
   EXPECT_NEAR(e["implied_kappa_J"].get<double>(), 4.5e-19, 1e-30);
   const std::vector<TableOneRow> seed{{0.89, -1.88, 42.3}, {2.39, -3.748, 61.1},
                                       {4.167, -4.92, 84.33}, {8.09, -6.56, 147.7}};
-  const json s = table_one_fit(seed, 3.0, 0.1);
+  const json s = as_file(table_one_fit(seed, 3.0, 0.1));
   EXPECT_NEAR(s["k_per_uJ_m2"]["mean"].get<double>(), 19.95, 0.01);
   EXPECT_EQ(s["rows_off_the_line"], 4);  // eps_bar / |E| runs 22.5, 16.3, 17.1, 22.5
   // Read exactly: rows 1 and 4 share 22.5 (kappa = 9 / 22.5 = 4.0e-19 J), and of the printed

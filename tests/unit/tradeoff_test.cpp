@@ -13,6 +13,7 @@
 #include "fit/tradeoff.hpp"
 #include "fit/tradeoff_table.hpp"
 #include "average_fixture.hpp"
+#include "results/tradeoff_file.hpp"
 #include "plot/figure.hpp"
 
 namespace rbc::fit {
@@ -42,11 +43,18 @@ results::Average run(double radius, double reynolds, double flux, double cpu, do
           {"cost", {{"cpu_seconds", cpu}, {"wall_seconds", cpu}}}});
 }
 
+// The tradeoff as its fit file holds it (results/tradeoff_file.hpp), read back for the tables.
+json as_file(const std::vector<results::Average>& runs) {
+  const json j = results::to_json(tradeoff(runs));
+  EXPECT_EQ(results::to_json(results::tradeoff_from_json(j, "round trip")), j);
+  return j;
+}
+
 TEST(Tradeoff, EachKnobAgainstItsFinestValueAroundTheCentre) {
   // Centre R0 = 8, Re = 1; R0 series 5, 8, 15 and Re series 0.1, 1.
   const std::vector<results::Average> runs{run(5, 1, 0.19, 10), run(8, 1, 0.20, 100), run(15, 1, 0.21, 1000, 1.1),
                                run(8, 0.1, 0.205, 1000)};
-  const json t = tradeoff(runs);
+  const json t = as_file(runs);
   ASSERT_EQ(t["groups"].size(), 2u);
   const json& r0 = t["groups"][0]["knob"] == "radius_lattice" ? t["groups"][0] : t["groups"][1];
   const json& re = t["groups"][0]["knob"] == "reynolds" ? t["groups"][0] : t["groups"][1];
@@ -62,7 +70,7 @@ TEST(Tradeoff, EachKnobAgainstItsFinestValueAroundTheCentre) {
   // The finest profile is 1.1x the others: a 1/1.1 - 1 = -9.1 % relative difference everywhere.
   EXPECT_NEAR(coarse["concentration_difference"].get<double>(), 1 - 1 / 1.1, 1e-3);
   EXPECT_NEAR(re["runs"][0]["flux_ratio_change"]["mean"].get<double>(), 0.20 / 0.205 - 1, 1e-12);
-  EXPECT_NE(tradeoff_markdown(t).find("(finest)"), std::string::npos);
+  EXPECT_NE(tradeoff_markdown(results::tradeoff_from_json(t, "test")).find("(finest)"), std::string::npos);
   // Stability columns come from a run's quality.
   std::vector<results::Average> with_quality = runs;
   with_quality[0].quality = {0.0123, 0.0456, 0.0789, 0.0, 20, true};
@@ -79,7 +87,7 @@ TEST(Tradeoff, ReplicasAtTheCentreGiveTheRunToRunSpreadAndStayOutOfTheSeries) {
   const std::vector<results::Average> runs{run(5, 1, 0.19, 10),           run(8, 1, 0.20, 100), run(15, 1, 0.21, 1000),
                                run(8, 1, 0.22, 100, 1, 2),    run(8, 1, 0.24, 100, 1, 3, 2.3),
                                run(15, 1, 0.30, 1000, 1, 2)};  // another seed's R0 = 15: no finest
-  const json t = tradeoff(runs);
+  const json t = as_file(runs);
   ASSERT_EQ(t["groups"].size(), 1u);
   const json& r0 = t["groups"][0];
   ASSERT_EQ(r0["runs"].size(), 3u);  // seed 1 only
@@ -93,21 +101,21 @@ TEST(Tradeoff, ReplicasAtTheCentreGiveTheRunToRunSpreadAndStayOutOfTheSeries) {
   EXPECT_NEAR(rep["flux_ratio"]["relative_stderr"].get<double>(), 0.001 / 0.22, 1e-12);
   EXPECT_NEAR(rep["normalized_viscosity"]["mean"].get<double>(), 2.1, 1e-12);
   EXPECT_NEAR(rep["normalized_viscosity"]["relative_sd"].get<double>(), std::sqrt(0.03) / 2.1, 1e-12);
-  EXPECT_NE(tradeoff_markdown(t).find("run-to-run sd"), std::string::npos);
+  EXPECT_NE(tradeoff_markdown(results::tradeoff_from_json(t, "test")).find("run-to-run sd"), std::string::npos);
   const json& fine = t["replicas"][1];
   EXPECT_EQ(fine["knob"], "radius_lattice");
   EXPECT_EQ(fine["value"], 15.0);
   EXPECT_EQ(fine["seeds"], 2u);
   EXPECT_NEAR(fine["flux_ratio"]["mean"].get<double>(), 0.255, 1e-12);
   EXPECT_NEAR(fine["flux_ratio"]["relative_sd"].get<double>(), 0.09 / std::sqrt(2.0) / 0.255, 1e-12);
-  EXPECT_NE(tradeoff_markdown(t).find("| 25, 1, 0, 0.30 | radius_lattice 15 | 2 |"), std::string::npos);
+  EXPECT_NE(tradeoff_markdown(results::tradeoff_from_json(t, "test")).find("| 25, 1, 0, 0.30 | radius_lattice 15 | 2 |"), std::string::npos);
 }
 
 // The run length is a knob like the others (longer is finer).
 TEST(Tradeoff, RunLengthIsAKnob) {
   std::vector<results::Average> runs{run(8, 1, 0.20, 100), run(8, 1, 0.22, 400), run(5, 1, 0.19, 10)};
   runs[1].strain = runs[1].case_.strain = 200.0;
-  const json t = tradeoff(runs);
+  const json t = as_file(runs);
   ASSERT_EQ(t["groups"].size(), 2u);
   const json& length = t["groups"][0]["knob"] == "strain" ? t["groups"][0] : t["groups"][1];
   EXPECT_EQ(length["finest"], 200.0);
@@ -122,7 +130,7 @@ TEST(Tradeoff, PairedChangesPoolEverySeedThatReachesTheFinestValue) {
                                run(5, 1, 0.20, 10, 1, 2), run(8, 1, 0.22, 100, 1, 2), run(15, 1, 0.25, 1000, 1, 2),
                                run(8, 1, 0.23, 100, 1, 3),                              // a replica only
                                run(5, 1, 0.50, 10, 1, 4), run(8, 1, 0.60, 100, 1, 4)};  // no R0 = 15: left out
-  const json t = tradeoff(runs);
+  const json t = as_file(runs);
   ASSERT_EQ(t["paired"].size(), 2u);
   const json& coarse = t["paired"][0];
   EXPECT_EQ(coarse["knob"], "radius_lattice");
@@ -138,12 +146,12 @@ TEST(Tradeoff, PairedChangesPoolEverySeedThatReachesTheFinestValue) {
   const double ea = std::sqrt(2.0) * 0.001 / 0.21, eb = std::sqrt(2.0) * 0.001 / 0.25;
   EXPECT_NEAR(q["pair_stderr"].get<double>(), std::sqrt((ea * ea + eb * eb) / 2), 1e-12);
   EXPECT_NEAR(t["paired"][1]["flux_ratio_change"]["mean"].get<double>(), (0.20 / 0.21 + 0.22 / 0.25) / 2 - 1, 1e-12);
-  EXPECT_NE(tradeoff_markdown(t).find("| radius_lattice | 5 vs 15 | 2 (1) | -14.76 ± 5.24 % | 7.41 % |"), std::string::npos);
+  EXPECT_NE(tradeoff_markdown(results::tradeoff_from_json(t, "test")).find("| radius_lattice | 5 vs 15 | 2 (1) | -14.76 ± 5.24 % | 7.41 % |"), std::string::npos);
   // One pair: a mean without an sd.
-  const json single = tradeoff({run(5, 1, 0.19, 10), run(8, 1, 0.20, 100), run(15, 1, 0.21, 1000)});
+  const json single = as_file({run(5, 1, 0.19, 10), run(8, 1, 0.20, 100), run(15, 1, 0.21, 1000)});
   EXPECT_EQ(single["paired"][0]["pairs"], 1u);
   EXPECT_TRUE(single["paired"][0]["flux_ratio_change"]["sd"].is_null());
-  EXPECT_NE(tradeoff_markdown(single).find("| 1 (1) | -9.52 % | n/a |"), std::string::npos);
+  EXPECT_NE(tradeoff_markdown(results::tradeoff_from_json(single, "test")).find("| 1 (1) | -9.52 % | n/a |"), std::string::npos);
 }
 
 // The figure's tables: one row per non-finest run (|change| in %, its label), the replicas'
@@ -156,8 +164,7 @@ TEST(Tradeoff, FigureTablesHoldEveryChangeAndTheReplicaSpread) {
   const plot::FigureMaker make = plot::figure_maker("tradeoff");
   ASSERT_TRUE(make);
   plot::Inputs fit_in;
-  fit_in.fits = {tradeoff(runs)};
-  fit_in.fit_origins = {"t.json"};
+  fit_in.tradeoffs = {tradeoff(runs)};
   const auto vars = make(fit_in, dir.string());
   EXPECT_EQ(vars.at("cases"), "1");
   std::ifstream table(dir / "tradeoff.dat"), replicas(dir / "tradeoff-replicas.dat");
