@@ -63,7 +63,7 @@ endif()
 rbc_test(pipeline_stages pipeline pipeline/cell_free_test.cpp pipeline/bad_input_test.cpp
   pipeline/single_cell_test.cpp pipeline/stopping_test.cpp pipeline/fields_test.cpp
   pipeline/restart_test.cpp pipeline/xdmf_test.cpp pipeline/study_expansion_test.cpp pipeline/archive_test.cpp
-  pipeline/full_disk_test.cpp)
+  pipeline/full_disk_test.cpp pipeline/figures_test.cpp)
 target_compile_definitions(pipeline_stages PRIVATE RBC_BIN_DIR="${CMAKE_BINARY_DIR}/bin"
                                                    RBC_SOURCE_DIR="${CMAKE_SOURCE_DIR}"
                                                    RBC_BUILD_DIR="${CMAKE_BINARY_DIR}")
