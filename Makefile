@@ -54,9 +54,9 @@ ARCHIVE ?= results/$(PROFILE)
 # archive`, read by every expansion (the run tree's, else the archive's).
 SEEDS_FILE := $(RUNS)/seeds.json
 SEEDS_READ := $(firstword $(wildcard $(SEEDS_FILE) $(ARCHIVE)/seeds.json))
-# Every study but table1 (which has no runs); `make study-NAME` makes what a study declares
+# Every study (study/seed/ holds the seed's numbers, not studies); `make study-NAME` makes what a study declares
 # (its [[product]] entries), or its runs' averages. A figure's runs are those of its study.
-STUDIES := $(filter-out table1,$(basename $(notdir $(wildcard study/*.toml))))
+STUDIES := $(basename $(notdir $(wildcard study/*.toml)))
 # The figures, in the report's order: the studies that say `figure = N` (the seed's figures
 # 1-15, then the two validation figures), each drawing the study's own product NAME.pdf.
 FIGURES := $(shell for f in study/*.toml; do n=$$(sed -n 's/^figure = \([0-9]*\).*/\1/p' $$f); \

@@ -6,7 +6,7 @@ $(FIGURES:%=figure-%): figure-%: $(FIG_DIR)/%.pdf
 
 # Fits (rbc-fit): of a study's averages, rebuilt when any of them changes.
 fits: $(WORK)/fits/table1.json
-$(WORK)/fits/table1.json: study/table1.toml | build
+$(WORK)/fits/table1.json: study/seed/table1.toml | build
 	@mkdir -p $(WORK)/fits
 	$(Q)$(BIN)/rbc-fit table1 $< -o $@ --overwrite
 $(FITS_DIR)/%-hematocrit.json: $$(addsuffix /avg.json,$$($$*_CASES)) | build

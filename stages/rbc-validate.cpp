@@ -15,7 +15,7 @@
 
 int main(int argc, char** argv) {
   CLI::App app{"Judges the seed's ten claims on fits and averages (docs/analysis.md, the claims judge)."};
-  std::string flux_fit, adhesion_fit, viscosity_fit, lambda10_fit, profile = "quick", accuracy, title, out;
+  std::string flux_fit, adhesion_fit, viscosity_fit, lambda10_fit, profile = "quick", accuracy, criteria, title, out;
   std::vector<std::string> flux_runs, lambda10_runs, dense_runs, capillary_runs;
   std::vector<int> only;
   bool overwrite = false;
@@ -28,6 +28,9 @@ int main(int argc, char** argv) {
   app.add_option("--dense-runs", dense_runs, "avg.json of concentration-dense (its replicas pooled)")->check(CLI::ExistingFile);
   app.add_option("--capillary-runs", capillary_runs, "avg.json of viscosity-capillary")->check(CLI::ExistingFile);
   app.add_option("--profile", profile, "profile name, for the report");
+  app.add_option("--criteria", criteria, "the criteria file: the seed's numbers and the constants the claims are judged by (study/seed/claims.toml)")
+      ->required()
+      ->check(CLI::ExistingFile);
   app.add_option("--accuracy", accuracy, "the profile file whose measured resolution bias ([accuracy]) the verdicts allow for")
       ->check(CLI::ExistingFile);
   app.add_option("--claims", only, "check only these claims (e.g. --claims 1 2 3; default: all ten)")
@@ -50,11 +53,12 @@ int main(int argc, char** argv) {
                             rbc::results::read_averages(lambda10_runs),
                             rbc::results::read_averages(dense_runs),
                             rbc::results::read_averages(capillary_runs),
-                            accuracy.empty() ? rbc::analysis::ResolutionBias{} : rbc::study::read_resolution_bias(accuracy)};
+                            accuracy.empty() ? rbc::analysis::ResolutionBias{} : rbc::study::read_resolution_bias(accuracy),
+                            rbc::claims::read_criteria(criteria)};
     std::vector<rbc::claims::Verdict> verdicts = rbc::claims::check_claims(e);
     if (!only.empty())
       std::erase_if(verdicts, [&](const auto& v) { return std::find(only.begin(), only.end(), v.claim) == only.end(); });
-    const std::string md = rbc::claims::markdown(verdicts, profile, e.bias, title);
+    const std::string md = rbc::claims::markdown(verdicts, profile, e.bias, e.criteria, title);
     rbc::io::OutputFile output(out, overwrite);
     std::ofstream(output.partial()) << md;
     output.commit();

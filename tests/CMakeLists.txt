@@ -48,6 +48,7 @@ rbc_test(unit_clusters unit unit/clusters_test.cpp)
 rbc_test(unit_fit unit unit/fit_test.cpp unit/optimum_fit_file_test.cpp unit/tradeoff_test.cpp unit/profile_choice_test.cpp)
 set(unit_claims_LIB rbc_claims rbc_fit)
 rbc_test(unit_claims unit unit/significance_test.cpp unit/claims_test.cpp)
+target_compile_definitions(unit_claims PRIVATE RBC_SOURCE_DIR="${CMAKE_SOURCE_DIR}")  # study/seed/claims.toml
 rbc_test(unit_plot unit unit/plot_test.cpp)
 # Validation runs in the release build only (minutes of physics; under the sanitizers most of
 # an hour), so the sanitizer build does not compile it.

@@ -12,7 +12,6 @@
 namespace rbc::claims {
 namespace {
 
-namespace c = criteria;
 using Runs = std::vector<const results::Average*>;
 
 // The break-up rate of one point's runs (its seeds): the mean of the runs' rates N/S. Its error
@@ -69,13 +68,13 @@ struct Threshold {
   std::string basis;
 };
 
-Threshold threshold_for(const Runs& baseline) {
+Threshold threshold_for(const Criteria& c, const Runs& baseline) {
   if (baseline.empty())
-    return {c::reversible_rate, c::rate_low, c::rate_high, fmt::format("fixed {} a strain unit", c::reversible_rate)};
+    return {c.reversible_rate, c.rate_low, c.rate_high, fmt::format("fixed {} a strain unit", c.reversible_rate)};
   const BreakUps b = breakups_of(baseline);
   const Interval i = interval(b.rate);
-  return {c::reversible_fraction * b.rate.mean, c::fraction_low * std::max(i.lo, 0.0), c::fraction_high * i.hi,
-          fmt::format("1/{:.0f} of {:.3g} without bonds", 1 / c::reversible_fraction, b.rate.mean)};
+  return {c.reversible_fraction * b.rate.mean, c.fraction_low * std::max(i.lo, 0.0), c.fraction_high * i.hi,
+          fmt::format("1/{:.0f} of {:.3g} without bonds", 1 / c.reversible_fraction, b.rate.mean)};
 }
 
 enum class Kind { reversible, irreversible, open };
@@ -98,26 +97,27 @@ Judgement judge(const BreakUps& b, const Threshold& t) {
   return j;
 }
 
-std::string threshold_criterion() {
+std::string threshold_criterion(const Criteria& c) {
   return fmt::format(
       "a point is reversible when its break-up rate's interval lies above the threshold's plausible range, irreversible when below it: "
       "the threshold is a constant we chose (the seed gives none), 1/{:.0f} of the rate at which clusters counted by the same threshold break up without bonds "
       "(the point's eps_bar = 0 runs), plausible from 1/{:.0f} to 1/{:.0f} of that rate's interval, or {} [{}, {}] a strain unit without a baseline; "
       "rates over each run's steady part (at least {} strain units), with the larger of the seeds' spread and the counting error (none counts as one), at {:.0f} %",
-      1 / c::reversible_fraction, 1 / c::fraction_low, 1 / c::fraction_high, c::reversible_rate, c::rate_low, c::rate_high,
-      c::min_steady_strain, 100 * confidence);
+      1 / c.reversible_fraction, 1 / c.fraction_low, 1 / c.fraction_high, c.reversible_rate, c.rate_low, c.rate_high,
+      c.min_steady_strain, 100 * confidence);
 }
 
 }  // namespace
 
 Verdict lambda_ten_aggregates_persist(const Judged& j) {
+  const Criteria& c = j.runs.criteria;
   const std::string s = "At lambda = 10 aggregates do not break up, even at physiological eps_bar, and the cell flux drops sharply";
   const auto l10 = by_ca_eps(j.pooled.lambda10_fit), l1 = by_ca_eps(j.pooled.flux_fit);
   std::map<std::string, Runs> points;
   for (const auto& [key, runs] : points_of(j.runs.lambda10_runs))
     if (adhesion(*runs.front()) > 0 && counted(*runs.front())) points[key] = runs;
-  if (!l10.count(c::gain_capillary) || !l1.count(c::gain_capillary) || points.empty())
-    return missing(8, s, fmt::format("lambda = 10 runs and fits at Ca = {}", c::gain_capillary));
+  if (!l10.count(c.gain_capillary) || !l1.count(c.gain_capillary) || points.empty())
+    return missing(8, s, fmt::format("lambda = 10 runs and fits at Ca = {}", c.gain_capillary));
   int reversible = 0, irreversible = 0, leaning = 0;
   double shortest = INFINITY;
   std::string worst;
@@ -126,7 +126,7 @@ Verdict lambda_ten_aggregates_persist(const Judged& j) {
     const results::Average& a = *runs.front();
     const BreakUps b = breakups_of(runs);
     shortest = std::min(shortest, b.shortest);
-    const Judgement k = judge(b, threshold_for(select(j.runs.lambda10_runs, capillary(a), contrast(a), phi_of(a), 0.0)));
+    const Judgement k = judge(b, threshold_for(c, select(j.runs.lambda10_runs, capillary(a), contrast(a), phi_of(a), 0.0)));
     reversible += k.kind == Kind::reversible;
     irreversible += k.kind == Kind::irreversible;
     leaning += k.leans_reversible;
@@ -136,9 +136,9 @@ Verdict lambda_ten_aggregates_persist(const Judged& j) {
     }
   }
   int lower = 0, higher = 0, pairs = 0;
-  for (const auto& [eps, g] : l10.at(c::gain_capillary)) {
-    if (!l1.at(c::gain_capillary).count(eps)) continue;
-    const results::FitGroup& g1 = *l1.at(c::gain_capillary).at(eps);
+  for (const auto& [eps, g] : l10.at(c.gain_capillary)) {
+    if (!l1.at(c.gain_capillary).count(eps)) continue;
+    const results::FitGroup& g1 = *l1.at(c.gain_capillary).at(eps);
     const Measured a = of_fit(g->extreme, fit_dof(*g)), b = of_fit(g1.extreme, fit_dof(g1));
     if (!a.ok() || !b.ok()) continue;
     ++pairs;
@@ -150,12 +150,12 @@ Verdict lambda_ten_aggregates_persist(const Judged& j) {
             fmt::format("{} of {} adhesive lambda = 10 points irreversible, {} reversible; the most break-ups: {}; "
                         "max Qc/Q0 at lambda = 10 significantly below lambda = 1 for {} of {} eps_bar (above for {})",
                         irreversible, n, reversible, worst, lower, pairs, higher),
-            threshold_criterion() + "; reproduced if every adhesive lambda = 10 point is irreversible and max Qc/Q0 is significantly lower at lambda = 10 for most eps_bar; "
+            threshold_criterion(c) + "; reproduced if every adhesive lambda = 10 point is irreversible and max Qc/Q0 is significantly lower at lambda = 10 for most eps_bar; "
                                     "not reproduced if a point is reversible or max Qc/Q0 is significantly higher at lambda = 10 for some eps_bar",
             Outcome::not_resolved, {}, {}};
-  if (shortest < c::min_steady_strain) {
+  if (shortest < c.min_steady_strain) {
     v.outcome = Outcome::no_verdict;
-    v.would_change = fmt::format("runs with at least {} steady strain units (the shortest has {:.3g})", c::min_steady_strain, shortest);
+    v.would_change = fmt::format("runs with at least {} steady strain units (the shortest has {:.3g})", c.min_steady_strain, shortest);
   } else if (irreversible == n && 2 * lower > pairs) v.outcome = Outcome::reproduced;
   else if (reversible > 0 || higher > 0) v.outcome = Outcome::not_reproduced;
   else
@@ -166,10 +166,11 @@ Verdict lambda_ten_aggregates_persist(const Judged& j) {
 }
 
 Verdict reversible_aggregation(const Judged& j) {
+  const Criteria& c = j.runs.criteria;
   const std::string s = fmt::format("At lambda = 1 aggregation is reversible for physiological eps_bar ({}) and irreversible for large eps_bar; "
                                     "the seed's cases (Ca = {}, phi = {}): {} and {} reversible, {} and {} irreversible",
-                                    c::physiological_adhesion, c::seed_reversibility_capillary, c::seed_reversibility_hematocrit,
-                                    c::seed_reversible[0], c::seed_reversible[1], c::seed_irreversible[0], c::seed_irreversible[1]);
+                                    c.physiological_adhesion, c.seed_reversibility_capillary, c.seed_reversibility_hematocrit,
+                                    c.seed_reversible[0], c.seed_reversible[1], c.seed_irreversible[0], c.seed_irreversible[1]);
   struct Case {
     double phi, eps;
     bool reversible;
@@ -180,13 +181,13 @@ Verdict reversible_aggregation(const Judged& j) {
   double largest = 0;
   for (const results::Average& a : j.runs.dense_runs)
     if (counted(a) && contrast(a) == 1.0) largest = std::max(largest, adhesion(a));
-  if (largest > c::physiological_adhesion) {
-    cases.push_back({c::dense_hematocrit, c::physiological_adhesion, true, &j.runs.dense_runs});
-    cases.push_back({c::dense_hematocrit, largest, false, &j.runs.dense_runs});
+  if (largest > c.physiological_adhesion) {
+    cases.push_back({c.dense_hematocrit, c.physiological_adhesion, true, &j.runs.dense_runs});
+    cases.push_back({c.dense_hematocrit, largest, false, &j.runs.dense_runs});
   }
-  for (const double eps : c::seed_reversible) cases.push_back({c::seed_reversibility_hematocrit, eps, true, &j.runs.flux_runs});
-  for (const double eps : c::seed_irreversible) cases.push_back({c::seed_reversibility_hematocrit, eps, false, &j.runs.flux_runs});
-  const double ca = c::seed_reversibility_capillary;
+  for (const double eps : c.seed_reversible) cases.push_back({c.seed_reversibility_hematocrit, eps, true, &j.runs.flux_runs});
+  for (const double eps : c.seed_irreversible) cases.push_back({c.seed_reversibility_hematocrit, eps, false, &j.runs.flux_runs});
+  const double ca = c.seed_reversibility_capillary;
   int agree = 0, contradict = 0, judged = 0, reversible_present = 0, irreversible_present = 0, leaning = 0;
   double shortest = INFINITY;
   std::string measured;
@@ -196,7 +197,7 @@ Verdict reversible_aggregation(const Judged& j) {
     ++judged;
     const BreakUps b = breakups_of(runs);
     shortest = std::min(shortest, b.shortest);
-    const Judgement r = judge(b, threshold_for(select(*k.runs, ca, 1.0, k.phi, 0.0)));
+    const Judgement r = judge(b, threshold_for(c, select(*k.runs, ca, 1.0, k.phi, 0.0)));
     const Kind expected = k.reversible ? Kind::reversible : Kind::irreversible;
     agree += r.kind == expected;
     contradict += r.kind != expected && r.kind != Kind::open;
@@ -208,13 +209,13 @@ Verdict reversible_aggregation(const Judged& j) {
   if (judged == 0 || reversible_present == 0 || irreversible_present == 0)
     return missing(10, s, fmt::format("lambda = 1 runs at Ca = {} with a physiological and a large eps_bar", ca));
   Verdict v{10, s, measured,
-            threshold_criterion() + fmt::format("; judged at the seed's cases and at phi = {} (the physiological eps_bar and the largest run); "
+            threshold_criterion(c) + fmt::format("; judged at the seed's cases and at phi = {} (the physiological eps_bar and the largest run); "
                                                 "reproduced if every case present is what the seed says; not reproduced if one is significantly the other",
-                                                c::dense_hematocrit),
+                                                c.dense_hematocrit),
             Outcome::not_resolved, {}, {}};
-  if (shortest < c::min_steady_strain) {
+  if (shortest < c.min_steady_strain) {
     v.outcome = Outcome::no_verdict;
-    v.would_change = fmt::format("runs with at least {} steady strain units (the shortest has {:.3g})", c::min_steady_strain, shortest);
+    v.would_change = fmt::format("runs with at least {} steady strain units (the shortest has {:.3g})", c.min_steady_strain, shortest);
   } else if (contradict > 0) v.outcome = Outcome::not_reproduced;
   else if (agree == judged) v.outcome = Outcome::reproduced;
   else

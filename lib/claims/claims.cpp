@@ -38,6 +38,7 @@ std::string bias_text(const char* quantity, const analysis::BiasRange& bias) {
 
 std::vector<Verdict> check_claims(const Evidence& runs) {
   Judged j{runs, runs};
+  const Criteria& c = runs.criteria;
   for (std::vector<results::Average>* r : {&j.pooled.flux_runs, &j.pooled.lambda10_runs, &j.pooled.dense_runs, &j.pooled.capillary_runs})
     *r = results::pool_replicas(*r);
   std::vector<Verdict> v = {optimal_hematocrit_exists(j),
@@ -55,17 +56,17 @@ std::vector<Verdict> check_claims(const Evidence& runs) {
                                                &runs.flux_runs, &runs.capillary_runs, &runs.lambda10_runs, &runs.dense_runs, &runs.dense_runs};
   for (std::size_t k = 0; k < v.size(); ++k) {
     const double shortest = shortest_span(*sets[k]);
-    if (std::isfinite(shortest) && shortest < criteria::min_steady_strain) {
+    if (std::isfinite(shortest) && shortest < c.min_steady_strain) {
       v[k].outcome = Outcome::no_verdict;
       v[k].qualifier.clear();
-      v[k].would_change = fmt::format("runs with at least {} steady strain units (the shortest has {:.3g})", criteria::min_steady_strain, shortest);
+      v[k].would_change = fmt::format("runs with at least {} steady strain units (the shortest has {:.3g})", c.min_steady_strain, shortest);
     }
   }
   return v;
 }
 
 std::string markdown(const std::vector<Verdict>& verdicts, const std::string& profile, const analysis::ResolutionBias& bias,
-                     const std::string& title) {
+                     const Criteria& c, const std::string& title) {
   std::string md = fmt::format("# {}\n\n", title.empty() ? fmt::format("The seed's claims at profile `{}`", profile) : title);
   std::string unjudged;
   for (const Verdict& v : verdicts)
@@ -73,7 +74,7 @@ std::string markdown(const std::vector<Verdict>& verdicts, const std::string& pr
   if (!unjudged.empty())
     md += fmt::format("**No verdicts** for claims {}: their runs are shorter than {} steady strain units, a transient that measures nothing. "
                       "The table shows what the runs gave.\n\n",
-                      unjudged, criteria::min_steady_strain);
+                      unjudged, c.min_steady_strain);
   md += fmt::format("Intervals are two-sided at {:.0f} %, Student's t over the placement seeds (N - 1 degrees of freedom; "
                     "a fitted value has those of its least sure point); \"significant\" means outside them. ",
                     100 * confidence);

@@ -4,12 +4,13 @@
 // either, or the effect is smaller than the profile's measured resolution bias: "not resolved
 // at this resolution"), or "no verdict" (runs too short to have a steady state). Every interval
 // and test is two-sided at claims::confidence with Student's t over the seeds
-// (claims/significance.hpp); the thresholds are the named constants of claims/criteria.hpp, and
-// each criterion's text is written from them.
+// (claims/significance.hpp); the thresholds come from the criteria file (claims/criteria.hpp),
+// and each criterion's text is written from them.
 #include <string>
 #include <vector>
 
 #include "analysis/resolution_bias.hpp"
+#include "claims/criteria.hpp"
 #include "results/average.hpp"
 #include "results/optimum_fit.hpp"
 
@@ -26,6 +27,7 @@ struct Evidence {
   std::vector<results::Average> dense_runs;     ///< averages of concentration-dense (phi = 0.46, Ca = 25)
   std::vector<results::Average> capillary_runs; ///< averages of viscosity-capillary (phi = 0.4)
   analysis::ResolutionBias bias;              ///< the profile's (study/profile_accuracy.hpp)
+  Criteria criteria;                          ///< the numbers the claims are judged by (study/seed/claims.toml)
 };
 
 enum class Outcome { reproduced, not_reproduced, not_resolved, no_verdict };
@@ -47,6 +49,6 @@ std::vector<Verdict> check_claims(const Evidence& e);
 /// The verdicts as a Markdown table (figures/validation.md) under `title` (by default "The
 /// seed's claims at profile `<profile>`"), with the level and the bias it allowed for.
 std::string markdown(const std::vector<Verdict>& verdicts, const std::string& profile,
-                     const analysis::ResolutionBias& bias, const std::string& title = "");
+                     const analysis::ResolutionBias& bias, const Criteria& criteria, const std::string& title = "");
 
 }  // namespace rbc::claims

@@ -12,7 +12,6 @@
 namespace rbc::claims {
 namespace {
 
-namespace c = criteria;
 
 const std::vector<results::FitGroup>* groups(const results::OptimumFit& fit) { return &fit.groups; }
 
@@ -68,11 +67,12 @@ Verdict optimal_hematocrit_exists(const Judged& j) {
 }
 
 Verdict optimal_hematocrit_moves(const Judged& j) {
-  const std::string s = fmt::format("At Ca = {} the optimal hematocrit moves to higher phi as eps_bar grows", c::claim2_capillary);
+  const Criteria& c = j.runs.criteria;
+  const std::string s = fmt::format("At Ca = {} the optimal hematocrit moves to higher phi as eps_bar grows", c.claim2_capillary);
   const auto m = by_ca_eps(j.pooled.flux_fit);
-  const auto it = m.find(c::claim2_capillary);
+  const auto it = m.find(c.claim2_capillary);
   if (it == m.end() || !it->second.count(0.0) || it->second.size() < 2)
-    return missing(2, s, fmt::format("Ca = {} groups at eps_bar = 0 and above", c::claim2_capillary));
+    return missing(2, s, fmt::format("Ca = {} groups at eps_bar = 0 and above", c.claim2_capillary));
   const results::FitGroup &g0 = *it->second.at(0.0), &g1 = *it->second.rbegin()->second;
   const double eps1 = it->second.rbegin()->first;
   const Curve c0 = curve_of(g0), c1 = curve_of(g1);
@@ -156,10 +156,11 @@ Verdict optimal_adhesion_exists(const Judged& j) {
 }
 
 Verdict adhesion_lifts_flux(const Judged& j) {
+  const Criteria& c = j.runs.criteria;
   const std::string s = fmt::format("Without adhesion the smallest max Qc/Q0 is about {}; adhesion lifts it to about {} (Ca = {}, eps_bar ~ {}): "
                                     "+{:.0f} % (results), +{:.0f} % (introduction)",
-                                    c::smallest_max_flux, c::best_adhesive_max_flux, c::gain_capillary, c::gain_adhesion,
-                                    100 * c::gain_results, 100 * c::gain_introduction);
+                                    c.smallest_max_flux, c.best_adhesive_max_flux, c.gain_capillary, c.gain_adhesion,
+                                    100 * c.gain_results, 100 * c.gain_introduction);
   const auto m = by_ca_eps(j.pooled.flux_fit);
   const auto max_of = [](const results::FitGroup& g) { return of_fit(g.extreme, fit_dof(g)); };
   Measured smallest, best;
@@ -171,16 +172,16 @@ Verdict adhesion_lifts_flux(const Judged& j) {
       if (eps == 0 && !(v.mean >= smallest.mean)) smallest = v, smallest_ca = ca;
       if (eps > 0 && !(v.mean <= best.mean)) best = v, best_ca = ca, best_eps = eps;
     }
-  const auto ca25 = m.find(c::gain_capillary);
+  const auto ca25 = m.find(c.gain_capillary);
   if (!smallest.ok() || ca25 == m.end() || !ca25->second.count(0.0))
-    return missing(4, s, fmt::format("maxima without adhesion, at Ca = {} among them", c::gain_capillary));
+    return missing(4, s, fmt::format("maxima without adhesion, at Ca = {} among them", c.gain_capillary));
   const results::FitGroup* near = nullptr;
   for (const auto& [eps, g] : ca25->second)
     if (eps > 0 && max_of(*g).ok() &&
-        (!near || std::abs(eps - c::gain_adhesion) < std::abs(adhesion(*near) - c::gain_adhesion)))
+        (!near || std::abs(eps - c.gain_adhesion) < std::abs(adhesion(*near) - c.gain_adhesion)))
       near = g;
   const Measured none = max_of(*ca25->second.at(0.0));
-  if (!near || !none.ok() || !best.ok()) return missing(4, s, fmt::format("adhesive maxima at Ca = {}", c::gain_capillary));
+  if (!near || !none.ok() || !best.ok()) return missing(4, s, fmt::format("adhesive maxima at Ca = {}", c.gain_capillary));
   const Measured with = max_of(*near);
   const Measured gain = relative_change(with, none), cross = relative_change(best, smallest);
   const analysis::BiasRange& bias = j.runs.bias.flux_ratio;
@@ -191,39 +192,39 @@ Verdict adhesion_lifts_flux(const Judged& j) {
   const Interval level = interval(smallest);
   const Interval level_corrected = bias.measured() ? Interval{level.lo / (1 + bias.hi), level.hi / (1 + bias.lo)} : level;
   const auto outside = [](const Interval& i, double target, double tol) { return i.hi < target - tol || i.lo > target + tol; };
-  const bool level_consistent = std::abs(smallest.mean - c::smallest_max_flux) <= c::smallest_max_tolerance;
-  const bool level_excluded = outside(level_corrected, c::smallest_max_flux, c::smallest_max_tolerance);
-  const bool level_excluded_raw = outside(level, c::smallest_max_flux, c::smallest_max_tolerance);
+  const bool level_consistent = std::abs(smallest.mean - c.smallest_max_flux) <= c.smallest_max_tolerance;
+  const bool level_excluded = outside(level_corrected, c.smallest_max_flux, c.smallest_max_tolerance);
+  const bool level_excluded_raw = outside(level, c.smallest_max_flux, c.smallest_max_tolerance);
 
   struct Reading {
     const char* name;
     Measured gain;
     double target;
   };
-  const Reading readings[] = {{"introduction", gain, c::gain_introduction},
-                              {"results", gain, c::gain_results},
-                              {"cross-Ca", cross, c::best_adhesive_max_flux / c::smallest_max_flux - 1}};
+  const Reading readings[] = {{"introduction", gain, c.gain_introduction},
+                              {"results", gain, c.gain_results},
+                              {"cross-Ca", cross, c.best_adhesive_max_flux / c.smallest_max_flux - 1}};
   bool consistent = false, consistent_but_bias = false, all_excluded = true, all_excluded_raw = true;
   for (const Reading& r : readings) {
     const Interval i = interval(r.gain);
-    const bool fits = std::abs(r.gain.mean - r.target) <= c::gain_tolerance && compare(r.gain, 0.0) > 0;
+    const bool fits = std::abs(r.gain.mean - r.target) <= c.gain_tolerance && compare(r.gain, 0.0) > 0;
     consistent = consistent || (fits && r.gain.mean > w);
     consistent_but_bias = consistent_but_bias || fits;
-    all_excluded = all_excluded && (i.hi + w < r.target - c::gain_tolerance || i.lo - w > r.target + c::gain_tolerance);
-    all_excluded_raw = all_excluded_raw && outside(i, r.target, c::gain_tolerance);
+    all_excluded = all_excluded && (i.hi + w < r.target - c.gain_tolerance || i.lo - w > r.target + c.gain_tolerance);
+    all_excluded_raw = all_excluded_raw && outside(i, r.target, c.gain_tolerance);
   }
   Verdict v{4, s,
             fmt::format("smallest max Qc/Q0 without adhesion {} (Ca = {}); at Ca = {}: {} at eps_bar = 0, {} at eps_bar = {}: gain {}; "
                         "cross-Ca (best adhesive max {} at Ca = {}, eps_bar = {}, over the smallest without): {}",
-                        show(smallest), smallest_ca, c::gain_capillary, show(none), show(with), adhesion(*near), show_percent(gain),
+                        show(smallest), smallest_ca, c.gain_capillary, show(none), show(with), adhesion(*near), show_percent(gain),
                         show(best), best_ca, best_eps, show_percent(cross)),
             fmt::format("intervals at {:.0f} %; the level consistent if within {} of {}, excluded if its interval, widened by the bias of Qc/Q0, lies beyond that; "
                         "a gain reading (+{:.0f} % and +{:.0f} % at Ca = {}, the eps_bar nearest {}; +{:.0f} % cross-Ca) consistent if within {:.0f} points of it, "
                         "significantly positive and larger than the bias width, excluded if its interval, widened by the bias width, lies more than {:.0f} points away; "
                         "reproduced if the level and one reading are consistent; not reproduced if the level or every reading is excluded",
-                        100 * confidence, c::smallest_max_tolerance, c::smallest_max_flux, 100 * c::gain_introduction, 100 * c::gain_results,
-                        c::gain_capillary, c::gain_adhesion, 100 * (c::best_adhesive_max_flux / c::smallest_max_flux - 1),
-                        100 * c::gain_tolerance, 100 * c::gain_tolerance),
+                        100 * confidence, c.smallest_max_tolerance, c.smallest_max_flux, 100 * c.gain_introduction, 100 * c.gain_results,
+                        c.gain_capillary, c.gain_adhesion, 100 * (c.best_adhesive_max_flux / c.smallest_max_flux - 1),
+                        100 * c.gain_tolerance, 100 * c.gain_tolerance),
             Outcome::not_resolved, {}, {}};
   if (level_excluded || all_excluded) v.outcome = Outcome::not_reproduced;
   else if (level_consistent && consistent) v.outcome = Outcome::reproduced;
@@ -232,8 +233,8 @@ Verdict adhesion_lifts_flux(const Judged& j) {
     v.would_change = "a finer R0: " + bias_text("Qc/Q0", bias);
   } else
     v.would_change = fmt::format("the Ca = {} gain's error {:.0f} points would need {} to fall below the {:.0f}-point tolerance",
-                                 c::gain_capillary, 100 * gain.err,
-                                 seeds_phrase(seeds_needed(c::gain_tolerance, gain.err, seeds_of(gain.dof))), 100 * c::gain_tolerance);
+                                 c.gain_capillary, 100 * gain.err,
+                                 seeds_phrase(seeds_needed(c.gain_tolerance, gain.err, seeds_of(gain.dof))), 100 * c.gain_tolerance);
   return v;
 }
 

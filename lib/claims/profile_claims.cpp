@@ -11,18 +11,17 @@
 namespace rbc::claims {
 namespace {
 
-namespace c = criteria;
 
 // A run's profile smoothed by a running mean over |y_i - y_j| <= h (h in units of W, so the
 // count does not change with R0), then folded about the centre line: rows j and n-1-j averaged
 // (the profile stays full width, now symmetric).
-std::vector<double> folded(const std::vector<double>& y, const std::vector<double>& v) {
+std::vector<double> folded(const Criteria& c, const std::vector<double>& y, const std::vector<double>& v) {
   const std::size_t n = y.size();
   std::vector<double> s(n, 0.0);
   for (std::size_t j = 0; j < n; ++j) {
     int k = 0;
     for (std::size_t i = 0; i < n; ++i)
-      if (std::abs(y[i] - y[j]) <= c::smoothing_half_width + 1e-12) s[j] += v[i], ++k;
+      if (std::abs(y[i] - y[j]) <= c.smoothing_half_width + 1e-12) s[j] += v[i], ++k;
     s[j] /= k;
   }
   std::vector<double> f(n);
@@ -37,18 +36,18 @@ struct Profile {
   std::size_t runs = 0;
 };
 
-double central_share(const std::vector<double>& y, const std::vector<double>& phi) {
+double central_share(const Criteria& c, const std::vector<double>& y, const std::vector<double>& phi) {
   double centre = 0, all = 0;
   for (std::size_t j = 0; j < y.size(); ++j) {
     all += phi[j];
-    if (std::abs(y[j] - 0.5) < c::central_half_width) centre += phi[j];
+    if (std::abs(y[j] - 0.5) < c.central_half_width) centre += phi[j];
   }
   return all > 0 ? centre / all : NAN;
 }
 
 // The runs' folded profiles, averaged over the seeds with their spread as the error (one run:
 // its own block errors, taken as known).
-Profile profile_of(const std::vector<const results::Average*>& runs) {
+Profile profile_of(const Criteria& c, const std::vector<const results::Average*>& runs) {
   Profile p;
   p.runs = runs.size();
   if (runs.empty()) return p;
@@ -56,8 +55,8 @@ Profile profile_of(const std::vector<const results::Average*>& runs) {
   std::vector<double> shares;
   for (const results::Average* r : runs) {
     const std::vector<double>&y = r->concentration_profile.y, &phi = r->concentration_profile.value;
-    f.push_back(folded(y, phi));
-    shares.push_back(central_share(y, phi));
+    f.push_back(folded(c, y, phi));
+    shares.push_back(central_share(c, y, phi));
   }
   const double n = static_cast<double>(runs.size());
   const auto pooled = [&](const std::vector<double>& x, double own_err) {
@@ -71,7 +70,7 @@ Profile profile_of(const std::vector<const results::Average*>& runs) {
   std::vector<double> own(rows, 0.0);
   if (runs.size() == 1) {
     const results::Profile& cp = runs.front()->concentration_profile;
-    own = folded(cp.y, cp.stderr_);  // smoothing errors as if correlated: no reduction
+    own = folded(c, cp.y, cp.stderr_);  // smoothing errors as if correlated: no reduction
   }
   for (std::size_t k = 0; k < rows; ++k) {
     std::vector<double> x;
@@ -132,30 +131,31 @@ Peaks peaks_of(const Profile& p) {
 }  // namespace
 
 Verdict concentration_peaks(const Judged& j) {
+  const Criteria& c = j.runs.criteria;
   const std::string s = fmt::format("At Ca = 25, phi = {}, eps_bar = 0 the concentration profile has {} peaks; at large eps_bar the peaks go and cells gather at the centre",
-                                    c::dense_hematocrit, c::profile_peaks);
+                                    c.dense_hematocrit, c.profile_peaks);
   std::map<double, std::vector<const results::Average*>> by_eps;
   for (const results::Average& a : j.runs.dense_runs)
     if (contrast(a) == 1.0 && !a.concentration_profile.y.empty()) by_eps[adhesion(a)].push_back(&a);
   if (!by_eps.count(0.0) || by_eps.size() < 2) return missing(9, s, "concentration-dense averages at eps_bar = 0 and above");
   const double large = by_eps.rbegin()->first;
-  const Profile p0 = profile_of(by_eps.at(0.0)), p1 = profile_of(by_eps.at(large));
+  const Profile p0 = profile_of(c, by_eps.at(0.0)), p1 = profile_of(c, by_eps.at(large));
   const Peaks k0 = peaks_of(p0), k1 = peaks_of(p1);
   Verdict v{9, s,
             fmt::format("eps_bar = 0: {} local maxima, {} significant peaks ({}; {} runs); eps_bar = {}: {} local maxima, {} significant peaks ({}); share of cells within {} W of the centre {} -> {}",
-                        k0.all, k0.significant, k0.where, p0.runs, large, k1.all, k1.significant, k1.where, c::central_half_width,
+                        k0.all, k0.significant, k0.where, p0.runs, large, k1.all, k1.significant, k1.where, c.central_half_width,
                         show(p0.central), show(p1.central)),
             fmt::format("the profile smoothed over +-{} W and folded about the centre line; a peak counts when it rises significantly (at {:.0f} % over the seeds) "
                         "above the higher of its flanking troughs, insignificant ones merged into their neighbours: "
                         "reproduced if eps_bar = 0 shows exactly {} significant peaks and the largest eps_bar fewer than {} significant ones with a significantly larger central share; "
                         "not reproduced if eps_bar = 0 shows more than {} significant peaks or fewer than {} local maxima at all, or the largest eps_bar keeps {} significant peaks or a significantly smaller central share",
-                        c::smoothing_half_width, 100 * confidence, c::profile_peaks, c::profile_peaks, c::profile_peaks, c::profile_peaks,
-                        c::profile_peaks),
+                        c.smoothing_half_width, 100 * confidence, c.profile_peaks, c.profile_peaks, c.profile_peaks, c.profile_peaks,
+                        c.profile_peaks),
             Outcome::not_resolved, {}, {}};
   const int centre = compare(p1.central, p0.central);
-  if (k0.significant == c::profile_peaks && k1.significant < c::profile_peaks && centre > 0)
+  if (k0.significant == c.profile_peaks && k1.significant < c.profile_peaks && centre > 0)
     v.outcome = Outcome::reproduced;
-  else if (k0.significant > c::profile_peaks || k0.all < c::profile_peaks || k1.significant >= c::profile_peaks || centre < 0)
+  else if (k0.significant > c.profile_peaks || k0.all < c.profile_peaks || k1.significant >= c.profile_peaks || centre < 0)
     v.outcome = Outcome::not_reproduced;
   else
     v.would_change = "more seeds at eps_bar = 0 and the largest eps_bar (their peaks' and central shares' intervals)";

@@ -13,13 +13,13 @@
 namespace rbc::claims {
 namespace {
 
-namespace c = criteria;
 
 }  // namespace
 
 Verdict adhesion_lowers_then_raises_viscosity(const Judged& j) {
+  const Criteria& c = j.runs.criteria;
   const std::string s = fmt::format("Over a wide phi range adhesion first lowers [eta], then raises it; the minimum lies up to about {:.0f} % below [eta] without adhesion",
-                                    100 * c::viscosity_gap);
+                                    100 * c.viscosity_gap);
   // [eta] per (Ca, phi) and eps_bar.
   std::map<std::pair<double, double>, std::map<double, Measured>> eta;
   for (const results::Average& a : j.pooled.flux_runs)
@@ -66,31 +66,32 @@ Verdict adhesion_lowers_then_raises_viscosity(const Judged& j) {
                         "reproduced if at least {:.0f} % of the points dip by more than the bias of [eta] and the largest dip is within {:.0f} points of {:.0f} %; "
                         "not reproduced if at least {:.0f} % of the points are monotonic in eps_bar (no significant step against the trend, the ends significantly and beyond the bias apart), "
                         "or the largest dip's interval, widened by the bias width, lies more than {:.0f} points below {:.0f} %",
-                        100 * confidence, 100 * c::wide_share, 100 * c::gap_tolerance, 100 * c::viscosity_gap, 100 * c::wide_share,
-                        100 * c::gap_tolerance, 100 * c::viscosity_gap),
+                        100 * confidence, 100 * c.wide_share, 100 * c.gap_tolerance, 100 * c.viscosity_gap, 100 * c.wide_share,
+                        100 * c.gap_tolerance, 100 * c.viscosity_gap),
             Outcome::not_resolved, {}, {}};
-  const bool gap_short = gap.ok() && interval(gap).hi + w < c::viscosity_gap - c::gap_tolerance;
-  if (monotonic >= c::wide_share * judged || gap_short) v.outcome = Outcome::not_reproduced;
-  else if (pattern_beyond >= c::wide_share * judged && std::abs(gap.mean - c::viscosity_gap) <= c::gap_tolerance)
+  const bool gap_short = gap.ok() && interval(gap).hi + w < c.viscosity_gap - c.gap_tolerance;
+  if (monotonic >= c.wide_share * judged || gap_short) v.outcome = Outcome::not_reproduced;
+  else if (pattern_beyond >= c.wide_share * judged && std::abs(gap.mean - c.viscosity_gap) <= c.gap_tolerance)
     v.outcome = Outcome::reproduced;
-  else if (pattern >= c::wide_share * judged) {
+  else if (pattern >= c.wide_share * judged) {
     v.qualifier = "at this resolution";
     v.would_change = "a finer R0: " + bias_text("[eta]", bias);
   } else
     v.would_change = fmt::format("{} of the {} points needed show the dip; more seeds", pattern,
-                                 static_cast<int>(std::ceil(c::wide_share * judged)));
+                                 static_cast<int>(std::ceil(c.wide_share * judged)));
   return v;
 }
 
 Verdict dense_viscosity_minimum(const Judged& j) {
-  const std::string s = fmt::format("At phi = {}, [eta](eps_bar) has a minimum whose position depends on Ca", c::dense_hematocrit);
+  const Criteria& c = j.runs.criteria;
+  const std::string s = fmt::format("At phi = {}, [eta](eps_bar) has a minimum whose position depends on Ca", c.dense_hematocrit);
   const results::OptimumFit& fit = j.pooled.viscosity_fit;
   const analysis::BiasRange& bias = j.runs.bias.viscosity;
   std::vector<std::pair<double, Measured>> minima;
   std::string measured;
   int count = 0, shown = 0, beyond = 0, monotonic = 0;
   for (const results::FitGroup& x : fit.groups) {
-      if (!x.key.hematocrit || std::abs(*x.key.hematocrit - c::dense_hematocrit) > 0.01) continue;
+      if (!x.key.hematocrit || std::abs(*x.key.hematocrit - c.dense_hematocrit) > 0.01) continue;
       ++count;
       const Extremum e = extremum_of(curve_of(x), -1);
       const Measured star = of_fit(x.star, fit_dof(x));
@@ -102,7 +103,7 @@ Verdict dense_viscosity_minimum(const Judged& j) {
                               e.shown ? fmt::format("minimum {:.0f} % below the nearer end", 100 * e.excess)
                               : e.monotonic ? "monotonic" : "no minimum shown by the data");
     }
-  if (count == 0) return missing(6, s, fmt::format("a minimal-viscosity fit at phi = {}", c::dense_hematocrit));
+  if (count == 0) return missing(6, s, fmt::format("a minimal-viscosity fit at phi = {}", c.dense_hematocrit));
   bool differs = false;
   for (std::size_t a = 0; a < minima.size(); ++a)
     for (std::size_t b = a + 1; b < minima.size(); ++b) differs = differs || compare(minima[a].second, minima[b].second) != 0;
@@ -154,6 +155,7 @@ Measured paired(const std::vector<results::Average>& runs, SweepPoint a, SweepPo
 }  // namespace
 
 Verdict shear_thinning(const Judged& j) {
+  const Criteria& c = j.runs.criteria;
   const std::string s = "Shear thinning: eta_eff falls with Ca; at lambda = 1 the curves for different eps_bar merge at high Ca, at lambda = 10 they do not";
   std::map<double, std::map<double, std::map<double, Measured>>> m;  // lambda -> eps_bar -> Ca
   for (const results::Average& r : j.pooled.capillary_runs) {
@@ -188,7 +190,7 @@ Verdict shear_thinning(const Judged& j) {
         const bool apart = compare(high, by_eps.at(0.0).at(top)) != 0, apart_big = apart && !within_bias(std::abs(gap.mean), bias);
         if (lambda == 1.0) {
           ++adhesive1;
-          merged += i.lo >= -c::merge_tolerance && i.hi <= c::merge_tolerance;
+          merged += i.lo >= -c.merge_tolerance && i.hi <= c.merge_tolerance;
           apart1 += apart_big;
         } else {
           apart10 += apart_big;
@@ -207,7 +209,7 @@ Verdict shear_thinning(const Judged& j) {
                         "every lambda = 1 adhesive curve's interval at the largest Ca lies within {:.0f} % of the curve without adhesion, "
                         "and some lambda = 10 adhesive curve lies significantly apart from it by more than the bias; "
                         "not reproduced if a curve rises significantly by more than the bias, or a lambda = 1 adhesive curve lies apart at the largest Ca by more than the bias",
-                        100 * confidence, 100 * c::merge_tolerance),
+                        100 * confidence, 100 * c.merge_tolerance),
             Outcome::not_resolved, {}, {}};
   const bool merge1 = adhesive1 > 0 && merged == adhesive1;
   if (thinning_beyond == curves && merge1 && apart10 > 0) v.outcome = Outcome::reproduced;

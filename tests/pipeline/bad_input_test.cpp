@@ -50,11 +50,11 @@ TEST_F(Pipeline, ExistingOutputsAreNotOverwritten) {
 }
 
 TEST_F(Pipeline, RbcFitFitsTheTableAndRefusesWrongInputs) {
-  ASSERT_EQ(run("rbc-fit", "table1 '" + source("study/table1.toml") + "' -o table1.json").status, 0);
+  ASSERT_EQ(run("rbc-fit", "table1 '" + source("study/seed/table1.toml") + "' -o table1.json").status, 0);
   const auto fit = nlohmann::json::parse(read("table1.json"));
   EXPECT_EQ(fit["rows"].size(), 4u);
   EXPECT_TRUE(fit.contains("provenance"));
-  expect_one_line_refusal(run("rbc-fit", "table1 '" + source("study/table1.toml") + "' -o table1.json"),
+  expect_one_line_refusal(run("rbc-fit", "table1 '" + source("study/seed/table1.toml") + "' -o table1.json"),
                           "exists");
   write("bad.json", "{\"case\": {}}");
   expect_one_line_refusal(run("rbc-fit", "hematocrit bad.json -o h.json"), "lacks");
@@ -156,7 +156,8 @@ TEST_F(Pipeline, EveryStageRefusesEveryKindOfBadInput) {
     SCOPED_TRACE(c.stage + " " + c.args);
     if (!c.output.empty()) write(c.output, "precious");
     const std::string args = c.args + (c.output.empty() ? "" : " --overwrite");
-    const Result r = run(c.stage, args + (c.stage == "rbc-plot" ? " --script '" + source("figures/poiseuille.gp") + "'" : ""));
+    const Result r = run(c.stage, args + (c.stage == "rbc-plot" ? " --script '" + source("figures/poiseuille.gp") + "'" : "") +
+                                      (c.stage == "rbc-validate" ? " --criteria '" + source("study/seed/claims.toml") + "'" : ""));
     EXPECT_GT(r.status, 0) << r.err;  // a refusal, not a crash (-1: killed by a signal)
     EXPECT_EQ(std::count(r.err.begin(), r.err.end(), '\n'), 1) << r.err;
     EXPECT_TRUE(r.err.starts_with(c.stage + ":")) << r.err;

@@ -6,7 +6,9 @@
 #include <fmt/format.h>
 
 #include <cmath>
+#include <fstream>
 #include <functional>
+#include <sstream>
 
 #include "claims/claims.hpp"
 #include "claims/criteria.hpp"
@@ -20,6 +22,19 @@ namespace {
 using nlohmann::json;
 
 json estimate(double m, double e) { return {{"mean", m}, {"stderr", e}}; }
+
+// The criteria the project ships (study/seed/claims.toml): the judge is tested with the numbers it
+// judges by.
+const Criteria& shipped() {
+  static const Criteria c = read_criteria(std::string(RBC_SOURCE_DIR) + "/study/seed/claims.toml");
+  return c;
+}
+
+Evidence evidence() {
+  Evidence e;
+  e.criteria = shipped();
+  return e;
+}
 
 // One run of one seed, as rbc-average writes it (the fields the judge reads).
 json run(double ca, double eps, double phi, int seed, double lambda = 1.0, double strain = 50.0) {
@@ -67,7 +82,7 @@ struct Sweep {
 
 // The evidence of a flux-hematocrit study: its runs and the three fits made of them.
 Evidence of_flux(const Sweep& s) {
-  Evidence e;
+  Evidence e = evidence();
   e.flux_runs = s.runs();
   e.flux_fit = fit::optimal_hematocrit(e.flux_runs);
   // (A curve exactly flat in eps_bar, as plain() makes the maxima and the default [eta], has no
@@ -375,7 +390,7 @@ std::map<std::pair<double, double>, std::pair<double, double>> thinning() {
 }
 
 TEST(ClaimSeven, ReproducedWhenAllThinLambdaOneMergesAndLambdaTenDoesNot) {
-  Evidence e;
+  Evidence e = evidence();
   e.capillary_runs = capillary_sweep(thinning());
   const Verdict v = judged(e, 7);
   EXPECT_EQ(v.outcome, Outcome::reproduced) << v.measured;
@@ -384,7 +399,7 @@ TEST(ClaimSeven, ReproducedWhenAllThinLambdaOneMergesAndLambdaTenDoesNot) {
 TEST(ClaimSeven, NotReproducedWhenACurveThickens) {
   auto ends = thinning();
   ends[{1.0, 0.0}] = {1.5, 1.9};
-  Evidence e;
+  Evidence e = evidence();
   e.capillary_runs = capillary_sweep(ends);
   EXPECT_EQ(judged(e, 7).outcome, Outcome::not_reproduced);
 }
@@ -392,7 +407,7 @@ TEST(ClaimSeven, NotReproducedWhenACurveThickens) {
 TEST(ClaimSeven, NotReproducedWhenLambdaOneCurvesStayApart) {
   auto ends = thinning();
   ends[{1.0, 220.91}] = {2.3, 1.9};
-  Evidence e;
+  Evidence e = evidence();
   e.capillary_runs = capillary_sweep(ends);
   EXPECT_EQ(judged(e, 7).outcome, Outcome::not_reproduced);
 }
@@ -400,7 +415,7 @@ TEST(ClaimSeven, NotReproducedWhenLambdaOneCurvesStayApart) {
 TEST(ClaimSeven, AMergingNotShownWithinItsMarginIsNotResolved) {
   // The lambda = 1 curves 1.50 and 1.51 at Ca = 90, but the seeds scatter by 0.06: the
   // difference's interval is wider than the 5 % margin.
-  Evidence e;
+  Evidence e = evidence();
   e.capillary_runs = capillary_sweep(thinning(), 0.06);
   const Verdict v = judged(e, 7);
   EXPECT_EQ(v.outcome, Outcome::not_resolved) << v.measured;
@@ -424,7 +439,7 @@ void add(std::vector<results::Average>& to, const std::vector<results::Average>&
 // The dense point: no bonds 100 a run (rate 1.0), physiological `physiological` a run, the
 // strongest `strong`.
 Evidence dense(int physiological, int strong, int baseline = 100, double strain = 110) {
-  Evidence e;
+  Evidence e = evidence();
   add(e.dense_runs, counted(25, 0.0, 0.46, 1.0, {baseline, baseline, baseline, baseline}, strain));
   add(e.dense_runs, counted(25, 36.81, 0.46, 1.0, {physiological, physiological, physiological, physiological}, strain));
   add(e.dense_runs, counted(25, 1060.37, 0.46, 1.0, {strong, strong, strong, strong}, strain));
@@ -473,8 +488,8 @@ TEST(ClaimTen, TheThresholdFollowsTheBondsFreeBaseline) {
 TEST(ClaimTen, TheSeedsOwnCasesAreJudgedToo) {
   Evidence e = dense(30, 0);
   add(e.flux_runs, counted(25, 0.0, 0.2, 1.0, {100, 100, 100, 100}));
-  for (const double eps : criteria::seed_reversible) add(e.flux_runs, counted(25, eps, 0.2, 1.0, {30, 30, 30, 30}));
-  for (const double eps : criteria::seed_irreversible) add(e.flux_runs, counted(25, eps, 0.2, 1.0, {0, 0, 0, 0}));
+  for (const double eps : shipped().seed_reversible) add(e.flux_runs, counted(25, eps, 0.2, 1.0, {30, 30, 30, 30}));
+  for (const double eps : shipped().seed_irreversible) add(e.flux_runs, counted(25, eps, 0.2, 1.0, {0, 0, 0, 0}));
   EXPECT_EQ(judged(e, 10).outcome, Outcome::reproduced);
   // The seed's 147.27 breaking up refutes it, whatever the dense point says.
   std::erase_if(e.flux_runs, [](const results::Average& a) { return a.case_.adhesion_energy == 147.27; });
@@ -553,7 +568,7 @@ results::Profile profile(int rows, std::vector<double> peaks, double width, doub
 }
 
 Evidence peaked(std::vector<double> without, std::vector<double> with, double noise = 0.005, int rows = 60, double with_width = 0.15) {
-  Evidence e;
+  Evidence e = evidence();
   for (int s = 1; s <= 4; ++s) {
     results::Average a = testing::average(run(25, 0.0, 0.46, s)), b = testing::average(run(25, 1060.37, 0.46, s));
     a.concentration_profile = profile(rows, without, 0.06, noise, s);
@@ -641,29 +656,61 @@ TEST(ClaimsTable, TransientsGiveNoVerdictsAndTheTableSaysSo) {
   const std::vector<Verdict> v = check_claims(e);
   for (const int k : {1, 2, 3, 4, 5, 6, 9, 10}) EXPECT_EQ(claim(v, k).outcome, Outcome::no_verdict) << k;
   for (const int k : {7, 8}) EXPECT_EQ(claim(v, k).outcome, Outcome::not_resolved) << k;  // no runs at all
-  const std::string md = markdown(v, "smoke", {});
+  const std::string md = markdown(v, "smoke", {}, shipped());
   EXPECT_NE(md.find("**No verdicts** for claims 1, 2, 3, 4, 5, 6, 9, 10:"), std::string::npos) << md;
 }
 
 TEST(ClaimsTable, RowsCarryTheSeedsNumbersTheLevelAndWhatWouldChangeThem) {
   Evidence e = of_flux(lifted(0.39));
   e.bias = quick_bias();
-  const std::string md = markdown(check_claims(e), "quick", e.bias);
+  const std::string md = markdown(check_claims(e), "quick", e.bias, e.criteria);
   EXPECT_EQ(md.rfind("# The seed's claims at profile `quick`\n", 0), 0u);
   EXPECT_NE(md.find("| # | the seed says | we measure | criterion | verdict | what would change it |"), std::string::npos);
   EXPECT_NE(md.find("two-sided at 95 %"), std::string::npos);
   EXPECT_NE(md.find("Qc/Q0 -20 ... -7 %"), std::string::npos);
   EXPECT_NE(md.find("+30 % (results), +20 % (introduction)"), std::string::npos);
-  EXPECT_EQ(markdown({}, "quick", {}, "Claims on a wider ladder").rfind("# Claims on a wider ladder\n", 0), 0u);
+  EXPECT_EQ(markdown({}, "quick", {}, shipped(), "Claims on a wider ladder").rfind("# Claims on a wider ladder\n", 0), 0u);
 }
 
 TEST(ClaimsTable, CriteriaAreWrittenFromTheConstantsTheyUse) {
   const std::vector<Verdict> v = check_claims(dense(30, 0));
   const std::string c10 = claim(v, 10).criterion;
-  EXPECT_NE(c10.find(fmt::format("1/{:.0f}", 1 / criteria::reversible_fraction)), std::string::npos) << c10;
-  EXPECT_NE(c10.find(fmt::format("at least {} strain units", criteria::min_steady_strain)), std::string::npos) << c10;
+  EXPECT_NE(c10.find(fmt::format("1/{:.0f}", 1 / shipped().reversible_fraction)), std::string::npos) << c10;
+  EXPECT_NE(c10.find(fmt::format("at least {} strain units", shipped().min_steady_strain)), std::string::npos) << c10;
   const std::string c4 = judged(of_flux(lifted(0.39)), 4).criterion;
-  EXPECT_NE(c4.find(fmt::format("within {:.0f} points", 100 * criteria::gain_tolerance)), std::string::npos) << c4;
+  EXPECT_NE(c4.find(fmt::format("within {:.0f} points", 100 * shipped().gain_tolerance)), std::string::npos) << c4;
+}
+
+// The criteria file: the shipped one holds the seed's numbers; a missing, unknown or
+// out-of-range key is refused in one line naming the file and the key.
+TEST(Criteria, TheShippedFileHoldsTheSeedsNumbersAndBadFilesAreRefused) {
+  EXPECT_EQ(shipped().physiological_adhesion, 36.81);
+  EXPECT_EQ(shipped().seed_irreversible, (std::vector<double>{147.27, 220.91}));
+  EXPECT_EQ(shipped().profile_peaks, 3);
+  std::ifstream in(std::string(RBC_SOURCE_DIR) + "/study/seed/claims.toml");
+  std::ostringstream buffer;
+  buffer << in.rdbuf();
+  const std::string text = buffer.str();
+  const auto refusal = [&](const std::string& from, const std::string& to) {
+    std::string t = text;
+    const auto at = t.find(from);
+    EXPECT_NE(at, std::string::npos) << from;
+    t.replace(at, from.size(), to);
+    try {
+      parse_criteria(t, "c.toml");
+    } catch (const std::invalid_argument& e) {
+      EXPECT_EQ(std::string(e.what()).find('\n'), std::string::npos);
+      return std::string(e.what());
+    }
+    return std::string("accepted");
+  };
+  EXPECT_EQ(refusal("min_steady_strain = 20.0", ""), "c.toml: lacks judge.min_steady_strain");
+  EXPECT_EQ(refusal("min_steady_strain = 20.0", "min_steady_strain = 20.0\nminimum = 3"), "c.toml: unknown key judge.minimum");
+  EXPECT_EQ(refusal("merge_tolerance = 0.05", "merge_tolerance = -0.05"), "c.toml: claim7.merge_tolerance must be a positive number");
+  EXPECT_EQ(refusal("peaks = 3", "peaks = 2.5"), "c.toml: claim9.peaks must be a positive integer");
+  EXPECT_EQ(refusal("fraction = 0.05", "fraction = 0.5"), "c.toml: reversibility.fraction must lie in [fraction_low, fraction_high]");
+  EXPECT_EQ(refusal("[dense]", "[dense]\n[extra]"), "c.toml: unknown section [extra]");
+  EXPECT_EQ(refusal("min_steady_strain = 20.0", "min_steady_strain = 20.0"), "accepted");
 }
 
 }  // namespace

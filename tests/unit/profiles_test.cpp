@@ -34,11 +34,11 @@ double measured_stable_spring_ratio(double radius_lattice) {
   return radius_lattice < 8 ? 1.46 : radius_lattice < 15 ? 2.91 : 5.8;
 }
 
-/// The studies of `make figures` and of the studies beyond the seed: all but table1 (no runs) and the
+/// The studies of `make figures` and of the studies beyond the seed: all but the
 /// four measurements of numerical knobs (tradeoff, extremes, reynolds, profile-choice), which probe the limits
 /// on purpose.
 std::vector<fs::path> figure_studies() {
-  const std::set<std::string> measurements{"table1", "tradeoff", "extremes", "reynolds", "profile-choice"};
+  const std::set<std::string> measurements{"tradeoff", "extremes", "reynolds", "profile-choice"};
   std::vector<fs::path> out;
   for (const auto& entry : fs::directory_iterator(fs::path(RBC_SOURCE_DIR) / "study"))
     if (entry.path().extension() == ".toml" && !measurements.contains(entry.path().stem().string()))
