@@ -14,7 +14,8 @@ set logscale x
 set xtics 10**ceil(log10(min_positive_x)), 10
 set xtics add ('0' zero_x)
 set grid lw 0.3
-set key bottom left font ',8'
+# The legend right of the plot, off the data.
+set key outside right top vertical font ',9' samplen 1.5 spacing 1.1
 set offsets graph 0.05, graph 0.05, graph 0.05, graph 0.05
 plot for [c = 0:curves - 1] table index c using (px($1)):2:3 with yerrorbars pt 7 ps 0.6 lc (c + 1) \
        title sprintf('Ca = %s', word(curve_labels, c + 1)), \

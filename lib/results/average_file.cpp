@@ -120,11 +120,7 @@ json to_json(const Average& a) {
 Average average_from_json(const json& j, const std::string& origin) {
   if (!j.is_object()) throw std::invalid_argument(origin + ": not an avg.json (not a JSON object)");
   const Reader r(j, origin, "avg.json");
-  const int schema = j.contains("schema") ? static_cast<int>(r.integer("schema")) : 1;
-  if (schema != average_schema)
-    throw std::invalid_argument(fmt::format(
-        "{}: avg.json of schema version {}, this build reads version {}; remake it with this build's rbc-average",
-        origin, schema, average_schema));
+  r.require_schema(average_schema, "rbc-average");
   Average a;
   a.strain = r.number("strain");
   const Reader c = r.at("case");

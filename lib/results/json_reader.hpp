@@ -70,6 +70,15 @@ class Reader {
   }
   Estimate required_estimate(const char* key) const { return at(key).estimate(); }
 
+  /// Refuses a document of another layout version than `expected` (no "schema" key: version 1,
+  /// written before the key existed); `stage` is the program that writes this version.
+  void require_schema(int expected, const char* stage) const {
+    const int schema = j_.contains("schema") ? static_cast<int>(integer("schema")) : 1;
+    if (schema != expected)
+      throw std::invalid_argument(fmt::format("{}: {} of schema version {}, this build reads version {}; remake it with this build's {}",
+                                              origin_, document_, schema, expected, stage));
+  }
+
  private:
   const json& present(const char* key) const {
     if (!j_.contains(key)) fail(key, "lacks");

@@ -110,10 +110,7 @@ bool is_optimum_fit(const json& j) {
 OptimumFit optimum_fit_from_json(const json& j, const std::string& origin) {
   if (!is_optimum_fit(j)) throw std::invalid_argument(origin + ": not a fit of the optima (rbc-fit hematocrit, adhesion or viscosity)");
   const Reader r(j, origin, "fit file");
-  const int schema = j.contains("schema") ? static_cast<int>(r.integer("schema")) : 1;
-  if (schema != fit_schema)
-    throw std::invalid_argument(fmt::format("{}: fit file of schema version {}, this build reads version {}; remake it with this build's rbc-fit",
-                                            origin, schema, fit_schema));
+  r.require_schema(fit_schema, "rbc-fit");
   OptimumFit fit;
   fit.kind = *kind_of(r.text("fit"));
   fit.model = r.has("model") ? r.text("model") : "";

@@ -48,10 +48,7 @@ TableOneFit table_one_from_json(const json& j, const std::string& origin) {
   if (!j.is_object() || j.value("fit", "") != "table_one")
     throw std::invalid_argument(origin + ": not an rbc-fit output of kind table_one");
   const Reader r(j, origin, "fit file");
-  const int schema = j.contains("schema") ? static_cast<int>(r.integer("schema")) : 1;
-  if (schema != table_one_schema)
-    throw std::invalid_argument(fmt::format("{}: fit file of schema version {}, this build reads version {}; remake it with this build's rbc-fit",
-                                            origin, schema, table_one_schema));
+  r.require_schema(table_one_schema, "rbc-fit");
   TableOneFit t;
   t.model = r.has("model") ? r.text("model") : "";
   t.k_per_uj_m2 = r.required_estimate("k_per_uJ_m2");

@@ -109,10 +109,7 @@ Tradeoff tradeoff_from_json(const json& j, const std::string& origin) {
   if (!j.is_object() || j.value("fit", "") != "tradeoff")
     throw std::invalid_argument(origin + ": not an rbc-fit output of kind tradeoff");
   const Reader r(j, origin, "fit file");
-  const int schema = j.contains("schema") ? static_cast<int>(r.integer("schema")) : 1;
-  if (schema != tradeoff_schema)
-    throw std::invalid_argument(fmt::format("{}: fit file of schema version {}, this build reads version {}; remake it with this build's rbc-fit",
-                                            origin, schema, tradeoff_schema));
+  r.require_schema(tradeoff_schema, "rbc-fit");
   Tradeoff t;
   t.model = r.has("model") ? r.text("model") : "";
   const json& groups = array_at(j, "groups", origin);
