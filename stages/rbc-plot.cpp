@@ -59,7 +59,8 @@ int main(int argc, char** argv) {
         in.optima.push_back(rbc::io::with_remake_hint(path, [&] { return rbc::results::optimum_fit_from_json(j, path); }));
         in.optimum_origins.push_back(path);
       } else if (j.is_object() && j.contains("fit")) {
-        // Another fit: the tradeoff's, or a kind no figure takes (refused by the reader).
+        if (j["fit"] != "tradeoff")
+          throw std::invalid_argument(path + ": no figure takes an rbc-fit output of kind " + j["fit"].dump());
         in.tradeoffs.push_back(rbc::io::with_remake_hint(path, [&] { return rbc::results::tradeoff_from_json(j, path); }));
       } else {
         in.averages.push_back(rbc::io::with_remake_hint(path, [&] { return rbc::results::average_from_json(j, path); }));

@@ -103,6 +103,7 @@ TEST_F(Pipeline, EveryStageRefusesEveryKindOfBadInput) {
   lacking.erase("flux_ratio");
   write("lacking.json", lacking.dump());
   write("empty.json", "{}");
+  write("table_one.json", "{\"fit\": \"table_one\"}");  // a fit no figure takes
   write("profile.toml", "[numerics]\nradius_lattice = 6.0\n");
 
   struct Case {
@@ -144,6 +145,7 @@ TEST_F(Pipeline, EveryStageRefusesEveryKindOfBadInput) {
       {"rbc-plot", "poiseuille broken.json -o out.pdf", "out.pdf"},
       {"rbc-plot", "poiseuille lacking.json -o out.pdf", "out.pdf"},
       {"rbc-plot", "flux-hematocrit lacking.json -o out.pdf", "out.pdf"},
+      {"rbc-plot", "poiseuille table_one.json -o out.pdf", "out.pdf"},
       {"rbc-plot", "snapshots-lambda1 truncated_raw.h5 -o out.pdf", "out.pdf"},
       {"rbc-plot", "single-cell foreign.h5 -o out.pdf", "out.pdf"},
       {"rbc-validate", "--flux-fit broken.json -o out.md", "out.md"},
