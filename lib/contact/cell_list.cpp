@@ -10,8 +10,7 @@ CellList::CellList(double length, double width, double range)
   if (!(range > 0) || !(length > 0) || !(width > 0))
     throw std::invalid_argument("cell list needs a positive range and channel size");
   // Bins no smaller than 4 lattice units: a membrane crossing a smaller bin leaves fewer than
-  // two nodes in it, and the per-bin loop overhead outgrows the distances saved (measured:
-  // the contact-only pass, range sigma = 2, cost ~70 ns per node with 2-unit bins).
+  // two nodes in it, and the per-bin loop overhead outgrows the distances saved.
   const double side = std::max(range, 4.0);
   bins_x_ = static_cast<int>(std::floor(length / side));
   // Three bins at least, so the periodic neighbours of a bin are distinct bins.

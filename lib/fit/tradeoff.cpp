@@ -5,43 +5,47 @@
 #include <cmath>
 #include <map>
 #include <stdexcept>
+#include <variant>
 
 #include "analysis/replicas.hpp"
-#include "results/average_file.hpp"
 #include "results/tradeoff.hpp"
 
 namespace rbc::fit {
 namespace {
 
-using nlohmann::json;
+using results::KnobValue;
+
+double number(const KnobValue& v) { return std::get<double>(v); }
+bool larger_finer(const KnobValue& a, const KnobValue& b) { return number(a) < number(b); }
+bool smaller_finer(const KnobValue& a, const KnobValue& b) { return number(a) > number(b); }
+bool peskin4_finest(const KnobValue& a, const KnobValue& b) { return a != KnobValue("peskin4") && b == KnobValue("peskin4"); }
+bool trt_finest(const KnobValue& a, const KnobValue& b) { return a != KnobValue("trt") && b == KnobValue("trt"); }
 
 struct Knob {
   const char* key;
+  KnobValue (*of)(const results::Case&);
   // Orders values so that the finest comes last.
-  bool (*coarser)(const json& a, const json& b);
+  bool (*coarser)(const KnobValue& a, const KnobValue& b);
 };
 
-bool larger_finer(const json& a, const json& b) { return a.get<double>() < b.get<double>(); }
-bool smaller_finer(const json& a, const json& b) { return a.get<double>() > b.get<double>(); }
-bool peskin4_finest(const json& a, const json& b) { return a != "peskin4" && b == "peskin4"; }
-bool trt_finest(const json& a, const json& b) { return a != "trt" && b == "trt"; }
-
 const std::vector<Knob>& knobs() {
-  static const std::vector<Knob> k{{"radius_lattice", larger_finer}, {"reynolds", smaller_finer},
-                                   {"length", larger_finer},         {"kernel", peskin4_finest},
-                                   {"collision", trt_finest},        {"tau_out", smaller_finer},
-                                   {"strain", larger_finer}};
+  static const std::vector<Knob> k{
+      {"radius_lattice", [](const results::Case& c) -> KnobValue { return c.radius_lattice; }, larger_finer},
+      {"reynolds", [](const results::Case& c) -> KnobValue { return c.reynolds; }, smaller_finer},
+      // L/W, to two digits (the case stores lattice units).
+      {"length", [](const results::Case& c) -> KnobValue {
+         return std::round(100.0 * static_cast<double>(c.length) / static_cast<double>(c.width)) / 100.0;
+       }, larger_finer},
+      {"kernel", [](const results::Case& c) -> KnobValue { return c.kernel; }, peskin4_finest},
+      {"collision", [](const results::Case& c) -> KnobValue { return c.collision; }, trt_finest},
+      {"tau_out", [](const results::Case& c) -> KnobValue { return c.tau_out; }, smaller_finer},
+      {"strain", [](const results::Case& c) -> KnobValue { return c.strain; }, larger_finer}};
   return k;
 }
 
 using Run = const results::Average*;
 
-// A knob's value in a run's case, L/W for the length (stored in lattice units).
-json knob_value(const results::Average& avg, const char* key) {
-  if (std::string(key) == "length")
-    return std::round(100.0 * static_cast<double>(avg.case_.length) / static_cast<double>(avg.case_.width)) / 100.0;
-  return results::to_json(avg.case_).at(key);
-}
+KnobValue knob_value(const results::Average& avg, const Knob& k) { return k.of(avg.case_); }
 
 // Relative L2 difference of two concentration profiles on their own y/W grids (b interpolated
 // onto a's), against b's mean.
@@ -70,13 +74,6 @@ std::optional<results::Estimate> relative_change(const std::optional<results::Es
 
 using Observable = std::optional<results::Estimate> results::Average::*;
 
-// Knob values are numbers or names; inside the analysis they stay JSON values (compared and
-// ordered by their text), in the result they are results::KnobValue.
-results::KnobValue knob_of(const json& v) {
-  if (v.is_string()) return v.get<std::string>();
-  return v.get<double>();
-}
-
 // Replicas: the runs at the centre that differ only in the placement seed. Their spread is
 // the run-to-run variation of one realisation (the arrangement of a few cells), the floor below
 // which a knob's change is not resolved by single runs.
@@ -95,7 +92,7 @@ std::optional<results::ReplicaSpread> replica_spread(const std::vector<Run>& run
 // One knob value against the knob's finest value, over every case and seed that has both.
 struct PairedChanges {
   std::string knob;
-  json value, finest;
+  KnobValue value, finest;
   std::vector<std::optional<results::Estimate>> flux, viscosity;  // each pair's relative change
   std::size_t cases = 0;
 };
@@ -143,20 +140,15 @@ results::Tradeoff tradeoff(const std::vector<results::Average>& averages) {
   std::vector<PairedChanges> paired;  // in order of first appearance
   for (const auto& [key, runs] : cases) {
     // The centre: each knob's most frequent value (every knob's series passes through it).
-    std::map<std::string, json> centre;
+    std::map<std::string, KnobValue> centre;
     for (const Knob& k : knobs()) {
-      std::map<std::string, std::pair<int, json>> count;
-      for (Run r : runs) {
-        const json v = knob_value(*r, k.key);
-        auto& [n, value] = count[v.dump()];
-        ++n;
-        value = v;
-      }
+      std::map<KnobValue, int> count;
+      for (Run r : runs) ++count[knob_value(*r, k)];
       int best = 0;
-      for (const auto& [text, nv] : count)
-        if (nv.first > best) {
-          best = nv.first;
-          centre[k.key] = nv.second;
+      for (const auto& [value, n] : count)
+        if (n > best) {
+          best = n;
+          centre[k.key] = value;
         }
     }
     // Knob series at the centre's seed (the most frequent one); the other seeds are replicas.
@@ -168,13 +160,13 @@ results::Tradeoff tradeoff(const std::vector<results::Average>& averages) {
     const results::TradeoffCase physical{key[0], key[1], key[2], runs.front()->hematocrit};
     // Replicas at the centre, then at each knob value away from it that has several seeds
     // (whether a longer run or a longer channel narrows the spread).
-    std::vector<std::pair<std::string, json>> settings{{"", nullptr}};
+    std::vector<std::pair<std::string, KnobValue>> settings{{"", 0.0}};
     for (const Knob& k : knobs()) {
-      std::vector<std::string> seen;
+      std::vector<KnobValue> seen;
       for (Run r : runs) {
-        const json v = knob_value(*r, k.key);
-        if (v == centre[k.key] || std::find(seen.begin(), seen.end(), v.dump()) != seen.end()) continue;
-        seen.push_back(v.dump());
+        const KnobValue v = knob_value(*r, k);
+        if (v == centre[k.key] || std::find(seen.begin(), seen.end(), v) != seen.end()) continue;
+        seen.push_back(v);
         settings.emplace_back(k.key, v);
       }
     }
@@ -183,13 +175,13 @@ results::Tradeoff tradeoff(const std::vector<results::Average>& averages) {
       for (Run r : runs) {
         bool alike = true;
         for (const Knob& k : knobs())
-          alike = alike && knob_value(*r, k.key) == (k.key == knob ? value : centre[k.key]);
+          alike = alike && knob_value(*r, k) == (k.key == knob ? value : centre[k.key]);
         if (alike) replicas.push_back(r);
       }
       if (replicas.size() > 1)
         out.replicas.push_back({physical,
                                 knob.empty() ? std::nullopt : std::optional<std::string>(knob),
-                                knob.empty() ? std::nullopt : std::optional<results::KnobValue>(knob_of(value)),
+                                knob.empty() ? std::nullopt : std::optional<KnobValue>(value),
                                 replicas.size(),
                                 replica_spread(replicas, &results::Average::flux_ratio),
                                 replica_spread(replicas, &results::Average::normalized_viscosity)});
@@ -201,25 +193,25 @@ results::Tradeoff tradeoff(const std::vector<results::Average>& averages) {
         for (Run r : runs) {
           bool others_central = r->case_.seed == seed;
           for (const Knob& other : knobs())
-            if (std::string(other.key) != k.key) others_central = others_central && knob_value(*r, other.key) == centre[other.key];
+            if (std::string(other.key) != k.key) others_central = others_central && knob_value(*r, other) == centre[other.key];
           if (others_central) series.push_back(r);
         }
         std::sort(series.begin(), series.end(), [&](Run a, Run b) {
-          return k.coarser(knob_value(*a, k.key), knob_value(*b, k.key));
+          return k.coarser(knob_value(*a, k), knob_value(*b, k));
         });
         return series;
       };
       const std::vector<Run> series = series_of(centre_seed);
       if (series.size() < 2) continue;
       const results::Average& finest = *series.back();
-      const json finest_value = knob_value(finest, k.key);
+      const KnobValue finest_value = knob_value(finest, k);
       // Every seed's pairs (this value, the finest) for the summary over cases and seeds.
-      std::vector<std::string> counted;  // the values this case has added a pair to
+      std::vector<KnobValue> counted;  // the values this case has added a pair to
       for (const auto& seed_runs : by_seed) {
         const std::vector<Run> own = series_of(seed_runs.first);
-        if (own.size() < 2 || knob_value(*own.back(), k.key) != finest_value) continue;
+        if (own.size() < 2 || knob_value(*own.back(), k) != finest_value) continue;
         for (Run r : own) {
-          const json value = knob_value(*r, k.key);
+          const KnobValue value = knob_value(*r, k);
           if (value == finest_value) continue;
           auto it = std::find_if(paired.begin(), paired.end(), [&](const PairedChanges& p) {
             return p.knob == k.key && p.value == value && p.finest == finest_value;
@@ -227,19 +219,18 @@ results::Tradeoff tradeoff(const std::vector<results::Average>& averages) {
           if (it == paired.end()) it = paired.insert(paired.end(), {k.key, value, finest_value, {}, {}, 0});
           it->flux.push_back(relative_change(r->flux_ratio, own.back()->flux_ratio));
           it->viscosity.push_back(relative_change(r->normalized_viscosity, own.back()->normalized_viscosity));
-          const std::string tag = k.key + value.dump();
-          if (std::find(counted.begin(), counted.end(), tag) == counted.end()) {
-            counted.push_back(tag);
+          if (std::find(counted.begin(), counted.end(), value) == counted.end()) {
+            counted.push_back(value);
             ++it->cases;
           }
         }
       }
-      results::KnobSeries group{physical, k.key, {}, knob_of(knob_value(finest, k.key)), {}};
-      for (const auto& [name, value] : centre) group.centre[name] = knob_of(value);
+      results::KnobSeries group{physical, k.key, {}, finest_value, {}};
+      group.centre = centre;
       for (Run r : series) {
         const double strain = r->strain;
         const double l2 = profile_difference(r->concentration_profile, finest.concentration_profile);
-        group.runs.push_back({knob_of(knob_value(*r, k.key)), r->flux_ratio, r->normalized_viscosity,
+        group.runs.push_back({knob_value(*r, k), r->flux_ratio, r->normalized_viscosity,
                               relative_change(r->flux_ratio, finest.flux_ratio),
                               relative_change(r->normalized_viscosity, finest.normalized_viscosity),
                               std::isfinite(l2) ? std::optional<double>(l2) : std::nullopt,
@@ -250,7 +241,7 @@ results::Tradeoff tradeoff(const std::vector<results::Average>& averages) {
   }
   if (out.groups.empty()) throw std::invalid_argument("tradeoff: no knob is varied around a common centre");
   for (const PairedChanges& p : paired)
-    out.paired.push_back({p.knob, knob_of(p.value), knob_of(p.finest), p.flux.size(), p.cases,
+    out.paired.push_back({p.knob, p.value, p.finest, p.flux.size(), p.cases,
                           paired_summary(p.flux), paired_summary(p.viscosity)});
   return out;
 }

@@ -27,7 +27,7 @@
 //     [replicas]  seeds = N          (default 1)
 // then runs each of its points N times, with placement seeds s, s + 1, ..., s + N - 1 (s: the
 // point's cells.seed, 1 by default). One run is one realisation of the cells' arrangement,
-// and the spread of the realisations is 10-15x the block-averaging error of one run
+// and the spread of the realisations is far larger than the block-averaging error of one run
 // (docs/accuracy.md); the fits and figures pool the replicas (run/replicas.hpp). A study that
 // is not replicated, or takes cases_of one without being replicated itself, gets each point's
 // first seed only (a snapshot shows one realisation). A replicated study may ask for more:

@@ -1,7 +1,7 @@
 #pragma once
-// More placement seeds where a point's seeds disagree (issue 7's accuracy work: where aggregates
-// never break up, one run's Qc/Q0 is a 20-35 % draw, ten times the centre's spread, and a few
-// seeds leave the mean uncertain by ~15-25 %; docs/accuracy.md). After the runs of a study, a
+// More placement seeds where a point's seeds disagree: where aggregates never break up, one
+// run's Qc/Q0 is a draw far wider than at the centre, and a few seeds leave the mean uncertain
+// (docs/accuracy.md, "seeds"). After the runs of a study, a
 // point whose seeds have all finished is pooled (analysis::pool_estimate); if the pooled
 // relative error of its Qc/Q0 is above the profile's target_error, the point is given the seeds
 // that error needs, within the profile's max_seeds. The numbers go into runs/<profile>/seeds.json,

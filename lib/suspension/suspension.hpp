@@ -37,9 +37,9 @@ inline constexpr double max_node_step = 0.5;
 /// broken down and the results mean nothing. Smaller drifts are reported in avg.json.
 inline constexpr double max_area_drift = 0.01;
 inline constexpr double max_perimeter_drift = 0.1;
-/// Skin of the Verlet list of node pairs between cells (lattice units): rebuilt once a node has
-/// moved a quarter lattice unit, every ~125 steps in the dense benchmark (phi = 0.46, Re = 1,
-/// `pair_list_build_dense`); 10 % more pairs than the adhesion range r_c = 5 alone.
+/// Skin of the Verlet list of node pairs between cells (lattice units): the list is rebuilt once
+/// a node has moved half the skin. A wider skin lists more pairs, a narrower one rebuilds more
+/// often; the balance is measured in docs/performance.md (`pair_list_build_dense`).
 inline constexpr double pair_list_skin = 0.5;
 
 class StepFailure : public std::runtime_error {
@@ -64,7 +64,7 @@ struct ShapeDrift {
 
 /// Where the coupled steps' wall time went since construction (or restore), in seconds, as
 /// thread 0 saw it between the step's barriers. A diagnostic, not state: seven clock reads a
-/// step (~0.1 % of a step at R0 = 8).
+/// step, negligible beside the step itself.
 struct StepTimes {
   double forces = 0;         ///< membrane, wall and pair forces (pair list updates included)
   double stencils = 0;       ///< kernel stencils of all nodes, clearing the force field

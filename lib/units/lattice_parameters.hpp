@@ -27,13 +27,11 @@ namespace rbc::units {
 /// the membrane's working tensions (perimeter drifts stay below 1 %), so nodes stay off the wall.
 inline constexpr double wall_repulsion_strain = 0.05;
 
-/// Adhesion enters the membrane force scale as eps_bar / this. Measured (phi = 0.46, 100 strain
-/// units), the perimeter drift of adhering cells grows with eps_bar / max(1, Ca): 1.25 % at 8.8,
-/// 3.5 % at 42, and past the 10 % guard within 0.04 strain at 245 (Ca = 0.9, eps_bar = 220.91).
-/// 40 caps that ratio where the drift is ~3.5 %; 10 would hold 1.3 % but makes the springs four
-/// times stiffer, and the explicit coupling then needs a smaller lattice time step (a lower
-/// flow.reynolds: unstable above k_l / nu0 ~ 1.5-1.75 in dense adhesive suspensions at R0 = 5,
-/// docs/validation.md; at R0 = 8 one ran stable at 2.9, docs/accuracy.md).
+/// Adhesion enters the membrane force scale as eps_bar / this. The adhesion tension stretches
+/// the contact zones by an amount that grows with eps_bar / max(1, Ca); capping that ratio holds
+/// the perimeter drift to a few per cent, where a lower cap would stiffen the springs so far
+/// that the explicit coupling needs a smaller time step (a lower flow.reynolds). The drifts and
+/// the stability bound are measured in docs/validation.md ("membrane stiffness").
 inline constexpr double adhesion_stiffness_ratio = 40.0;
 
 /// The membrane's force scale (energy): the largest of the bending scale kappa/R0, the viscous
