@@ -87,10 +87,11 @@ run_done = k=$$(( $$(ls $(GOAL_CASES:%=%/raw.h5) 2>/dev/null | wc -l) - $(RAW_AT
 
 # Every run of the profile's studies, once (for the report's cost).
 ALL_RUNS = $(sort $(foreach s,$(FIGURE_STUDIES),$($(s)_CASES)))
-# For the line each finished run prints: the cases of the goals (a figure's, a study's, or all
-# the figures'), how many of them this make has to run (neither averages nor a run yet), how
+# For the line each finished run prints: the cases of the goals (a figure's, a study's, a run's
+# own files, or all the figures'), how many of them this make has to run (neither averages nor a run yet), how
 # many runs there were when it started, and when.
-GOAL_CASES := $(sort $(foreach g,$(MAKECMDGOALS),$($(patsubst study-%,%,$(patsubst figure-%,%,$(g)))_CASES)))
+GOAL_CASES := $(sort $(foreach g,$(MAKECMDGOALS),$($(patsubst study-%,%,$(patsubst figure-%,%,$(g)))_CASES)) \
+  $(foreach f,$(filter %/avg.json %/raw.h5 %/extract.h5,$(MAKECMDGOALS)),$(RUNS)/$(notdir $(patsubst %/,%,$(dir $(f))))))
 GOAL_CASES := $(or $(GOAL_CASES),$(ALL_RUNS))
 RAW_AT_START := $(words $(wildcard $(GOAL_CASES:%=%/raw.h5)))
 # (an archived case is restored, not run)

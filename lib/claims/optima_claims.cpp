@@ -139,7 +139,7 @@ Verdict optimal_adhesion_exists(const Judged& j) {
   }
   grows = grows && compare(stars.back().second, stars.front().second) > 0;
   const auto n = static_cast<int>(g->size());
-  Verdict v{3, s, "eps_bar* (the seed's ladders scale with Ca: 53 x 25/9 = 147, 530.18 x 25/90 = 147.27): " + measured,
+  Verdict v{3, s, "eps_bar*: " + measured,
             fmt::format("at {:.0f} %: reproduced if every Ca's data show a maximum inside the eps_bar range (an inner point above both ends) exceeding the nearer end by more than the bias of Qc/Q0, "
                         "and eps_bar* rises significantly from the lowest to the highest Ca without a significant fall; "
                         "not reproduced if some Ca's max Qc/Q0 is significantly monotonic in eps_bar by more than the bias, or eps_bar* falls significantly from one Ca to the next",

@@ -49,8 +49,8 @@ void spread(std::span<const Stencil> stencils, std::span<const membrane::Vec2> f
   // Successive nodes of a membrane add into overlapping field entries, so in storage order
   // each read-modify-write waits for the previous node's store to the same rows (a chain of
   // store-to-load forwarding through memory). Taking node k of each third of the nodes in turn
-  // (other cells, other field entries) runs three such chains side by side: 8.2 -> 5.9 ns a
-  // node in the dense state (docs/performance.md). The order is fixed by the node count alone,
+  // (other cells, other field entries) runs three such chains side by side (measured in
+  // docs/performance.md). The order is fixed by the node count alone,
   // so every field entry is still summed in the same order at any thread count.
   constexpr std::size_t streams = 3;
   const std::size_t n = stencils.size(), third = n / streams;

@@ -6,10 +6,9 @@
 // implied by `omp for` and `omp single`, and the one closing the region) with a futex wake-up
 // system call even in a team of one thread, and `if (false)` still makes such a team. Called
 // outside any parallel region, the same orphaned constructs find no team and cost nothing
-// (omp_get_thread_num() is 0, omp_get_num_threads() 1, barriers return at once). On this
-// machine (a VM, where a system call is dear) a one-thread region with one barrier inside
-// costs 2.4 us, and a one-thread coupled step had six or more barriers: ~7 us of its ~120
-// (docs/performance.md, "Barriers of a team of one").
+// (omp_get_thread_num() is 0, omp_get_num_threads() 1, barriers return at once). On a VM,
+// where a system call is dear, that matters to a coupled step with six or more barriers
+// (docs/performance.md, "What makes it fast").
 #include <omp.h>
 
 namespace rbc::parallel {

@@ -31,7 +31,7 @@ inline constexpr double wall_repulsion_strain = 0.05;
 /// the contact zones by an amount that grows with eps_bar / max(1, Ca); capping that ratio holds
 /// the perimeter drift to a few per cent, where a lower cap would stiffen the springs so far
 /// that the explicit coupling needs a smaller time step (a lower flow.reynolds). The drifts and
-/// the stability bound are measured in docs/validation.md ("membrane stiffness").
+/// the stability bound are measured in docs/validation.md, "Membrane stiffness in dense suspensions".
 inline constexpr double adhesion_stiffness_ratio = 40.0;
 
 /// The membrane's force scale (energy): the largest of the bending scale kappa/R0, the viscous

@@ -234,6 +234,9 @@ TEST(MakeFigures, TheSmokeProfileMakesEveryFigureAndTheClaimsTable) {
   ASSERT_EQ(std::system((make + "'" + (gone / "avg.json").string() + "' > '" + (work / "one.log").string() + "' 2>&1").c_str()), 0)
       << read(work / "one.log");
   for (const char* kept : {"init.h5", "raw.h5", "avg.json"}) EXPECT_TRUE(fs::exists(gone / kept)) << kept;
+  // Its progress line counts the runs of the goal, not of the whole profile.
+  EXPECT_NE(read(work / "one.log").find("[1/1] ca25_lam1_eps0_phi0.3_seed2_reynolds1 "), std::string::npos)
+      << read(work / "one.log");
   fs::remove_all(work);
 }
 
