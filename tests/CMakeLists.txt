@@ -23,8 +23,9 @@ function(rbc_test name label)
   if(DEFINED ${name}_TIMEOUT)
     set(timeout ${${name}_TIMEOUT})
   endif()
+  # A test that GTEST_SKIPs (a tool it needs is not installed) reads as skipped, not passed.
   gtest_discover_tests(${name} PROPERTIES LABELS ${label} ENVIRONMENT OMP_NUM_THREADS=1 COST ${cost}
-                       TIMEOUT ${timeout} DISCOVERY_TIMEOUT 60)
+                       TIMEOUT ${timeout} SKIP_REGULAR_EXPRESSION "\\[  SKIPPED \\]" DISCOVERY_TIMEOUT 60)
 endfunction()
 set(validation_dense_COST 100)
 set(validation_single_cell_COST 30)

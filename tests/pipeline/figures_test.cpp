@@ -38,6 +38,19 @@ class Figures : public Pipeline {
     rendered.insert(name);
   }
 
+  // The cell-free profile, slightly below Poiseuille's.
+  std::string cell_free() const {
+    std::vector<double> y, u;
+    for (int j = 0; j < 30; ++j) {
+      y.push_back((j + 0.5) / 30);
+      u.push_back(4 * y.back() * (1 - y.back()) * 0.999);
+    }
+    return write("cellfree.json",
+                 testing::average_json({{"hematocrit", 0.0}, {"cells", 0}, {"flux_ratio", {{"mean", 0.0}, {"stderr", 0.0}}},
+                                        {"velocity_profile", {{"y", y}, {"u", u}, {"stderr", std::vector<double>(30, 1e-5)}}}})
+                     .dump());
+  }
+
   // An average of the synthetic study: Qc/Q0 a parabola in phi with its maximum inside, which
   // moves with eps_bar; [eta] with a minimum in eps_bar; eta_eff falling with Ca.
   std::string average(double ca, double eps, double phi, double lambda, long seed) {
@@ -107,16 +120,7 @@ TEST_F(Figures, EveryFigureMakerRendersFromSmallInputs) {
   render("viscosity-capillary", runs({0.9, 9.0, 25.0, 90.0}, {0.0, 220.91}, {0.4}) +
                                     runs({0.9, 9.0, 25.0, 90.0}, {0.0, 220.91}, {0.4}, 10.0));
   render("concentration-dense", runs({25.0}, epss, {0.46}));
-  // The cell-free profile against Poiseuille's.
-  std::vector<double> y, u;
-  for (int j = 0; j < 30; ++j) {
-    y.push_back((j + 0.5) / 30);
-    u.push_back(4 * y.back() * (1 - y.back()) * 0.999);
-  }
-  write("cellfree.json", testing::average_json({{"hematocrit", 0.0}, {"cells", 0}, {"flux_ratio", {{"mean", 0.0}, {"stderr", 0.0}}},
-                                                {"velocity_profile", {{"y", y}, {"u", u}, {"stderr", std::vector<double>(30, 1e-5)}}}})
-                             .dump());
-  render("poiseuille", "cellfree.json");
+  render("poiseuille", cell_free());
   // The speed-accuracy trade: an R0 series and a Re series about one centre, two seeds there.
   std::vector<results::Average> knobs;
   for (const auto& [r0, re, q, seed] : std::vector<std::tuple<double, double, double, long>>{
@@ -149,6 +153,68 @@ TEST_F(Figures, EveryFigureMakerRendersFromSmallInputs) {
   render("single-cell", shear);
 
   for (const std::string& name : plot::figure_names()) EXPECT_TRUE(rendered.contains(name)) << name << " is not rendered here";
+}
+
+// Chromium (Debian package `chromium`) if it is installed: the report's images are checked as
+// a browser loads them, not only as files that exist.
+std::string chromium() {
+  for (const char* name : {"chromium", "chromium-browser", "google-chrome"})
+    if (std::system(fmt::format("command -v {} > /dev/null 2>&1", name).c_str()) == 0) return name;
+  return "";
+}
+
+// The report opened in headless Chromium inside a page that lists, once every image has
+// finished, those that failed to decode: "images N broken [a.png b.png]".
+std::string loaded_images(const fs::path& dir, const std::string& browser) {
+  std::ofstream(dir / "harness.html") << R"(<!doctype html><html><body><pre id="out">pending</pre>
+<iframe id="report" src="index.html"></iframe>
+<script>
+const frame = document.getElementById('report');
+frame.onload = () => {
+  const images = Array.from(frame.contentDocument.images);
+  const report = () => {
+    if (!images.every(i => i.complete)) return setTimeout(report, 20);
+    const broken = images.filter(i => i.naturalWidth === 0).map(i => i.getAttribute('src'));
+    document.getElementById('out').textContent = 'images ' + images.length + ' broken [' + broken.join(' ') + ']';
+  };
+  report();
+};
+</script></body></html>)";
+  const fs::path dom = dir / "dom.html";
+  // --no-sandbox: CI runs as root; the file-access flag lets the page read the report's frame.
+  const std::string command = fmt::format(
+      "timeout 120 {} --headless --no-sandbox --disable-gpu --allow-file-access-from-files --virtual-time-budget=20000 "
+      "--dump-dom 'file://{}' > '{}' 2> /dev/null",
+      browser, (dir / "harness.html").string(), dom.string());
+  if (std::system(command.c_str()) != 0) return "chromium failed";
+  std::ifstream in(dom);
+  std::stringstream text;
+  text << in.rdbuf();
+  const std::string page = text.str(), open = "<pre id=\"out\">";
+  const std::size_t from = page.find(open);
+  if (from == std::string::npos) return "no result in: " + page.substr(0, 300);
+  return page.substr(from + open.size(), page.find('<', from + open.size()) - from - open.size());
+}
+
+TEST_F(Figures, TheReportLoadsEveryImageInHeadlessChromium) {
+  const std::string browser = chromium();
+  if (browser.empty()) GTEST_SKIP() << "Chromium is not installed (Debian package chromium)";
+  render("poiseuille", cell_free());
+  std::vector<results::Average> knobs;
+  for (const auto& [r0, q] : std::vector<std::pair<double, double>>{{5, 0.19}, {8, 0.20}, {15, 0.21}}) {
+    const long width = static_cast<long>(7.5 * r0);
+    knobs.push_back(testing::average({{"case", {{"radius_lattice", r0}, {"width", width}, {"length", 4 * width}}},
+                                      {"flux_ratio", {{"mean", q}, {"stderr", 0.001}}},
+                                      {"cost", {{"cpu_seconds", std::pow(r0, 4) / 100}}}}));
+  }
+  write("tradeoff.json", results::to_json(fit::tradeoff(knobs)).dump());
+  render("tradeoff", "tradeoff.json");
+  ASSERT_EQ(run("rbc-report", "poiseuille tradeoff --profile test --studies '" + source("study") + "' -o index.html").status, 0);
+  EXPECT_EQ(loaded_images(dir, browser), "images 2 broken []");
+  // The check sees a figure that is not there, and one that is there but is no image.
+  fs::remove(dir / "tradeoff.png");
+  write("poiseuille.png", "not a PNG");
+  EXPECT_EQ(loaded_images(dir, browser), "images 2 broken [poiseuille.png tradeoff.png]");
 }
 
 }  // namespace
