@@ -1,4 +1,4 @@
-// Figure "tradeoff" (issue 7, docs/accuracy.md): what each numerical shortcut costs in accuracy.
+// Figure "tradeoff" (docs/accuracy.md): what each numerical shortcut costs in accuracy.
 // For every physical case of rbc-fit tradeoff, each knob value's |change| of Qc/Q0 and of [eta]
 // against its knob's finest run, with the combined standard error, against the CPU seconds per
 // strain unit; the replicas' run-to-run spread (other placement seeds at the centre) as a
@@ -25,6 +25,7 @@ std::map<std::string, std::string> tradeoff_figure(const Inputs& in, const std::
   const std::string table = dir + "/tradeoff.dat", spread = dir + "/tradeoff-replicas.dat";
   std::ofstream out(table), rep(spread);
   std::string labels;
+  double cheapest = INFINITY, dearest = 0;  // the plotted costs, for the x range
   for (const results::TradeoffCase& c : cases) {
     out << fmt::format("# Ca {} lambda {} eps_bar {}\n# cpu_s_per_strain |dQ|% stderr% |d[eta]|% stderr% label\n",
                        c.capillary, c.viscosity_contrast, c.adhesion_energy);
@@ -37,6 +38,8 @@ std::map<std::string, std::string> tradeoff_figure(const Inputs& in, const std::
                                  : g.knob == "length"       ? "L/W="
                                  : g.knob == "tau_out"      ? "tau="
                                                             : "";
+        cheapest = std::min(cheapest, r.cpu_seconds_per_strain);
+        dearest = std::max(dearest, r.cpu_seconds_per_strain);
         out << fmt::format("{:.6g} {:.6g} {:.6g} {:.6g} {:.6g} {}{}\n", r.cpu_seconds_per_strain,
                            100 * std::abs(r.flux_ratio_change->mean), 100 * r.flux_ratio_change->stderr_,
                            100 * std::abs(r.viscosity_change->mean), 100 * r.viscosity_change->stderr_, knob,
@@ -53,11 +56,23 @@ std::map<std::string, std::string> tradeoff_figure(const Inputs& in, const std::
       }
     rep << fmt::format("{} {}\n\n\n", flux_sd, viscosity_sd);
     // One word per case (gnuplot's word() splits at blanks).
-    labels += fmt::format("{}Ca={:g},lambda={:g},eps={:g}", labels.empty() ? "" : " ", c.capillary, c.viscosity_contrast,
+    labels += fmt::format("{}Ca={:g},λ={:g},ε̄={:g}", labels.empty() ? "" : " ", c.capillary, c.viscosity_contrast,
                           c.adhesion_energy);
   }
   if (!out || !rep) throw std::runtime_error(table + ": cannot write");
+  if (!(dearest > 0)) cheapest = dearest = 1;
+  // The centre every knob is moved from, as the study set it (the first case's; the cases
+  // share the numerics).
+  std::string centre;
+  const auto& c0 = t.groups.front().centre;
+  for (const auto& [key, name] : std::vector<std::pair<std::string, std::string>>{
+           {"radius_lattice", "R0"}, {"reynolds", "Re"}, {"length", "L/W"}, {"tau_out", "τ_{out}"}, {"collision", ""}, {"kernel", ""}})
+    if (const auto it = c0.find(key); it != c0.end())
+      centre += fmt::format("{}{}{}", centre.empty() ? "" : ", ", name.empty() ? "" : name + " = ", results::knob_text(it->second));
   return {{"table", "'" + table + "'"},
+          {"xmin", fmt::format("{:.6g}", cheapest / 1.6)},
+          {"xmax", fmt::format("{:.6g}", dearest * 1.6)},
+          {"centre", "'" + centre + "'"},
           {"replicas", "'" + spread + "'"},
           {"cases", std::to_string(cases.size())},
           {"case_labels", "'" + labels + "'"}};
