@@ -103,7 +103,7 @@ inline Stencil make_stencil(Kernel k, membrane::Vec2 p, const LatticeShape& latt
 
 /// The stencils of all `nodes` into `out` (same size). For the 4-point kernel the floors,
 /// square roots and weights of a block of nodes are computed in one loop the compiler
-/// vectorises (~3 ns a node; make_stencil one node at a time, ~8).
+/// vectorises (make_stencil one node at a time does not; docs/performance.md).
 void make_stencils(Kernel k, std::span<const membrane::Vec2> nodes, const LatticeShape& lattice,
                    std::span<Stencil> out);
 

@@ -26,8 +26,8 @@ MembraneEnergy membrane_energy(const MembraneModel& m, std::span<const Vec2> r) 
 void add_membrane_forces(const MembraneModel& m, std::span<const Vec2> r, std::span<Vec2> f) {
   const std::size_t n = r.size();
   // Three branch-free passes over per-thread scratch that the compiler vectorises (the direct
-  // loop over nodes, scattering into f[prev] and f[next] through modulo indices, did not and
-  // cost ~13 ns a node). Edge k runs from node k to node k + 1; every per-edge and per-node
+  // loop over nodes, scattering into f[prev] and f[next] through modulo indices, does not;
+  // docs/performance.md). Edge k runs from node k to node k + 1; every per-edge and per-node
   // array holds entry k at index k + 1, with the periodic copies at 0 and n + 1, so that node k
   // reads its incoming edge at k and its outgoing edge at k + 1.
   thread_local std::vector<double> scratch;

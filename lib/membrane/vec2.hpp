@@ -23,8 +23,8 @@ struct Vec2 {
 inline double dot(Vec2 a, Vec2 b) { return a.x * b.x + a.y * b.y; }
 /// z component of a x b.
 inline double cross(Vec2 a, Vec2 b) { return a.x * b.y - a.y * b.x; }
-// sqrt, not std::hypot: hypot's overflow care costs ~20 ns a call, and lattice-unit lengths
-// are nowhere near overflow.
+// sqrt, not std::hypot: hypot's overflow care is a library call per length, and lattice-unit
+// lengths are nowhere near overflow.
 inline double norm(Vec2 a) { return std::sqrt(a.x * a.x + a.y * a.y); }
 
 }  // namespace rbc::membrane
