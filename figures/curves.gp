@@ -18,7 +18,10 @@ set xlabel xlabel
 set ylabel ylabel
 set grid lw 0.3
 set offsets graph 0.02, graph 0.02, graph 0.05, graph 0.05
-if (log_x) { set logscale x; set xtics 10**ceil(log10(min_positive_x)), 10; \
+# A log axis spans the data, padded by a quarter on either side (autoscaled, it would widen to
+# whole decades: Ca from 0.9 would start at 0.1).
+if (log_x) { stats table using (px($1)) nooutput; set xrange [STATS_min / 1.25 : STATS_max * 1.25]; \
+  set logscale x; set xtics 10**ceil(log10(min_positive_x)), 10; \
   if (has_zero_x) { set xtics add ('0' zero_x) } }
 if (exists('right_axis')) { set link y2 via (y - 1) / mean_hematocrit inverse 1 + mean_hematocrit * y; \
   set y2label right_axis; set ytics nomirror }

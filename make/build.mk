@@ -13,10 +13,9 @@ $(BUILD)/CMakeCache.txt: | deps
 	cmake -S . -B $(BUILD) -DCMAKE_BUILD_TYPE=Release
 
 # make build: the stages only; make test adds the tests, make bench the benchmark.
-STAGES := rbc-study rbc-init rbc-simulate rbc-average rbc-fit rbc-plot rbc-validate rbc-report rbc-archive
 ifeq ($(SKIP_BUILD),)
 build: deps $(BUILD)/CMakeCache.txt
-	$(Q)cmake --build $(BUILD) -j $(JOBS) --target $(STAGES) > $(BUILD)/build.log 2>&1 || \
+	$(Q)cmake --build $(BUILD) -j $(JOBS) --target stages > $(BUILD)/build.log 2>&1 || \
 	  { tail -n 40 $(BUILD)/build.log; echo "build failed: $(BUILD)/build.log" >&2; exit 1; }
 	@! grep -q "Building CXX" $(BUILD)/build.log || echo "stages built in $(BIN) (log: $(BUILD)/build.log)"
 else

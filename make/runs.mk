@@ -8,7 +8,12 @@
 .SECONDEXPANSION:
 ifneq ($(filter-out $(BUILD_GOALS),$(MAKECMDGOALS)),)
 include $(STUDIES:%=$(RUNS)/%.mk)
+# A case directory deleted by hand (to rerun the case): its study's fragment is remade, which
+# writes the scene again (rbc-study writes only what differs), and Make rereads it.
+$(foreach s,$(STUDIES),$(if $(filter-out $(wildcard $($(s)_CASES:%=%/scene.toml)),$($(s)_CASES:%=%/scene.toml)),\
+  $(eval $(RUNS)/$(s).mk: rescene)))
 endif
+.PHONY: rescene
 # A study's runs that stopped on a guard (their raw.h5.failed), and the avg.json of the others:
 # for products that read both ({failed}, {finished}).
 failed_runs = $(wildcard $($(1)_CASES:%=%/raw.h5.failed))

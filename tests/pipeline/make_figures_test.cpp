@@ -237,6 +237,19 @@ TEST(MakeFigures, TheSmokeProfileMakesEveryFigureAndTheClaimsTable) {
   // Its progress line counts the runs of the goal, not of the whole profile.
   EXPECT_NE(read(work / "one.log").find("[1/1] ca25_lam1_eps0_phi0.3_seed2_reynolds1 "), std::string::npos)
       << read(work / "one.log");
+  // A case directory deleted whole (scene and all): its study writes the scene again, and the
+  // case alone is rerun.
+  const fs::path whole = runs / "ca25_lam1_eps36.81_phi0.3_seed2_reynolds1";
+  fs::remove_all(whole);
+  ASSERT_EQ(std::system((make + "-n validate > '" + (work / "whole.log").string() + "' 2>&1").c_str()), 0)
+      << read(work / "whole.log");
+  EXPECT_TRUE(fs::exists(whole / "scene.toml"));
+  std::istringstream planned(read(work / "whole.log"));
+  std::vector<std::string> simulations;
+  for (std::string line; std::getline(planned, line);)
+    if (line.find("bin/rbc-simulate ") != std::string::npos) simulations.push_back(line);
+  ASSERT_EQ(simulations.size(), 1u) << read(work / "whole.log");
+  EXPECT_NE(simulations[0].find((whole / "init.h5").string()), std::string::npos) << simulations[0];
   fs::remove_all(work);
 }
 
