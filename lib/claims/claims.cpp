@@ -79,7 +79,7 @@ std::string markdown(const std::vector<Verdict>& verdicts, const std::string& pr
                     "a fitted value has those of its least sure point); \"significant\" means outside them. ",
                     100 * confidence);
   md += bias.flux_ratio.measured() || bias.viscosity.measured()
-            ? fmt::format("Resolution bias of this profile ({}): Qc/Q0 {:+.0f} ... {:+.0f} %, [eta] {:+.0f} ... {:+.0f} %; "
+            ? fmt::format("Resolution bias of this profile ({}): Qc/Q0 {:+.3g} ... {:+.3g} %, [eta] {:+.3g} ... {:+.3g} %; "
                           "no verdict rests on an effect it could make.\n\n",
                           bias.measured_by, 100 * bias.flux_ratio.lo, 100 * bias.flux_ratio.hi, 100 * bias.viscosity.lo, 100 * bias.viscosity.hi)
             : "This profile's resolution bias is not measured; the verdicts do not allow for it.\n\n";
