@@ -221,14 +221,9 @@ TEST(MakeFigures, TheSmokeProfileMakesEveryFigureAndTheClaimsTable) {
   const fs::path gone = runs / "ca25_lam1_eps0_phi0.3_seed2_reynolds1";
   fs::remove(gone / "avg.json");
   fs::remove(gone / "raw.h5");
-  ASSERT_EQ(std::system((make + "-n validate > '" + (work / "redo.log").string() + "' 2>&1").c_str()), 0)
-      << read(work / "redo.log");
-  std::istringstream redo(read(work / "redo.log"));
-  std::vector<std::string> reruns;
-  for (std::string line; std::getline(redo, line);)
-    if (line.find("bin/rbc-simulate ") != std::string::npos) reruns.push_back(line);
-  ASSERT_EQ(reruns.size(), 1u) << read(work / "redo.log");
-  EXPECT_NE(reruns[0].find((gone / "init.h5").string()), std::string::npos) << reruns[0];
+  const Plan redo = dry_run(work, "validate", "--flux-runs");
+  ASSERT_EQ(redo.simulations.size(), 1u) << redo.log;
+  EXPECT_NE(redo.simulations[0].find((gone / "init.h5").string()), std::string::npos) << redo.simulations[0];
   // Made as a SLURM array task makes it (its avg.json the goal, no study read), the run keeps
   // its init.h5 and raw.h5, which Make would otherwise delete as intermediate.
   ASSERT_EQ(std::system((make + "'" + (gone / "avg.json").string() + "' > '" + (work / "one.log").string() + "' 2>&1").c_str()), 0)
@@ -241,15 +236,10 @@ TEST(MakeFigures, TheSmokeProfileMakesEveryFigureAndTheClaimsTable) {
   // case alone is rerun.
   const fs::path whole = runs / "ca25_lam1_eps36.81_phi0.3_seed2_reynolds1";
   fs::remove_all(whole);
-  ASSERT_EQ(std::system((make + "-n validate > '" + (work / "whole.log").string() + "' 2>&1").c_str()), 0)
-      << read(work / "whole.log");
+  const Plan rewritten = dry_run(work, "validate", "--flux-runs");
   EXPECT_TRUE(fs::exists(whole / "scene.toml"));
-  std::istringstream planned(read(work / "whole.log"));
-  std::vector<std::string> simulations;
-  for (std::string line; std::getline(planned, line);)
-    if (line.find("bin/rbc-simulate ") != std::string::npos) simulations.push_back(line);
-  ASSERT_EQ(simulations.size(), 1u) << read(work / "whole.log");
-  EXPECT_NE(simulations[0].find((whole / "init.h5").string()), std::string::npos) << simulations[0];
+  ASSERT_EQ(rewritten.simulations.size(), 1u) << rewritten.log;
+  EXPECT_NE(rewritten.simulations[0].find((whole / "init.h5").string()), std::string::npos) << rewritten.simulations[0];
   fs::remove_all(work);
 }
 
