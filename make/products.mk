@@ -25,3 +25,4 @@ $(FIG_DIR)/index.html: $(FIG_DIR)/validation.md $(FIGURES:%=$(FIG_DIR)/%.pdf) $(
                        $(ALL_RUNS:%=%/avg.json) | build
 	$(Q)$(BIN)/rbc-report --profile $(PROFILE) --validation $< --table1 $(WORK)/fits/table1.json \
 	  -o $@ --overwrite $(FIGURES) --runs $(filter %/avg.json,$^)
+	@echo "report: $@ (the claims: $<)"
