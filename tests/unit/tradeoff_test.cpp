@@ -167,6 +167,12 @@ TEST(Tradeoff, FigureTablesHoldEveryChangeAndTheReplicaSpread) {
   fit_in.tradeoffs = {tradeoff(runs)};
   const auto vars = make(fit_in, dir.string());
   EXPECT_EQ(vars.at("cases"), "1");
+  // The x range spans the plotted costs (R0 = 5's 0.2 to R0 = 8's 2 CPU s a strain unit), padded.
+  EXPECT_NEAR(std::stod(vars.at("xmin")), 0.2 / 1.6, 1e-9);
+  EXPECT_NEAR(std::stod(vars.at("xmax")), 2.0 * 1.6, 1e-9);
+  // The title's centre is the fit's: every knob at its most frequent value.
+  EXPECT_NE(vars.at("centre").find("R0 = 8"), std::string::npos) << vars.at("centre");
+  EXPECT_NE(vars.at("centre").find("Re = 1"), std::string::npos) << vars.at("centre");
   std::ifstream table(dir / "tradeoff.dat"), replicas(dir / "tradeoff-replicas.dat");
   std::string line, rows;
   while (std::getline(table, line))
