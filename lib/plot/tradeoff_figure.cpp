@@ -18,6 +18,7 @@ std::map<std::string, std::string> tradeoff_figure(const Inputs& in, const std::
   if (in.tradeoffs.size() != 1 || !in.averages.empty() || !in.optima.empty() || !in.raws.empty())
     throw std::invalid_argument("figure tradeoff takes one tradeoff fit (rbc-fit tradeoff)");
   const results::Tradeoff& t = in.tradeoffs[0];
+  if (t.groups.empty()) throw std::invalid_argument("figure tradeoff: the fit holds no knob series (groups is empty)");
   // Cases in order of first appearance; one index block per case.
   std::vector<results::TradeoffCase> cases;
   for (const results::KnobSeries& g : t.groups)

@@ -193,6 +193,10 @@ TEST(Tradeoff, FigureTablesHoldEveryChangeAndTheReplicaSpread) {
   average_in.averages = {runs[0]};
   average_in.average_origins = {"avg.json"};
   EXPECT_THROW(make(average_in, dir.string()), std::invalid_argument);
+  // A fit without a series (an edited file) is refused, not drawn from nothing.
+  plot::Inputs empty_in;
+  empty_in.tradeoffs = {results::Tradeoff{}};
+  EXPECT_THROW(make(empty_in, dir.string()), std::invalid_argument);
   std::filesystem::remove_all(dir);
 }
 
