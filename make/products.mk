@@ -1,6 +1,11 @@
 # What the runs make: figures, fits, the claims and the report; included by the Makefile after its knobs and lists.
 
-figures: $(FIGURES:%=figure-%)
+figures: $(FIG_DIR)/figures.txt
+# make figures' closing summary. It is kept as a file (the figures made, in the report's order),
+# so `make --question figures` still says whether work is left, which a phony recipe would not.
+$(FIG_DIR)/figures.txt: $(FIGURES:%=$(FIG_DIR)/%.pdf)
+	@printf '%s\n' $(notdir $^) > $@
+	@echo "figures: $(words $^) in $(FIG_DIR)/ (PDF and PNG; the list: $@); the claims and the report: make validate PROFILE=$(PROFILE)"
 
 $(FIGURES:%=figure-%): figure-%: $(FIG_DIR)/%.pdf
 
@@ -21,7 +26,7 @@ $(FITS_DIR)/%-adhesion.json: $(FITS_DIR)/%-hematocrit.json | build
 # The seed's claims (docs/design.md): validation.md is the product of the study that declares
 # it (it reads the fits and runs of the studies it names); the report draws every figure beside it.
 validate: $(FIG_DIR)/index.html
-$(FIG_DIR)/index.html: $(FIG_DIR)/validation.md $(FIGURES:%=$(FIG_DIR)/%.pdf) $(WORK)/fits/table1.json \
+$(FIG_DIR)/index.html: $(FIG_DIR)/validation.md $(FIG_DIR)/figures.txt $(WORK)/fits/table1.json \
                        $(ALL_RUNS:%=%/avg.json) | build
 	$(Q)$(BIN)/rbc-report --profile $(PROFILE) --validation $< --table1 $(WORK)/fits/table1.json \
 	  -o $@ --overwrite $(FIGURES) --runs $(filter %/avg.json,$^)

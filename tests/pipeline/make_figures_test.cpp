@@ -187,6 +187,13 @@ TEST(MakeFigures, TheSmokeProfileMakesEveryFigureAndTheClaimsTable) {
     EXPECT_EQ(g["data"].size(), 5u) << "not one point per hematocrit";
   }
   EXPECT_TRUE(found);
+  // The closing summary names the figures made and lists them in the report's order: the seed's
+  // figure 1 first, the validation figures last.
+  const std::string listed = read(work / "figures" / "smoke" / "figures.txt");
+  EXPECT_EQ(std::count(listed.begin(), listed.end(), '\n'), 17) << listed;
+  EXPECT_EQ(listed.rfind("snapshots-lambda1.pdf\n", 0), 0u) << listed;
+  EXPECT_TRUE(listed.ends_with("\nsingle-cell.pdf\n")) << listed;
+  EXPECT_NE(read(work / "make.log").find("figures: 17 in "), std::string::npos) << read(work / "make.log");
   const std::string html = read(work / "figures" / "smoke" / "index.html");
   EXPECT_NE(html.find("Cost of profile smoke"), std::string::npos);
   EXPECT_NE(html.find("Table 1"), std::string::npos);
@@ -243,34 +250,61 @@ TEST(MakeFigures, TheSmokeProfileMakesEveryFigureAndTheClaimsTable) {
   fs::remove_all(work);
 }
 
-// `make study-shear-thinning` runs its study at R0 = 15 and Re = 1 whatever the profile (pinned), then
-// judges claim 7 on those runs alone. Its 48 runs are ~12 s each at smoke (R0 = 15: 38 000 steps a
-// strain unit), minutes under the sanitizers, so this checks the wiring by a dry run; the
-// judging is Claims.ShearThinningAndMergingAtHighCa.
-TEST(MakeFigures, ShearThinningRunsItsStudyAtRadiusFifteenAndJudgesClaimSevenOnIt) {
+/// The case names of a plan's simulations (runs/PROFILE/CASE/init.h5 on each line).
+std::set<std::string> cases_of(const Plan& plan) {
+  std::set<std::string> out;
+  for (const std::string& line : plan.simulations) {
+    const std::size_t to = line.find("/init.h5"), from = line.rfind('/', to - 1) + 1;
+    out.insert(line.substr(from, to - from));
+  }
+  return out;
+}
+
+// `make study-shear-thinning` runs claim 7's points with four seeds at the profile's resolution,
+// then judges claim 7 on those runs alone. Its points are viscosity-capillary's, scene for scene,
+// so under any profile its first two seeds are that study's runs (the paper profile's cases,
+// not a study of their own). Its 48 runs are minutes under the sanitizers, so this checks the
+// wiring by a dry run; the judging is Claims.ShearThinningAndMergingAtHighCa.
+TEST(MakeFigures, ShearThinningRunsViscosityCapillarysPointsWithFourSeedsAndJudgesClaimSevenOnThem) {
   const fs::path work = fresh_work("rbc_make_shear_thinning");
   const Plan plan = dry_run(work, "study-shear-thinning", "--capillary-runs");
   // lambda = 1: Ca 0.9, 9, 25, 90 without adhesion and Ca 0.9, 90 at eps_bar = 36.81; lambda = 10:
   // Ca 0.9, 90 at eps_bar = 0, 36.81 and 220.91 (Re = 0.4 where Ca = 0.9 meets 220.91); four
   // seeds each (the study's own, above smoke's two).
   EXPECT_EQ(plan.simulations.size(), 48u);
-  EXPECT_EQ(count_with(plan.simulations, {"_reynolds1_radius_lattice15/"}), 44u);
-  EXPECT_EQ(count_with(plan.simulations, {"_eps220.91_phi0.4_", "_reynolds0.4_radius_lattice15/"}), 4u);
+  EXPECT_EQ(count_with(plan.simulations, {"radius_lattice"}), 0u) << "a resolution of its own";
+  EXPECT_EQ(count_with(plan.simulations, {"_eps220.91_phi0.4_", "_reynolds0.4/"}), 4u);
   expect_judged_alone(plan, "7", 48);
+  EXPECT_NE(plan.validations[0].find("--accuracy study/profiles/smoke.toml"), std::string::npos) << plan.validations[0];
+  const std::set<std::string> capillary = cases_of(dry_run(work, "study-viscosity-capillary", "viscosity-capillary"));
+  std::size_t shared = 0;
+  for (const std::string& name : cases_of(plan))
+    if (name.find("_seed3") == std::string::npos && name.find("_seed4") == std::string::npos) {
+      EXPECT_TRUE(capillary.contains(name)) << name << " is not one of viscosity-capillary's cases";
+      ++shared;
+    }
+  EXPECT_EQ(shared, 24u);
   fs::remove_all(work);
 }
 
-// `make study-reversibility` runs its study at R0 = 15 and Re = 1 whatever the profile, then judges
-// claim 10 on those runs alone (a dry run, as above; the judging is Claims.BreakUpRates*).
-TEST(MakeFigures, ReversibilityRunsItsStudyAtRadiusFifteenAndJudgesClaimTenOnIt) {
+// `make study-reversibility` runs claim 10's points with eight seeds at the profile's resolution,
+// then judges claim 10 on those runs alone (a dry run, as above; the judging is
+// Claims.BreakUpRates*). Its points are concentration-dense's, scene for scene.
+TEST(MakeFigures, ReversibilityRunsConcentrationDensesPointsWithEightSeedsAndJudgesClaimTenOnThem) {
   const fs::path work = fresh_work("rbc_make_reversibility");
   const Plan plan = dry_run(work, "study-reversibility", "--dense-runs");
   // eps_bar = 0, 36.81 and 1060.37 at phi = 0.46, Ca = 25, eight seeds each (the study's own).
   EXPECT_EQ(plan.simulations.size(), 24u);
-  EXPECT_EQ(count_with(plan.simulations, {"ca25_lam1_eps", "_phi0.46_", "_reynolds1_radius_lattice15/"}), 24u);
+  EXPECT_EQ(count_with(plan.simulations, {"ca25_lam1_eps", "_phi0.46"}), 24u);
+  EXPECT_EQ(count_with(plan.simulations, {"radius_lattice"}), 0u) << "a resolution of its own";
   // The baseline without adhesion, at this study's range (no sigma in its name: the default).
-  EXPECT_EQ(count_with(plan.simulations, {"ca25_lam1_eps0_phi0.46_", "_reynolds1_radius_lattice15/"}), 8u);
+  EXPECT_EQ(count_with(plan.simulations, {"ca25_lam1_eps0_phi0.46"}), 8u);
   expect_judged_alone(plan, "10", 24);
+  const std::set<std::string> dense = cases_of(dry_run(work, "study-concentration-dense", "concentration-dense"));
+  for (const char* name : {"ca25_lam1_eps0_phi0.46_reynolds1", "ca25_lam1_eps36.81_phi0.46_seed2_reynolds1", "ca25_lam1_eps1060.37_phi0.46_reynolds1"}) {
+    EXPECT_TRUE(cases_of(plan).contains(name)) << name;
+    EXPECT_TRUE(dense.contains(name)) << name;
+  }
   fs::remove_all(work);
 }
 
@@ -281,7 +315,7 @@ TEST(MakeFigures, BondRangeRunsReversibilityWithTheWiderRangeAndABaselineAndJudg
   const fs::path work = fresh_work("rbc_make_bond_range");
   const Plan plan = dry_run(work, "study-bond-range", "--dense-runs");
   EXPECT_EQ(plan.simulations.size(), 24u);
-  EXPECT_EQ(count_with(plan.simulations, {"ca25_lam1_eps", "_phi0.46_sigma4_", "_reynolds1_radius_lattice15/"}), 24u);
+  EXPECT_EQ(count_with(plan.simulations, {"ca25_lam1_eps", "_phi0.46_sigma4_", "_radius_lattice15/"}), 24u);
   // The baseline without adhesion: the cluster sizes that the wider threshold alone gives.
   EXPECT_EQ(count_with(plan.simulations, {"ca25_lam1_eps0_phi0.46_sigma4_"}), 8u);
   const std::string scene =
