@@ -26,7 +26,7 @@ std::string shell_quoted(const std::string& s) {
 
 int main(int argc, char** argv) {
   CLI::App app{"Makes a figure from avg.json or fit files with gnuplot."};
-  std::string name, out, script;
+  std::string name, out, script, profile;
   std::vector<std::string> inputs;
   bool overwrite = false;
   app.add_option("figure", name, "figure name")->required();
@@ -36,6 +36,8 @@ int main(int argc, char** argv) {
   app.add_option("-o,--output", out, "figure PDF to write (a PNG is written beside it)")
       ->required();
   app.add_option("--script", script, "gnuplot script (default: figures/<figure>.gp)");
+  app.add_option("--profile", profile, "the profile whose runs the figure draws, written in its corner")
+      ->check([](const std::string& p) { return p.find_first_of("'\"\\\n") == std::string::npos ? "" : "no quotes, backslashes or newlines"; });
   app.add_flag("--overwrite", overwrite, "replace existing outputs");
   return rbc::run::stage_main("rbc-plot", argc, argv, app, [&] {
     const rbc::plot::FigureMaker maker = rbc::plot::figure_maker(name);
@@ -85,6 +87,11 @@ int main(int argc, char** argv) {
         for (const auto& [k, v] : variables) p << k << " = " << v << "\n";
         // Scripts may load shared pieces from their own folder.
         p << "script_dir = " << shell_quoted(fs::absolute(script).parent_path().string()) << "\n";
+        // The profile in the lower right corner of the page, so that no figure is taken for
+        // another profile's (every script draws over it, none clears labels).
+        if (!profile.empty())
+          p << "set label 1001 'profile " << profile
+            << "' at screen 0.995, screen 0.012 right front noenhanced font ',8' textcolor rgb 'gray30'\n";
         p << "set terminal " << terminal << "\nset output " << shell_quoted(target) << "\n";
       }
       const std::string command = "gnuplot " + shell_quoted(preamble) + " " + shell_quoted(script);

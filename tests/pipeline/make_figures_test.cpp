@@ -194,6 +194,11 @@ TEST(MakeFigures, TheSmokeProfileMakesEveryFigureAndTheClaimsTable) {
   EXPECT_EQ(listed.rfind("snapshots-lambda1.pdf\n", 0), 0u) << listed;
   EXPECT_TRUE(listed.ends_with("\nsingle-cell.pdf\n")) << listed;
   EXPECT_NE(read(work / "make.log").find("figures: 17 in "), std::string::npos) << read(work / "make.log");
+  // Each figure names its profile in its corner (rbc-plot --profile, from every study's product).
+  for (const char* figure : {"flux-hematocrit", "snapshots-lambda1", "single-cell"})
+    EXPECT_NE(read(work / "figures" / "smoke" / "tables" / (std::string(figure) + ".preamble.gp")).find("'profile smoke'"),
+              std::string::npos)
+        << figure;
   const std::string html = read(work / "figures" / "smoke" / "index.html");
   EXPECT_NE(html.find("Cost of profile smoke"), std::string::npos);
   EXPECT_NE(html.find("Table 1"), std::string::npos);
