@@ -139,7 +139,7 @@ Verdict lambda_ten_aggregates_persist(const Judged& j) {
   for (const auto& [eps, g] : l10.at(c.gain_capillary)) {
     if (!l1.at(c.gain_capillary).count(eps)) continue;
     const results::FitGroup& g1 = *l1.at(c.gain_capillary).at(eps);
-    const Measured a = of_fit(g->extreme, fit_dof(*g)), b = of_fit(g1.extreme, fit_dof(g1));
+    const Measured a = of_extreme(*g), b = of_extreme(g1);
     if (!a.ok() || !b.ok()) continue;
     ++pairs;
     lower += compare(a, b) < 0;

@@ -76,7 +76,8 @@ std::string markdown(const std::vector<Verdict>& verdicts, const std::string& pr
                       "The table shows what the runs gave.\n\n",
                       unjudged, c.min_steady_strain);
   md += fmt::format("Intervals are two-sided at {:.0f} %, Student's t over the placement seeds (N - 1 degrees of freedom; "
-                    "a fitted value has those of its least sure point); \"significant\" means outside them. ",
+                    "a fitted optimum has the Welch-Satterthwaite count over its points' shares, at most the fit's residual dof where "
+                    "its misfit widens the error); \"significant\" means outside them. ",
                     100 * confidence);
   md += bias.flux_ratio.measured() || bias.viscosity.measured()
             ? fmt::format("Resolution bias of this profile ({}): Qc/Q0 {:+.3g} ... {:+.3g} %, [eta] {:+.3g} ... {:+.3g} %; "

@@ -7,13 +7,11 @@
 
 namespace rbc::claims {
 
-Curve curve_of(const results::FitGroup& group, double dof) {
+Curve curve_of(const results::FitGroup& group) {
   Curve c;
   for (const results::FitPoint& d : group.data) {
-    Measured m = of_point(d);
-    if (!std::isnan(dof)) m.dof = dof;
     c.x.push_back(d.x);
-    c.y.push_back(m);
+    c.y.push_back(of_point(d));
   }
   return c;
 }

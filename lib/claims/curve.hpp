@@ -17,8 +17,8 @@ struct Curve {
 };
 
 /// A fit group's data as a curve of its observable against its variable, each point with its own
-/// seeds' dof, or with `dof` where that is given (points made from other fits carry no seeds).
-Curve curve_of(const results::FitGroup& group, double dof = NAN);
+/// dof (its seeds', or the source fit's for a point that is another fit's value).
+Curve curve_of(const results::FitGroup& group);
 
 struct Extremum {
   bool shown = false;      ///< an inner point significantly beyond both ends

@@ -77,10 +77,10 @@ Verdict optimal_hematocrit_moves(const Judged& j) {
   const double eps1 = it->second.rbegin()->first;
   const Curve c0 = curve_of(g0), c1 = curve_of(g1);
   const Extremum e0 = extremum_of(c0, +1), e1 = extremum_of(c1, +1);
-  const Measured p0 = of_fit(g0.star, fit_dof(g0)), p1 = of_fit(g1.star, fit_dof(g1));
+  const Measured p0 = of_star(g0), p1 = of_star(g1);
   std::string all;
   for (const auto& [eps, g] : it->second)
-    all += fmt::format("{}eps_bar {}: {}", all.empty() ? "" : "; ", eps, show(of_fit(g->star, fit_dof(*g))));
+    all += fmt::format("{}eps_bar {}: {}", all.empty() ? "" : "; ", eps, show(of_star(*g)));
   Verdict v{2, s, "phi* at Ca = 0.9: " + all,
             fmt::format("phi* (where the data show the maximum, claim 1's rule) at the largest eps_bar against eps_bar = 0 at {:.0f} %: reproduced if significantly higher, "
                         "or if the flux still rises significantly at the largest phi there (phi* beyond the range) while phi* at eps_bar = 0 lies significantly inside it; "
@@ -109,19 +109,14 @@ Verdict optimal_adhesion_exists(const Judged& j) {
   const std::vector<results::FitGroup>* g = groups(j.pooled.adhesion_fit);
   if (!g || g->empty()) return missing(3, s, "no optimal-adhesion fit");
   const analysis::BiasRange& bias = j.runs.bias.flux_ratio;
-  // The adhesion fit's points are other fits' maxima: their dof are those fits'.
-  const auto flux = by_ca_eps(j.pooled.flux_fit);
+  // (The adhesion fit's points are other fits' maxima, each with that fit's dof.)
   std::vector<std::pair<double, Measured>> stars;
   int shown = 0, beyond = 0, monotonic = 0;
   std::string measured;
   for (const results::FitGroup& x : *g) {
     const double ca = capillary(x);
-    double dof = INFINITY;
-    if (flux.count(ca))
-      for (const auto& [eps, fg] : flux.at(ca))
-        if (eps > 0) dof = std::min(dof, fit_dof(*fg));
-    const Extremum e = extremum_of(curve_of(x, dof), +1);
-    const Measured star = of_fit(x.star, dof);
+    const Extremum e = extremum_of(curve_of(x), +1);
+    const Measured star = of_star(x);
     shown += e.shown;
     beyond += e.shown && !within_bias(e.excess, bias);
     monotonic += e.monotonic && !within_bias(e.end_excess, bias);
@@ -162,7 +157,7 @@ Verdict adhesion_lifts_flux(const Judged& j) {
                                     c.smallest_max_flux, c.best_adhesive_max_flux, c.gain_capillary, c.gain_adhesion,
                                     100 * c.gain_results, 100 * c.gain_introduction);
   const auto m = by_ca_eps(j.pooled.flux_fit);
-  const auto max_of = [](const results::FitGroup& g) { return of_fit(g.extreme, fit_dof(g)); };
+  const auto max_of = [](const results::FitGroup& g) { return of_extreme(g); };
   Measured smallest, best;
   double smallest_ca = NAN, best_ca = NAN, best_eps = NAN;
   for (const auto& [ca, by_eps] : m)

@@ -17,16 +17,20 @@ Measured of_average(const results::Average& average, const std::optional<results
   return e ? Measured{e->mean, e->stderr_, seeds_dof(average.seeds)} : Measured{};
 }
 
-Measured of_point(const results::FitPoint& point) { return {point.y, point.stderr_, seeds_dof(point.seeds)}; }
+Measured of_point(const results::FitPoint& point) { return {point.y, point.stderr_, point.dof}; }
 
 double fit_dof(const results::FitGroup& group) {
   double dof = std::numeric_limits<double>::infinity();
-  for (const results::FitPoint& d : group.data) dof = std::min(dof, seeds_dof(d.seeds));
+  for (const results::FitPoint& d : group.data) dof = std::min(dof, d.dof);
   return dof;
 }
 
-Measured of_fit(const std::optional<results::Estimate>& e, double dof) {
-  return e ? Measured{e->mean, e->stderr_, dof} : Measured{};
+Measured of_star(const results::FitGroup& group) {
+  return group.star ? Measured{group.star->mean, group.star->stderr_, group.star_dof} : Measured{};
+}
+
+Measured of_extreme(const results::FitGroup& group) {
+  return group.extreme ? Measured{group.extreme->mean, group.extreme->stderr_, group.extreme_dof} : Measured{};
 }
 
 std::map<double, std::map<double, const results::FitGroup*>> by_ca_eps(const results::OptimumFit& fit) {

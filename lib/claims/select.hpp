@@ -18,15 +18,17 @@ double seeds_dof(const std::vector<long>& seeds);
 /// An estimate of an average, pooled or not (not measured where absent): its dof from its seeds.
 Measured of_average(const results::Average& average, const std::optional<results::Estimate>& estimate);
 
-/// A fit group's data point, dof from its seeds.
+/// A fit group's data point, with its dof (results::FitPoint::dof).
 Measured of_point(const results::FitPoint& point);
 
-/// The fewest dof of the points a fit group rests on: a fitted value is no surer than its
-/// least sure point (the cautious end of Satterthwaite's range).
+/// The fewest dof of the points a fit group rests on: what the group's data, point by point,
+/// rest on (and the seeds a point has, for a projection of the seeds needed).
 double fit_dof(const results::FitGroup& group);
 
-/// A fitted estimate of a group (absent: not measured) with the given dof.
-Measured of_fit(const std::optional<results::Estimate>& estimate, double dof);
+/// A group's fitted extreme: where it lies (star) and its value there, each with the effective
+/// dof the fit gave its error (absent: not measured).
+Measured of_star(const results::FitGroup& group);
+Measured of_extreme(const results::FitGroup& group);
 
 /// A fit's groups by (Ca, eps_bar).
 std::map<double, std::map<double, const results::FitGroup*>> by_ca_eps(const results::OptimumFit& fit);

@@ -94,7 +94,7 @@ Verdict dense_viscosity_minimum(const Judged& j) {
       if (!x.key.hematocrit || std::abs(*x.key.hematocrit - c.dense_hematocrit) > 0.01) continue;
       ++count;
       const Extremum e = extremum_of(curve_of(x), -1);
-      const Measured star = of_fit(x.star, fit_dof(x));
+      const Measured star = of_star(x);
       shown += e.shown;
       beyond += e.shown && !within_bias(e.excess, bias);
       monotonic += e.monotonic && !within_bias(e.end_excess, bias);

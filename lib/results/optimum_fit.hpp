@@ -3,6 +3,7 @@
 // in the fitted variable, with its pooled data points, the fitted polynomial and, for an
 // interior extreme, where it lies and its value. results/optimum_fit_file.hpp reads and writes
 // them.
+#include <limits>
 #include <optional>
 #include <string>
 #include <vector>
@@ -33,6 +34,9 @@ struct FitPoint {
   double stderr_ = 0;
   std::vector<long> seeds;           ///< placement seeds pooled (points made of averages)
   std::optional<double> replica_sd;  ///< their spread, with two seeds or more
+  /// Degrees of freedom of stderr_: N - 1 for N seeds pooled, the source fit's for a point that
+  /// is another fit's value; infinite for one run (its block error is taken as known).
+  double dof = std::numeric_limits<double>::infinity();
 };
 
 struct FitGroup {
@@ -43,6 +47,10 @@ struct FitGroup {
   std::optional<double> chi2_per_dof;
   std::optional<Estimate> star;      ///< where an interior extreme lies (phi* or eps_bar*)
   std::optional<Estimate> extreme;   ///< the observable there
+  /// Effective degrees of freedom of star's and extreme's errors (fit/optima.hpp: Welch-
+  /// Satterthwaite over the points' shares, capped by the residual dof where misfit scales them).
+  double star_dof = std::numeric_limits<double>::infinity();
+  double extreme_dof = std::numeric_limits<double>::infinity();
 };
 
 /// What rbc-fit records of the command that made a file.

@@ -2,6 +2,8 @@
 
 #include <fmt/format.h>
 
+#include <cmath>
+#include <limits>
 #include <stdexcept>
 
 #include "io/json_file.hpp"
@@ -22,6 +24,12 @@ std::optional<OptimumKind> kind_of(const std::string& name) {
 }
 
 json optional_estimate(const std::optional<Estimate>& e) { return e ? to_json(*e) : json(nullptr); }
+
+// Degrees of freedom: null where infinite (JSON has no infinity), and read back so.
+json dof_json(double dof) { return std::isfinite(dof) ? json(dof) : json(nullptr); }
+double dof_of(const Reader& r, const char* key) {
+  return r.optional_number(key).value_or(std::numeric_limits<double>::infinity());
+}
 
 // A group's case: the full case of version 1's files, without the keys the fit spans.
 GroupCase group_case(const Reader& c, bool spans_adhesion) {
@@ -75,6 +83,7 @@ json to_json(const OptimumFit& fit) {
       json d{{variable, p.x}, {value, p.y}, {"stderr", p.stderr_}};
       if (!p.seeds.empty()) d["seeds"] = p.seeds;
       if (p.replica_sd) d["replica_sd"] = *p.replica_sd;
+      d["dof"] = dof_json(p.dof);
       data.push_back(d);
     }
     json j{{"case", to_json(g.key)},
@@ -83,6 +92,8 @@ json to_json(const OptimumFit& fit) {
            {"shape", g.shape},
            {variable + "_star", optional_estimate(g.star)},
            {value + "_extreme", optional_estimate(g.extreme)}};
+    if (g.star) j[variable + "_star_dof"] = dof_json(g.star_dof);
+    if (g.extreme) j[value + "_extreme_dof"] = dof_json(g.extreme_dof);
     if (!g.coefficients.empty()) j["coefficients"] = g.coefficients;
     if (g.chi2_per_dof) j["chi2_per_dof"] = *g.chi2_per_dof;
     groups.push_back(j);
@@ -129,6 +140,7 @@ OptimumFit optimum_fit_from_json(const json& j, const std::string& origin) {
       FitPoint p{d.number(variable.c_str()), d.number(value.c_str()), d.number("stderr"), {}, d.optional_number("replica_sd")};
       if (d.has("seeds"))
         for (const double s : d.numbers("seeds")) p.seeds.push_back(static_cast<long>(s));
+      p.dof = dof_of(d, "dof");
       out.data.push_back(std::move(p));
     }
     out.shape = g.text("shape");
@@ -136,6 +148,8 @@ OptimumFit optimum_fit_from_json(const json& j, const std::string& origin) {
     out.chi2_per_dof = g.optional_number("chi2_per_dof");
     out.star = g.optional_estimate((variable + "_star").c_str());
     out.extreme = g.optional_estimate((value + "_extreme").c_str());
+    out.star_dof = dof_of(g, (variable + "_star_dof").c_str());
+    out.extreme_dof = dof_of(g, (value + "_extreme_dof").c_str());
     fit.groups.push_back(std::move(out));
   }
   if (j.contains("inputs") && j["inputs"].is_array())

@@ -208,12 +208,14 @@ TEST(ClaimTwo, ItsCriterionSaysWhatItComparesWith) {
 
 // ---- Claim 3: an optimal eps_bar that grows with Ca.
 
-// The maximum over phi peaks in ln eps_bar at eps_star(Ca) by `height`.
-Sweep adhesive(std::map<double, double> eps_star, double height = 0.06) {
+// The maximum over phi peaks in ln eps_bar at eps_star(Ca) by `height`: a parabola in ln eps_bar,
+// the adhesion fit's own model (`bump`: a Gaussian in ln eps_bar instead, which that fit misses).
+Sweep adhesive(std::map<double, double> eps_star, double height = 0.06, bool bump = false) {
   Sweep s;
   s.eps_by_ca = {{9.0, {0.0, 27.5, 53.0, 105.0, 158.0}}, {25.0, {0.0, 36.81, 73.63, 147.27, 220.91}}};
-  s.optimum = [eps_star, height](double ca, double eps) {
-    const double q = eps == 0 ? 0.30 : 0.30 + height * std::exp(-std::pow(std::log(eps / eps_star.at(ca)), 2) / 0.5);
+  s.optimum = [eps_star, height, bump](double ca, double eps) {
+    const double l2 = eps == 0 ? 0 : std::pow(std::log(eps / eps_star.at(ca)), 2);
+    const double q = eps == 0 ? 0.30 : 0.30 + height * (bump ? std::exp(-l2 / 0.5) : 1 - 2 * l2);
     return std::pair{0.3, q};
   };
   s.flux_spread = 0.002;
@@ -224,6 +226,19 @@ TEST(ClaimThree, ReproducedWhenEveryCaPeaksAndTheOptimumGrows) {
   const Verdict v = judged(of_flux(adhesive({{9.0, 53.0}, {25.0, 120.0}})), 3);
   EXPECT_EQ(v.outcome, Outcome::reproduced) << v.measured;
   EXPECT_NE(v.measured.find("eps_bar*/Ca"), std::string::npos);
+}
+
+// The same optima as a Gaussian bump in ln eps_bar: the parabola through four energies misses it
+// (chi^2/dof ~ 150), its error is scaled by that misfit from a single residual degree of freedom,
+// and eps_bar* is then known too poorly to say whether it grows.
+TEST(ClaimThree, NotResolvedWhenTheFitMissesItsFourEnergies) {
+  const Evidence e = of_flux(adhesive({{9.0, 53.0}, {25.0, 120.0}}, 0.06, true));
+  for (const results::FitGroup& g : e.adhesion_fit.groups) {
+    EXPECT_GT(g.chi2_per_dof.value_or(0), 10.0);
+    EXPECT_EQ(g.star_dof, 1.0);
+  }
+  const Verdict v = judged(e, 3);
+  EXPECT_EQ(v.outcome, Outcome::not_resolved) << v.measured;
 }
 
 TEST(ClaimThree, NotReproducedWhenTheOptimumFallsWithCa) {

@@ -2,6 +2,8 @@
 // without noise; with noise the optimum lies within its stated error about as often as a
 // standard error should (coverage over many draws, not one lucky draw); monotonic curves are
 // reported as such; the seed's Table 1 against a single linear mapping.
+#include <fmt/format.h>
+#include <gsl/gsl_cdf.h>
 #include <gtest/gtest.h>
 
 #include <cmath>
@@ -67,6 +69,41 @@ TEST(OptimalHematocrit, OptimumWithinItsErrorAsOftenAsAStandardErrorShould) {
   EXPECT_GT(max_1s, 0.60 * draws);
   EXPECT_LT(max_1s, 0.85 * draws);
   EXPECT_GT(max_2s, 0.90 * draws);
+}
+
+// The same curve, each hematocrit run with three placement seeds: the pooled points' errors
+// come from two-dof spreads, and the fitted optimum's effective dof (Welch-Satterthwaite over the
+// points' shares) makes a t interval that covers phi* = 1/3 at 95 % about as often as it should.
+// The least sure point's dof (two) would make it far too wide; an infinite dof too narrow.
+TEST(OptimalHematocrit, TheOptimumsEffectiveDofGivesIntervalsOfTheirNominalCoverage) {
+  const double phis[] = {0.05, 0.1, 0.2, 0.3, 0.4, 0.5}, sigma = 0.004;
+  std::mt19937_64 rng(11);
+  std::normal_distribution<double> noise(0.0, sigma);
+  const int draws = 400;
+  int covered_t = 0, covered_normal = 0;
+  double dof_sum = 0;
+  for (int d = 0; d < draws; ++d) {
+    std::vector<results::Average> runs;
+    for (const double phi : phis)
+      for (const long seed : {1, 2, 3}) {
+        results::Average a = average(25, 0, phi, phi * (0.8 - 1.2 * phi) + noise(rng), 1e-6);
+        a.case_.seed = seed;
+        runs.push_back(a);
+      }
+    const results::FitGroup g = optimal_hematocrit(runs).groups[0];
+    ASSERT_EQ(g.shape, "interior");
+    ASSERT_EQ(g.data[0].dof, 2.0);
+    ASSERT_GT(g.star_dof, 2.0);
+    ASSERT_LT(g.star_dof, 12.0);
+    dof_sum += g.star_dof;
+    const double off = std::abs(g.star->mean - 1.0 / 3.0) / g.star->stderr_;
+    covered_t += off < gsl_cdf_tdist_Pinv(0.975, g.star_dof);
+    covered_normal += off < 1.96;
+  }
+  RecordProperty("coverage_t_normal_mean_dof", fmt::format("{} {} {:.2f}", covered_t, covered_normal, dof_sum / draws));
+  EXPECT_GT(covered_t, 0.92 * draws);
+  EXPECT_LT(covered_t, 0.99 * draws);
+  EXPECT_LT(covered_normal, covered_t);
 }
 
 TEST(OptimalHematocrit, MonotonicCurvesAreReportedWithoutAnOptimum) {

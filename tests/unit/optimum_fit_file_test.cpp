@@ -1,6 +1,7 @@
 // Fit files of the optima as types (results/optimum_fit_file.hpp): a fit reads back group for
 // group in the layout the figures and the claims read; another schema version, another kind
 // than asked for, or a group lacking a key is refused in one line naming the file.
+#include <fmt/format.h>
 #include <gtest/gtest.h>
 
 #include "average_fixture.hpp"
@@ -34,6 +35,9 @@ TEST(OptimumFitFile, AFitReadsBackGroupForGroup) {
   EXPECT_TRUE(j["groups"][0]["data"][0].contains("phi"));
   EXPECT_EQ(j["groups"][0]["data"][0]["seeds"], json({1, 2}));
   EXPECT_TRUE(j["groups"][0]["phi_star"].is_object());
+  // Degrees of freedom: a point of two seeds has one; the optimum its fit's effective count.
+  EXPECT_EQ(j["groups"][0]["data"][0]["dof"], 1.0);
+  EXPECT_TRUE(j["groups"][0]["phi_star_dof"].is_number()) << j["groups"][0];
   const OptimumFit back = optimum_fit_from_json(j, "test");
   EXPECT_EQ(to_json(back), j);
   EXPECT_DOUBLE_EQ(back.groups[1].key.case_.adhesion_energy, 36.81);
@@ -66,13 +70,15 @@ TEST(OptimumFitFile, AnotherVersionKindOrLayoutIsRefusedInOneLine) {
   EXPECT_NE(refusal(j, OptimumKind::minimal_viscosity).find("not an rbc-fit output of kind minimal_viscosity"), std::string::npos);
   json other = j;
   other["schema"] = fit_schema + 1;
-  EXPECT_NE(refusal(other, OptimumKind::optimal_hematocrit).find("fit file of schema version 2"), std::string::npos);
+  EXPECT_NE(refusal(other, OptimumKind::optimal_hematocrit).find(fmt::format("fit file of schema version {}", fit_schema + 1)),
+            std::string::npos);
   json broken = j;
   broken["groups"][1]["case"].erase("kernel");
   EXPECT_NE(refusal(broken, OptimumKind::optimal_hematocrit).find("lacks \"groups.1.case.kernel\""), std::string::npos);
   json unversioned = j;
-  unversioned.erase("schema");  // written before the key: version 1's layout
-  EXPECT_EQ(refusal(unversioned, OptimumKind::optimal_hematocrit), "");
+  unversioned.erase("schema");  // written before the key: version 1's layout, without the dof
+  EXPECT_NE(refusal(unversioned, OptimumKind::optimal_hematocrit).find("schema version 1, this build reads version 2"),
+            std::string::npos);
 }
 
 }  // namespace
