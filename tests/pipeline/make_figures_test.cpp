@@ -313,6 +313,30 @@ TEST(MakeFigures, ReversibilityRunsConcentrationDensesPointsWithEightSeedsAndJud
   fs::remove_all(work);
 }
 
+// `make study-hematocrit-peak` adds phi = 0.35 and 0.43 to flux-hematocrit's Ca = 0.9 ladder and
+// judges claims 1 and 2 on the seven hematocrits: its other points are flux-hematocrit's runs.
+TEST(MakeFigures, HematocritPeakAddsTwoHematocritsAtCaPointNineAndJudgesClaimsOneAndTwo) {
+  const fs::path work = fresh_work("rbc_make_hematocrit_peak");
+  const Plan plan = dry_run(work, "study-hematocrit-peak", "--flux-runs");
+  EXPECT_EQ(plan.simulations.size(), 56u);  // 7 phi x 4 eps_bar x 2 seeds
+  EXPECT_EQ(count_with(plan.simulations, {"ca0.9_lam1_eps"}), 56u);
+  expect_judged_alone(plan, "1 2", 56);
+  const std::set<std::string> flux = cases_of(dry_run(work, "study-flux-hematocrit", "flux-hematocrit"));
+  std::size_t shared = 0, new_phi = 0;
+  for (const std::string& name : cases_of(plan)) {
+    if (name.find("_phi0.35") != std::string::npos || name.find("_phi0.43") != std::string::npos) {
+      ++new_phi;
+      EXPECT_FALSE(flux.contains(name)) << name;
+    } else {
+      EXPECT_TRUE(flux.contains(name)) << name << " is not one of flux-hematocrit's cases";
+      ++shared;
+    }
+  }
+  EXPECT_EQ(new_phi, 16u);
+  EXPECT_EQ(shared, 40u);
+  fs::remove_all(work);
+}
+
 // `make study-bond-range` is reversibility with the adhesive range pinned at sigma = 4 l0: its runs
 // are not reversibility's (the range is in their names and their scenes), and claim 10 is
 // judged on them alone.
