@@ -30,22 +30,24 @@ FitPoint pooled_point(double x, const results::Average& average, const results::
   return {x, estimate.mean, estimate.stderr_, average.seeds, estimate.replica_sd, dof};
 }
 
-// Effective degrees of freedom of a fitted extreme's error (Welch-Satterthwaite): its variance is
-// sum_i (c_i s_i)^2 to first order, c_i the change of the extreme per unit change of point i's y
-// (found by redoing the fit with y_i moved by a small fraction of s_i), and each share carries
-// its point's dof: nu = (sum v_i)^2 / sum v_i^2 / nu_i. Where the fit is worse than the errors
-// allow, its covariance is scaled by chi^2/dof (fit/polynomial_fit.hpp), an estimate with only
-// the residual degrees of freedom, which then cap nu. A point whose move pushes the extreme off
-// the interior leaves the least sure point's dof (the most conservative).
-struct ExtremeDof {
-  double x, y;
-};
-ExtremeDof extreme_dof(const std::vector<double>& x, const std::vector<double>& y, const std::vector<double>& s,
-                       const std::vector<FitPoint>& points, const std::vector<int>& powers, int kind,
-                       const PolynomialFit& fit, const Extremum& e) {
+// Effective degrees of freedom of a fitted optimum's position (Welch-Satterthwaite): its variance
+// is sum_i (c_i s_i)^2 to first order, c_i the change of the position per unit change of point
+// i's y (found by redoing the fit with y_i moved by a small fraction of s_i), and each share
+// carries its point's dof: nu = (sum v_i)^2 / sum v_i^2 / nu_i. Where the fit is worse than the
+// errors allow, its covariance is scaled by chi^2/dof (fit/polynomial_fit.hpp), an estimate with
+// only the residual degrees of freedom, which then cap nu. A point whose move pushes the optimum
+// off the interior leaves the least sure point's dof. The value at the optimum keeps the least
+// sure point's dof: the count overstates it there (its intervals covered 90 % of a nominal 95 %,
+// fit_test's coverage test), as Satterthwaite does when one or two points of few seeds dominate.
+double least_dof(const std::vector<FitPoint>& points) {
   double least = std::numeric_limits<double>::infinity();
   for (const FitPoint& p : points) least = std::min(least, p.dof);
-  double vx = 0, vy = 0, wx = 0, wy = 0;
+  return least;
+}
+double optimum_dof(const std::vector<double>& x, const std::vector<double>& y, const std::vector<double>& s,
+                   const std::vector<FitPoint>& points, const std::vector<int>& powers, int kind,
+                   const PolynomialFit& fit, const Extremum& e) {
+  double v = 0, w = 0;
   for (std::size_t i = 0; i < y.size(); ++i) {
     const double h = 1e-3 * s[i];
     std::vector<double> moved = y;
@@ -54,24 +56,15 @@ ExtremeDof extreme_dof(const std::vector<double>& x, const std::vector<double>& 
     try {
       m = find_extremum(fit_polynomial(x, moved, s, powers), x.front(), x.back(), kind);
     } catch (const std::runtime_error&) {  // its optimum at the edge of the range
-      return {least, least};
+      return least_dof(points);
     }
-    if (m.shape != "interior") return {least, least};
-    const double sx = (m.x - e.x) / h * s[i], sy = (m.y - e.y) / h * s[i];
-    vx += sx * sx;
-    vy += sy * sy;
-    if (std::isfinite(points[i].dof)) {
-      wx += sx * sx * sx * sx / points[i].dof;
-      wy += sy * sy * sy * sy / points[i].dof;
-    }
+    if (m.shape != "interior") return least_dof(points);
+    const double share = std::pow((m.x - e.x) / h * s[i], 2);
+    v += share;
+    if (std::isfinite(points[i].dof)) w += share * share / points[i].dof;
   }
-  const double inf = std::numeric_limits<double>::infinity();
-  ExtremeDof out{wx > 0 ? vx * vx / wx : inf, wy > 0 ? vy * vy / wy : inf};
-  if (fit.chi2 > fit.dof) {
-    out.x = std::min(out.x, static_cast<double>(fit.dof));
-    out.y = std::min(out.y, static_cast<double>(fit.dof));
-  }
-  return out;
+  const double nu = w > 0 ? v * v / w : std::numeric_limits<double>::infinity();
+  return fit.chi2 > fit.dof ? std::min(nu, static_cast<double>(fit.dof)) : nu;
 }
 
 // The estimate a fit needs of an average (refused where it was not measured).
@@ -115,9 +108,8 @@ FitGroup fit_group(const GroupCase& key, std::vector<FitPoint> points, const std
     g.star = log_x ? results::Estimate{std::exp(e.x), std::exp(e.x) * e.x_err, std::nullopt}
                    : results::Estimate{e.x, e.x_err, std::nullopt};
     g.extreme = results::Estimate{e.y, e.y_err, std::nullopt};
-    const ExtremeDof dof = extreme_dof(x, y, s, points, powers, kind, f, e);
-    g.star_dof = dof.x;
-    g.extreme_dof = dof.y;
+    g.star_dof = optimum_dof(x, y, s, points, powers, kind, f, e);
+    g.extreme_dof = least_dof(points);
   }
   return g;
 }

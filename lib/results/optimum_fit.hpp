@@ -47,8 +47,9 @@ struct FitGroup {
   std::optional<double> chi2_per_dof;
   std::optional<Estimate> star;      ///< where an interior extreme lies (phi* or eps_bar*)
   std::optional<Estimate> extreme;   ///< the observable there
-  /// Effective degrees of freedom of star's and extreme's errors (fit/optima.cpp: Welch-
-  /// Satterthwaite over the points' shares, capped by the residual dof where misfit scales them).
+  /// Degrees of freedom of star's error (fit/optima.cpp: Welch-Satterthwaite over the points'
+  /// shares, capped by the residual dof where misfit scales it) and of extreme's (its least sure
+  /// point's).
   double star_dof = std::numeric_limits<double>::infinity();
   double extreme_dof = std::numeric_limits<double>::infinity();
 };

@@ -80,7 +80,7 @@ TEST(OptimalHematocrit, TheOptimumsEffectiveDofGivesIntervalsOfTheirNominalCover
   std::mt19937_64 rng(11);
   std::normal_distribution<double> noise(0.0, sigma);
   const int draws = 400;
-  int covered_t = 0, covered_normal = 0;
+  int covered_t = 0, covered_normal = 0, max_covered_t = 0;
   double dof_sum = 0;
   for (int d = 0; d < draws; ++d) {
     std::vector<results::Average> runs;
@@ -99,11 +99,16 @@ TEST(OptimalHematocrit, TheOptimumsEffectiveDofGivesIntervalsOfTheirNominalCover
     const double off = std::abs(g.star->mean - 1.0 / 3.0) / g.star->stderr_;
     covered_t += off < gsl_cdf_tdist_Pinv(0.975, g.star_dof);
     covered_normal += off < 1.96;
+    ASSERT_EQ(g.extreme_dof, 2.0);  // the least sure point's: the count would cover 90 % here
+    const double max_off = std::abs(g.extreme->mean - 2.0 / 15.0) / g.extreme->stderr_;
+    max_covered_t += max_off < gsl_cdf_tdist_Pinv(0.975, g.extreme_dof);
   }
-  RecordProperty("coverage_t_normal_mean_dof", fmt::format("{} {} {:.2f}", covered_t, covered_normal, dof_sum / draws));
+  RecordProperty("coverage_t_normal_mean_dof_max", fmt::format("{} {} {:.2f} {}", covered_t, covered_normal, dof_sum / draws, max_covered_t));
   EXPECT_GT(covered_t, 0.92 * draws);
   EXPECT_LT(covered_t, 0.99 * draws);
   EXPECT_LT(covered_normal, covered_t);
+  // The maximum there, at its least sure point's dof: never below nominal (96 %).
+  EXPECT_GT(max_covered_t, 0.94 * draws);
 }
 
 TEST(OptimalHematocrit, MonotonicCurvesAreReportedWithoutAnOptimum) {
