@@ -11,6 +11,7 @@
 #   make help           the targets, profiles, figures and studies
 #   make archive        every finished run of PROFILE into results/PROFILE (the archive, in git)
 #   make verify         CASES archived cases rerun and compared with the archive (VERIFY=cheapest)
+#   make progress       per study: its runs, how many have finished (in runs/ or the archive), their cost
 #   make validate       the seed's claims checked against the runs (figures/PROFILE/validation.md) and
 #                       the report figures/PROFILE/index.html (every figure, caption, claims table)
 #   make bench          run the benchmarks (build/bin/rbc-bench)
@@ -79,7 +80,7 @@ PACKAGES := cmake g++ make libeigen3-dev libhdf5-dev libgsl-dev gnuplot-nox libc
             libtomlplusplus-dev nlohmann-json3-dev libfmt-dev libgtest-dev libgmock-dev \
             libbenchmark-dev
 
-.PHONY: help archive verify all build deps test test-sanitize test-float figures fits validate top-up adaptive submit bench clean clean-runs $(FIGURES:%=figure-%) $(STUDIES:%=study-%)
+.PHONY: help archive verify progress all build deps test test-sanitize test-float figures fits validate top-up adaptive submit bench clean clean-runs $(FIGURES:%=figure-%) $(STUDIES:%=study-%)
 # Goals that read no study (the fragments are included for every other goal).
 BUILD_GOALS := all help deps build test test-sanitize test-float bench clean clean-runs
 .DELETE_ON_ERROR:
@@ -88,7 +89,7 @@ all: build
 
 # What there is to make, read from the files: profiles, figures, studies.
 help:
-	@echo "targets:  build test figures figure-NAME study-NAME validate fits archive verify bench top-up adaptive submit"
+	@echo "targets:  build test figures figure-NAME study-NAME validate fits archive verify progress bench top-up adaptive submit"
 	@echo "knobs:    PROFILE (default quick) JOBS (default: cores) LAUNCH (a prefix for each simulation) WORK (where runs go)"
 	@echo "          VERBOSE=1 (show the commands) PROGRESS=SECONDS (each run's progress lines)"
 	@echo "profiles: $(basename $(notdir $(wildcard study/profiles/*.toml)))"

@@ -27,7 +27,22 @@ $(FITS_DIR)/%-adhesion.json: $(FITS_DIR)/%-hematocrit.json | build
 # it (it reads the fits and runs of the studies it names); the report draws every figure beside it.
 validate: $(FIG_DIR)/index.html
 $(FIG_DIR)/index.html: $(FIG_DIR)/validation.md $(FIG_DIR)/figures.txt $(WORK)/fits/table1.json \
-                       $(ALL_RUNS:%=%/avg.json) | build
+                       $(FIG_DIR)/cost.md | build
 	$(Q)$(BIN)/rbc-report --profile $(PROFILE) --validation $< --table1 $(WORK)/fits/table1.json \
-	  -o $@ --overwrite $(FIGURES) --runs $(filter %/avg.json,$^)
+	  --cost $(FIG_DIR)/cost.md -o $@ --overwrite $(FIGURES)
 	@echo "report: $@ (the claims: $<)"
+
+# The cost per study (rbc-archive tally): of the figures' studies and of the studies beyond them
+# that judge claims (their products run rbc-validate), whose runs make validate does not make, so
+# their rows say how many have finished. make progress prints the table now, finished or not.
+CLAIM_STUDIES := $(filter-out $(FIGURES),$(basename $(notdir $(shell grep -l 'rbc-validate' study/*.toml))))
+comma := ,
+empty :=
+space := $(empty) $(empty)
+tally = $(BIN)/rbc-archive tally --runs $(RUNS) --archive $(ARCHIVE) --profile $(PROFILE) \
+  $(foreach s,$(FIGURE_STUDIES) $(CLAIM_STUDIES),$(s)=$(subst $(space),$(comma),$(strip $(notdir $($(s)_CASES)))))
+$(FIG_DIR)/cost.md: $(ALL_RUNS:%=%/avg.json) | build
+	@mkdir -p $(FIG_DIR)
+	$(Q)$(tally) -o $@ --overwrite
+progress: | build
+	@$(tally)

@@ -9,6 +9,8 @@
 //       entry already there is kept, and one that differs is reported
 //   rbc-archive compare A.json B.json
 //       exit 0 if two averages agree in every field but cost and provenance, else 1 and the list
+//   rbc-archive tally --runs runs/P --archive results/P --profile P STUDY=CASE,CASE... [-o cost.md]
+//       per study, its runs finished (in runs/P or the archive) and what they cost (study/cost.hpp)
 #include <filesystem>
 #include <fstream>
 #include <iostream>
@@ -22,6 +24,7 @@
 #include "io/json_file.hpp"
 #include "io/output_file.hpp"
 #include "run/stage.hpp"
+#include "study/cost.hpp"
 #include "units/scene.hpp"
 
 namespace fs = std::filesystem;
@@ -63,10 +66,31 @@ void check_extract(const fs::path& extract, const std::string& scene_text) {
     throw std::invalid_argument(extract.string() + ": of another scene than the one asked for (stale; delete it to rerun)");
 }
 
+// STUDY=CASE,CASE,...: a study's cases, each looked for in runs/ and then in the archive.
+rbc::study::StudyRuns study_runs(const std::string& arg, const fs::path& runs, const fs::path& archive) {
+  const auto eq = arg.find('=');
+  if (eq == std::string::npos || eq == 0 || eq + 1 == arg.size())
+    throw std::invalid_argument("\"" + arg + "\" is not STUDY=CASE,CASE,...");
+  rbc::study::StudyRuns s{arg.substr(0, eq), {}};
+  std::stringstream names(arg.substr(eq + 1));
+  for (std::string name; std::getline(names, name, ',');) {
+    if (name.empty()) continue;
+    rbc::study::CaseCost c{name, false, std::nullopt};
+    for (const fs::path& where : {runs / name / "avg.json", archive / name / "avg.json"}) {
+      if (!fs::exists(where)) continue;
+      c.finished = true;
+      c.cost = rbc::results::read_average(where.string()).cost;
+      break;
+    }
+    s.cases.push_back(std::move(c));
+  }
+  return s;
+}
+
 }  // namespace
 
 int main(int argc, char** argv) {
-  CLI::App app{"The results archive: restore an archived case, store a finished one, compare two averages."};
+  CLI::App app{"The results archive: restore an archived case, store a finished one, compare two averages, tally a profile's cost."};
   app.require_subcommand(1);
   std::string archived, scene, out, run_dir, archive_dir, a, b;
   bool overwrite = false;
@@ -86,6 +110,15 @@ int main(int argc, char** argv) {
   CLI::App* cmp = app.add_subcommand("compare", "two averages, cost and provenance aside");
   cmp->add_option("a", a, "avg.json")->required()->check(CLI::ExistingFile);
   cmp->add_option("b", b, "avg.json")->required()->check(CLI::ExistingFile);
+  std::string runs_dir, profile;
+  std::vector<std::string> study_args;
+  CLI::App* tally = app.add_subcommand("tally", "per study, its runs finished and what they cost");
+  tally->add_option("studies", study_args, "STUDY=CASE,CASE,... (case folder names)")->required();
+  tally->add_option("--runs", runs_dir, "runs/PROFILE")->required();
+  tally->add_option("--archive", archive_dir, "results/PROFILE (where a case not in runs/ may be)")->required();
+  tally->add_option("--profile", profile, "the profile's name")->required();
+  tally->add_option("-o,--output", out, "Markdown file to write (default: the standard output)");
+  tally->add_flag("--overwrite", overwrite, "replace an existing output");
   int status = 0;
   const int rc = rbc::run::stage_main("rbc-archive", argc, argv, app, [&] {
     if (*restore) {
@@ -125,6 +158,17 @@ int main(int argc, char** argv) {
       copy_file_whole(from / "avg.json", entry / "avg.json");
       if (has_extract) copy_file_whole(from / "extract.h5", entry / "extract.h5");
       std::cout << entry.string() << "\n";
+    } else if (*tally) {
+      std::vector<rbc::study::StudyRuns> studies;
+      for (const std::string& arg : study_args) studies.push_back(study_runs(arg, runs_dir, archive_dir));
+      const std::string table = rbc::study::cost_table(profile, studies);
+      if (out.empty()) {
+        std::cout << table;
+        return;
+      }
+      rbc::io::OutputFile output(out, overwrite);
+      std::ofstream(output.partial()) << table;
+      output.commit();
     } else {
       const auto d = rbc::io::differing_fields(canonical_average(a), canonical_average(b));
       for (const std::string& f : d) std::cout << f << "\n";

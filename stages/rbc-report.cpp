@@ -1,7 +1,7 @@
 // rbc-report --profile P --validation figures/validation.md --table1 fits/table1.json
-//            --runs AVG.json... FIGURE... -o figures/index.html :
-// one page that opens with the claims table, then the profile's cost (summed from the runs'
-// avg.json), every figure (its PNG and the caption its study declares) and the seed's Table 1
+//            --cost figures/cost.md FIGURE... -o figures/index.html :
+// one page that opens with the claims table, then the profile's cost per study (rbc-archive
+// tally), every figure (its PNG and the caption its study declares) and the seed's Table 1
 // as we fit it, so the reproduction can be judged at a glance.
 #include <fmt/format.h>
 
@@ -12,7 +12,6 @@
 #include "io/json_file.hpp"
 #include "io/output_file.hpp"
 #include "plot/figure.hpp"
-#include "results/average_file.hpp"
 #include "results/table_one_file.hpp"
 #include "run/stage.hpp"
 #include "study/products.hpp"
@@ -30,7 +29,7 @@ std::string escaped(const std::string& s) {
   return out;
 }
 
-// A Markdown pipe table (rbc-validate's) as an HTML table; other lines as paragraphs.
+// A Markdown pipe table (rbc-validate's, rbc-archive tally's) as an HTML table; other lines as paragraphs.
 std::string table_html(const std::string& md) {
   std::istringstream in(md);
   std::string html, line;
@@ -59,33 +58,12 @@ std::string table_html(const std::string& md) {
   return html + (header ? "" : "</table>\n");
 }
 
-// The profile's cost: runs, summed CPU and wall time, the longest run.
-std::string cost_html(const std::vector<std::string>& runs, const std::string& profile) {
-  if (runs.empty()) return "";
-  double cpu = 0, wall = 0, longest = 0, updates = 0;
-  std::size_t recorded = 0;
-  std::string longest_case;
-  for (const auto& path : runs) {
-    const rbc::results::Average avg = rbc::results::read_average(path);
-    if (!avg.cost) continue;
-    ++recorded;
-    const rbc::results::Cost& c = *avg.cost;
-    cpu += c.cpu_seconds;
-    wall += c.wall_seconds;
-    updates += c.lattice_updates;
-    if (c.wall_seconds > longest) {
-      longest = c.wall_seconds;
-      longest_case = std::filesystem::path(path).parent_path().filename().string();
-    }
-  }
-  if (recorded == 0) return "<p>The runs did not record their cost.</p>\n";
-  return fmt::format(
-      "<h2>Cost of profile {}</h2>\n<p>{} runs ({} recorded their cost): {:.3g} CPU hours, "
-      "{:.3g} hours of run time summed (divide by the runs made side by side, JOBS, for the "
-      "time to wait); the longest run {:.3g} min ({}); {:.3g} million lattice updates per CPU "
-      "second overall.</p>\n",
-      escaped(profile), runs.size(), recorded, cpu / 3600, wall / 3600, longest / 60,
-      escaped(longest_case), cpu > 0 ? updates / cpu / 1e6 : 0.0);
+std::string text_of(const std::string& path) {
+  std::ifstream in(path);
+  if (!in) throw std::invalid_argument(path + ": cannot be read");
+  std::stringstream s;
+  s << in.rdbuf();
+  return s.str();
 }
 
 // Table 1 of the seed with our fit of eps_bar against the AFM energy (rbc-fit table1).
@@ -126,13 +104,14 @@ std::string table1_html(const std::string& path) {
 int main(int argc, char** argv) {
   CLI::App app{"Writes figures/index.html: every figure with its caption, and the claims table."};
   std::string profile = "quick", validation, table1, out;
-  std::vector<std::string> figures, runs;
+  std::vector<std::string> figures;
+  std::string cost;
   bool overwrite = false;
   app.add_option("figures", figures, "figure names (their PNGs sit beside the output)")->required();
   app.add_option("--profile", profile, "profile the figures were made at");
   app.add_option("--validation", validation, "the claims table (rbc-validate)")->check(CLI::ExistingFile);
   app.add_option("--table1", table1, "rbc-fit table1 output")->check(CLI::ExistingFile);
-  app.add_option("--runs", runs, "avg.json of every run of the profile (for its cost)")->check(CLI::ExistingFile);
+  app.add_option("--cost", cost, "the profile's cost per study (rbc-archive tally)")->check(CLI::ExistingFile);
   std::string studies = "study";
   app.add_option("--studies", studies, "folder of the study files (a figure's caption is its study's)")
       ->capture_default_str()->check(CLI::ExistingDirectory);
@@ -149,13 +128,8 @@ int main(int argc, char** argv) {
                           "(<a href=\"{0}.pdf\">PDF</a>)</figcaption></figure>\n",
                           name, escaped(caption));
     }
-    std::string claims = "<p>No claims table (run <code>make validate</code>).</p>\n";
-    if (!validation.empty()) {
-      std::ifstream in(validation);
-      std::stringstream md;
-      md << in.rdbuf();
-      claims = table_html(md.str());
-    }
+    const std::string claims = validation.empty() ? "<p>No claims table (run <code>make validate</code>).</p>\n"
+                                                  : table_html(text_of(validation));
     const std::string page = fmt::format(
         "<!DOCTYPE html>\n<html><head><meta charset=\"utf-8\"><title>rbc2d: the seed rebuilt ({0})</title>\n"
         "<style>body{{font-family:sans-serif;max-width:1100px;margin:auto}} figure{{margin:1.5em 0}} "
@@ -165,7 +139,7 @@ int main(int argc, char** argv) {
         "<p>Profile <code>{0}</code> (study/profiles/{0}.toml; cost and accuracy of each profile: "
         "README.md). Every figure below is made by <code>make figures PROFILE={0}</code> from the runs in "
         "runs/{0}/; error bars are standard errors from block averaging.</p>\n{2}{3}{1}{4}</body></html>\n",
-        escaped(profile), body, claims, cost_html(runs, profile), table1_html(table1));
+        escaped(profile), body, claims, cost.empty() ? "" : table_html(text_of(cost)), table1_html(table1));
     rbc::io::OutputFile output(out, overwrite);
     std::ofstream(output.partial()) << page;
     output.commit();

@@ -37,7 +37,7 @@ rbc_test(unit_units unit unit/units_test.cpp unit/scene_test.cpp unit/scene_refe
 target_compile_definitions(unit_units PRIVATE RBC_SOURCE_DIR="${CMAKE_SOURCE_DIR}")
 rbc_test(unit_analysis unit unit/analysis_test.cpp unit/average_test.cpp unit/average_file_test.cpp unit/replicas_test.cpp)
 rbc_test(unit_io unit unit/io_test.cpp)
-rbc_test(unit_study unit unit/study_test.cpp unit/top_up_test.cpp unit/profiles_test.cpp unit/stability_bound_test.cpp unit/products_test.cpp)
+rbc_test(unit_study unit unit/study_test.cpp unit/top_up_test.cpp unit/cost_test.cpp unit/profiles_test.cpp unit/stability_bound_test.cpp unit/products_test.cpp)
 # The shipped studies and profiles (profiles_test.cpp).
 target_compile_definitions(unit_study PRIVATE RBC_SOURCE_DIR="${CMAKE_SOURCE_DIR}")
 rbc_test(unit_membrane unit unit/membrane_test.cpp)

@@ -99,6 +99,8 @@ TEST_F(Pipeline, EveryStageRefusesEveryKindOfBadInput) {
   write("study_nan.toml", "[study]\nname = \"x\"\ndescription = \"x\"\n"
                           "[sweep]\n\"cells.hematocrit\" = [nan]\n");
   write("broken.json", "{\"case\": {\"hematocrit\": 0.1,");
+  fs::create_directories(dir / "tally" / "c");
+  write("tally/c/avg.json", "{\"case\": {\"hematocrit\": 0.1,");  // a damaged average in a study's tally
   nlohmann::json lacking = nlohmann::json::parse(read("avg.json"));
   lacking.erase("flux_ratio");
   write("lacking.json", lacking.dump());
@@ -151,7 +153,9 @@ TEST_F(Pipeline, EveryStageRefusesEveryKindOfBadInput) {
       {"rbc-validate", "--flux-fit broken.json -o out.md", "out.md"},
       {"rbc-validate", "--flux-fit lacking.json -o out.md", "out.md"},
       {"rbc-validate", "--flux-runs lacking.json -o out.md", "out.md"},
-      {"rbc-report", "poiseuille --runs broken.json -o out.html", "out.html"},
+      {"rbc-report", "poiseuille --cost missing.md -o out.html", "out.html"},
+      {"rbc-archive", "tally --runs tally --archive tally --profile p flux", ""},
+      {"rbc-archive", "tally --runs tally --archive tally --profile p flux=c -o out.md", "out.md"},
       {"rbc-report", "poiseuille --table1 lacking.json -o out.html", "out.html"},
   };
   for (const Case& c : cases) {

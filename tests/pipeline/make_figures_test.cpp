@@ -201,6 +201,11 @@ TEST(MakeFigures, TheSmokeProfileMakesEveryFigureAndTheClaimsTable) {
         << figure;
   const std::string html = read(work / "figures" / "smoke" / "index.html");
   EXPECT_NE(html.find("Cost of profile smoke"), std::string::npos);
+  // The cost per study: a figure's study finished, a claim study's beside it (make validate does
+  // not run its further seeds), every run once.
+  EXPECT_NE(html.find("<tr><td>poiseuille</td><td>1</td><td>1</td>"), std::string::npos) << html;
+  EXPECT_NE(html.find("<tr><td>shear-thinning</td>"), std::string::npos) << html;
+  EXPECT_NE(html.find("<tr><td>every run once</td>"), std::string::npos) << html;
   EXPECT_NE(html.find("Table 1"), std::string::npos);
   // Every image and PDF the report links lies beside it, made (a broken link is a missing figure).
   std::size_t links = 0;

@@ -1,0 +1,39 @@
+#pragma once
+// What a profile's studies cost and how far they are: per study, its runs, how many have
+// finished, and the CPU and run time their avg.json recorded; then the profile with each run
+// counted once (studies share runs, scene for scene). rbc-archive tally writes it as a Markdown
+// table, for `make progress` while the runs are under way and for the report of `make validate`.
+#include <optional>
+#include <string>
+#include <vector>
+
+#include "results/average.hpp"
+
+namespace rbc::study {
+
+struct CaseCost {
+  std::string name;                   ///< the case's folder name: shared runs carry the same one
+  bool finished = false;              ///< its avg.json exists (in runs/ or the archive)
+  std::optional<results::Cost> cost;  ///< what it recorded; nullopt if unfinished or not recorded
+};
+
+struct StudyRuns {
+  std::string study;
+  std::vector<CaseCost> cases;
+};
+
+struct CostTally {
+  std::size_t runs = 0, finished = 0, recorded = 0;
+  double cpu_seconds = 0, wall_seconds = 0, lattice_updates = 0;
+  double longest_wall_seconds = 0;
+  std::string longest_case;  ///< empty if no run recorded its cost
+};
+
+/// The cases' tally; a case listed twice counts once.
+CostTally tally(const std::vector<CaseCost>& cases);
+
+/// "# Cost of profile P", one row a study, the row of every run once, and a line on what the
+/// numbers mean. Throws std::invalid_argument for a study without runs or named twice.
+std::string cost_table(const std::string& profile, const std::vector<StudyRuns>& studies);
+
+}  // namespace rbc::study
