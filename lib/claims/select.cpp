@@ -9,12 +9,8 @@
 
 namespace rbc::claims {
 
-double seeds_dof(const std::vector<long>& seeds) {
-  return seeds.size() >= 2 ? static_cast<double>(seeds.size() - 1) : std::numeric_limits<double>::infinity();
-}
-
 Measured of_average(const results::Average& average, const std::optional<results::Estimate>& e) {
-  return e ? Measured{e->mean, e->stderr_, seeds_dof(average.seeds)} : Measured{};
+  return e ? Measured{e->mean, e->stderr_, results::error_dof(average)} : Measured{};
 }
 
 Measured of_point(const results::FitPoint& point) { return {point.y, point.stderr_, point.dof}; }

@@ -12,9 +12,6 @@
 
 namespace rbc::claims {
 
-/// seeds - 1 for a record pooled over two seeds or more, else infinity.
-double seeds_dof(const std::vector<long>& seeds);
-
 /// An estimate of an average, pooled or not (not measured where absent): its dof from its seeds.
 Measured of_average(const results::Average& average, const std::optional<results::Estimate>& estimate);
 

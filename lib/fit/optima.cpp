@@ -22,12 +22,9 @@ using results::GroupCase;
 using results::OptimumFit;
 using results::OptimumKind;
 
-// A pooled average's point: its seeds and their spread go into the fit's data; N seeds give
-// its error N - 1 degrees of freedom (one run's block error is taken as known).
+// A pooled average's point: its seeds, their spread and the dof its error rests on go into the fit's data.
 FitPoint pooled_point(double x, const results::Average& average, const results::Estimate& estimate) {
-  const double dof = average.seeds.size() >= 2 ? static_cast<double>(average.seeds.size() - 1)
-                                               : std::numeric_limits<double>::infinity();
-  return {x, estimate.mean, estimate.stderr_, average.seeds, estimate.replica_sd, dof};
+  return {x, estimate.mean, estimate.stderr_, average.seeds, estimate.replica_sd, results::error_dof(average)};
 }
 
 // Effective degrees of freedom of a fitted optimum's position (Welch-Satterthwaite): its variance

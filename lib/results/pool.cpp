@@ -4,6 +4,7 @@
 
 #include <algorithm>
 #include <functional>
+#include <limits>
 #include <map>
 #include <stdexcept>
 
@@ -154,6 +155,10 @@ std::vector<Average> pool_replicas(const std::vector<Average>& runs) {
     out.push_back(std::move(p));
   }
   return out;
+}
+
+double error_dof(const Average& a) {
+  return a.seeds.size() >= 2 ? static_cast<double>(a.seeds.size() - 1) : std::numeric_limits<double>::infinity();
 }
 
 }  // namespace rbc::results

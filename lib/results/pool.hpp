@@ -27,4 +27,8 @@ std::string point_key(const Average& a);
 /// std::invalid_argument (the same run given twice would pass for replicas that agree).
 std::vector<Average> pool_replicas(const std::vector<Average>& runs);
 
+/// The degrees of freedom a record's errors rest on: N - 1 for a point pooled over N >= 2 seeds
+/// (their sample spread), infinity for one run (its block error is taken as known).
+double error_dof(const Average& a);
+
 }  // namespace rbc::results

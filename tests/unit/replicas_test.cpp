@@ -138,7 +138,19 @@ TEST(Replicas, FitsPoolThemIntoOnePointPerHematocrit) {
   const results::FitPoint& point = fit.groups[0].data[0];
   EXPECT_EQ(point.seeds, (std::vector<long>{1, 2, 3}));
   EXPECT_NEAR(*point.replica_sd, 0.002, 1e-12);
+  EXPECT_EQ(point.dof, 2.0);  // three seeds' spread
   EXPECT_NEAR(fit.groups[0].star->mean, 1.0 / 3.0, 1e-6);
+}
+
+// The dof a record's errors rest on: its seeds' spread (N - 1), or a single run's block error,
+// taken as known.
+TEST(Replicas, APooledPointsErrorRestsOnItsSeedsLessOneAndARunsOnItsBlocks) {
+  const std::vector<Average> pooled = pool_replicas({run(1, 0.2, 9, 0.1, 0.01), run(2, 0.2, 9, 0.12, 0.01),
+                                                     run(3, 0.2, 9, 0.11, 0.01), run(1, 0.3, 13, 0.2, 0.01)});
+  ASSERT_EQ(pooled.size(), 2u);
+  EXPECT_EQ(results::error_dof(pooled[0]), 2.0);
+  EXPECT_TRUE(std::isinf(results::error_dof(pooled[1])));
+  EXPECT_TRUE(std::isinf(results::error_dof(run(4, 0.2, 9, 0.1, 0.01))));
 }
 
 }  // namespace
