@@ -17,11 +17,17 @@ units::Scene within_stability(units::Scene scene, const StabilityBound& bound) {
   if (ratio <= bound.max_spring_ratio) return scene;
   // k_l / nu0 is proportional to Re at fixed R0, tau_out and physics: scale, then round down to
   // two significant digits so that the bound holds and the directory name stays short.
+  // The two digits are divided by a power of ten, not multiplied by a fraction of one: 19 * 0.1
+  // is 1.9000000000000001, and that would name the case's directory.
   const double re = scene.flow.reynolds * bound.max_spring_ratio / ratio;
-  const double unit = std::pow(10.0, std::floor(std::log10(re)) - 1);
-  scene.flow.reynolds = std::floor(re / unit * (1 + 1e-12)) * unit;
+  const int exponent = static_cast<int>(std::floor(std::log10(re))) - 1;
+  const auto two_digit = [exponent](double digits) {
+    return exponent < 0 ? digits / std::pow(10.0, -exponent) : digits * std::pow(10.0, exponent);
+  };
+  double digits = std::floor(re / std::pow(10.0, exponent) * (1 + 1e-12));
+  scene.flow.reynolds = two_digit(digits);
   // One decimal digit of round-off must not lift it past the bound.
-  while (spring_ratio(scene) > bound.max_spring_ratio) scene.flow.reynolds -= unit;
+  while (spring_ratio(scene) > bound.max_spring_ratio) scene.flow.reynolds = two_digit(--digits);
   return scene;
 }
 

@@ -42,6 +42,19 @@ TEST(StabilityBound, AStiffCaseGetsTheLargestTwoDigitReThatHoldsTheBound) {
   EXPECT_DOUBLE_EQ(within_stability(s, {bound}).flow.reynolds, 0.5);
 }
 
+// The capped Re is the double nearest its two digits, so that it prints (and names its case) as
+// them: 19 * 0.1 would give 1.9000000000000001.
+TEST(StabilityBound, TheCappedReIsItsTwoDigitsExactly) {
+  const units::Scene s = stiff_case(15.0);  // above every target, below the Mach limit
+  const double per_re = spring_ratio(stiff_case(1.0));
+  for (int exponent = -4; exponent <= -1; ++exponent)  // Re 0.001 ... 9.9
+    for (int digits = 10; digits <= 99; ++digits) {
+      const double target = std::stod(std::to_string(digits) + "e" + std::to_string(exponent));
+      const units::Scene capped = within_stability(s, {(target + 0.5 * std::pow(10.0, exponent)) * per_re});
+      EXPECT_EQ(capped.flow.reynolds, target) << digits << "e" << exponent;
+    }
+}
+
 TEST(StabilityBound, ASofterCaseOrNoBoundKeepsItsRe) {
   const units::Scene s = stiff_case(0.4);
   EXPECT_DOUBLE_EQ(within_stability(s, {2 * spring_ratio(s)}).flow.reynolds, 0.4);
