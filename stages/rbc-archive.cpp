@@ -10,7 +10,8 @@
 //   rbc-archive compare A.json B.json
 //       exit 0 if two averages agree in every field but cost and provenance, else 1 and the list
 //   rbc-archive tally --runs runs/P --archive results/P --profile P STUDY=CASE,CASE... [-o cost.md]
-//       per study, its runs finished (in runs/P or the archive) and what they cost (study/cost.hpp)
+//       per study, its runs finished (in runs/P or the archive), those stopped on a guard, and
+//       what they cost (study/cost.hpp)
 #include <filesystem>
 #include <fstream>
 #include <iostream>
@@ -75,7 +76,7 @@ rbc::study::StudyRuns study_runs(const std::string& arg, const fs::path& runs, c
   std::stringstream names(arg.substr(eq + 1));
   for (std::string name; std::getline(names, name, ',');) {
     if (name.empty()) continue;
-    rbc::study::CaseCost c{name, false, std::nullopt};
+    rbc::study::CaseCost c{name, false, std::nullopt, fs::exists(runs / name / "raw.h5.failed")};
     for (const fs::path& where : {runs / name / "avg.json", archive / name / "avg.json"}) {
       if (!fs::exists(where)) continue;
       c.finished = true;

@@ -13,6 +13,7 @@ CostTally tally(const std::vector<CaseCost>& cases) {
   for (const CaseCost& c : cases) {
     if (!seen.insert(c.name).second) continue;
     ++t.runs;
+    if (c.stopped) ++t.stopped;
     if (!c.finished) continue;
     ++t.finished;
     if (!c.cost) continue;
@@ -35,8 +36,8 @@ std::string row(const std::string& what, const CostTally& t) {
       t.recorded == t.finished ? fmt::format("{}", t.finished) : fmt::format("{} ({} recorded their cost)", t.finished, t.recorded);
   const std::string longest =
       t.longest_case.empty() ? "" : fmt::format("{:.3g} ({})", t.longest_wall_seconds / 60, t.longest_case);
-  return fmt::format("| {} | {} | {} | {:.3g} | {:.3g} | {} |\n", what, t.runs, finished, t.cpu_seconds / 3600,
-                     t.wall_seconds / 3600, longest);
+  return fmt::format("| {} | {} | {} | {} | {:.3g} | {:.3g} | {} |\n", what, t.runs, finished, t.stopped,
+                     t.cpu_seconds / 3600, t.wall_seconds / 3600, longest);
 }
 
 }  // namespace
@@ -54,9 +55,9 @@ std::string cost_table(const std::string& profile, const std::vector<StudyRuns>&
   const CostTally all = tally(every);
   return fmt::format(
       "# Cost of profile {}\n\n"
-      "| study | runs | finished | CPU hours | run time, hours | the longest run, min |\n"
-      "|---|---|---|---|---|---|\n{}{}\n"
-      "Run time is summed over the runs: divide by the runs made side by side (JOBS) for the time "
+      "| study | runs | finished | stopped on a guard | CPU hours | run time, hours | the longest run, min |\n"
+      "|---|---|---|---|---|---|---|\n{}{}\n"
+      "A run stopped on a guard says where and why in its raw.h5.failed. Run time is summed over the runs: divide by the runs made side by side (JOBS) for the time "
       "to wait. A run shared by several studies counts in each study's row and once in the last; "
       "{:.3g} million lattice updates per CPU second overall.\n",
       profile, rows, row("every run once", all), all.cpu_seconds > 0 ? all.lattice_updates / all.cpu_seconds / 1e6 : 0.0);

@@ -15,6 +15,7 @@ struct CaseCost {
   std::string name;                   ///< the case's folder name: shared runs carry the same one
   bool finished = false;              ///< its avg.json exists (in runs/ or the archive)
   std::optional<results::Cost> cost;  ///< what it recorded; nullopt if unfinished or not recorded
+  bool stopped = false;               ///< it stopped on a guard (its raw.h5.failed says where and why)
 };
 
 struct StudyRuns {
@@ -23,7 +24,7 @@ struct StudyRuns {
 };
 
 struct CostTally {
-  std::size_t runs = 0, finished = 0, recorded = 0;
+  std::size_t runs = 0, finished = 0, recorded = 0, stopped = 0;
   double cpu_seconds = 0, wall_seconds = 0, lattice_updates = 0;
   double longest_wall_seconds = 0;
   std::string longest_case;  ///< empty if no run recorded its cost

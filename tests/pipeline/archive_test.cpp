@@ -1,5 +1,6 @@
 // The results archive: a finished case stored, restored in place of its run, refused when
 // stale (another results version, another scene, no provenance), and a rerun compared with it.
+#include <fmt/format.h>
 #include <nlohmann/json.hpp>
 
 #include <algorithm>
@@ -66,6 +67,16 @@ TEST_F(Pipeline, ArchiveStoresRestoresAndRefusesStaleEntries) {
   EXPECT_EQ(kept.status, 0);
   EXPECT_NE(kept.err.find("kept"), std::string::npos) << kept.err;
   EXPECT_EQ(read(entry + "/avg.json"), original);
+
+  // The tally finds a case in runs/ or else in the archive, counts one stopped on a guard, and
+  // sums the cost each recorded.
+  fs::create_directories(dir / "runs" / "stopped");
+  write("runs/stopped/raw.h5.failed", "step 12: a node moved 0.6 lattice units");
+  fs::rename(dir / c / "avg.json", dir / "kept.json");
+  const Result t = run("rbc-archive", "tally --runs runs --archive results --profile tiny s=ca25_lam1_eps0_phi0,stopped,absent");
+  ASSERT_EQ(t.status, 0) << t.err;
+  const double hours = avg["cost"]["cpu_seconds"].get<double>() / 3600;
+  EXPECT_NE(t.out.find(fmt::format("| s | 3 | 1 | 1 | {:.3g} |", hours)), std::string::npos) << t.out;
 }
 
 // What the membrane and field figures read of a run goes into the archive beside its averages:
