@@ -20,6 +20,7 @@
 #include "io/archive.hpp"
 #include "io/figure_extract.hpp"
 #include "io/provenance.hpp"
+#include "io/text_file.hpp"
 #include "io/run_files.hpp"
 #include "results/average_file.hpp"
 #include "io/json_file.hpp"
@@ -31,14 +32,6 @@
 namespace fs = std::filesystem;
 
 namespace {
-
-std::string text_of(const fs::path& path) {
-  std::ifstream in(path);
-  if (!in) throw std::invalid_argument(path.string() + ": cannot be read");
-  std::stringstream s;
-  s << in.rdbuf();
-  return s.str();
-}
 
 void copy_file_whole(const fs::path& from, const fs::path& to) {
   rbc::io::OutputFile out(to.string(), false);
@@ -123,8 +116,8 @@ int main(int argc, char** argv) {
   int status = 0;
   const int rc = rbc::run::stage_main("rbc-archive", argc, argv, app, [&] {
     if (*restore) {
-      if (fs::path(archived).extension() == ".h5") check_extract(archived, text_of(scene));
-      else rbc::io::check_archived(rbc::io::read_json_file(archived), text_of(scene), archived);
+      if (fs::path(archived).extension() == ".h5") check_extract(archived, rbc::io::read_text_file(scene));
+      else rbc::io::check_archived(rbc::io::read_json_file(archived), rbc::io::read_text_file(scene), archived);
       rbc::io::OutputFile output(out, overwrite);
       fs::copy_file(archived, output.partial(), fs::copy_options::overwrite_existing);
       output.commit();
@@ -139,7 +132,7 @@ int main(int argc, char** argv) {
     } else if (*store) {
       const fs::path from(run_dir), entry = fs::path(archive_dir) / from.filename();
       const nlohmann::json avg = rbc::io::read_json_file((from / "avg.json").string());
-      rbc::io::check_archived(avg, text_of(from / "scene.toml"), (from / "avg.json").string());
+      rbc::io::check_archived(avg, rbc::io::read_text_file((from / "scene.toml").string()), (from / "avg.json").string());
       const bool has_extract = fs::exists(from / "extract.h5");
       if (fs::exists(entry / "avg.json")) {
         const auto d = rbc::io::differing_fields(canonical_average(from / "avg.json"), canonical_average(entry / "avg.json"));

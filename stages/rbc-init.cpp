@@ -1,10 +1,9 @@
 // rbc-init SCENE.toml -o init.h5 : checks a scene, derives its lattice parameters and writes
 // the initial state of the case.
-#include <fstream>
-#include <sstream>
 
 #include "io/output_file.hpp"
 #include "io/run_files.hpp"
+#include "io/text_file.hpp"
 #include "run/stage.hpp"
 #include "suspension/placement.hpp"
 
@@ -18,10 +17,7 @@ int main(int argc, char** argv) {
   return rbc::run::stage_main("rbc-init", argc, argv, app, [&] {
     rbc::io::CaseHeader header;
     header.scene = rbc::units::read_scene_file(scene_path);
-    std::ifstream in(scene_path);
-    std::stringstream text;
-    text << in.rdbuf();
-    header.scene_text = text.str();
+    header.scene_text = rbc::io::read_text_file(scene_path);
     header.parameters = rbc::units::derive(header.scene);
     const std::vector<rbc::membrane::Vec2> nodes =
         rbc::suspension::initial_cells(header.scene, header.parameters);

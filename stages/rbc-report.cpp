@@ -11,6 +11,7 @@
 
 #include "io/json_file.hpp"
 #include "io/output_file.hpp"
+#include "io/text_file.hpp"
 #include "plot/figure.hpp"
 #include "results/table_one_file.hpp"
 #include "run/stage.hpp"
@@ -56,14 +57,6 @@ std::string table_html(const std::string& md) {
     header = false;
   }
   return html + (header ? "" : "</table>\n");
-}
-
-std::string text_of(const std::string& path) {
-  std::ifstream in(path);
-  if (!in) throw std::invalid_argument(path + ": cannot be read");
-  std::stringstream s;
-  s << in.rdbuf();
-  return s.str();
 }
 
 // Table 1 of the seed with our fit of eps_bar against the AFM energy (rbc-fit table1).
@@ -129,7 +122,7 @@ int main(int argc, char** argv) {
                           name, escaped(caption));
     }
     const std::string claims = validation.empty() ? "<p>No claims table (run <code>make validate</code>).</p>\n"
-                                                  : table_html(text_of(validation));
+                                                  : table_html(rbc::io::read_text_file(validation));
     const std::string page = fmt::format(
         "<!DOCTYPE html>\n<html><head><meta charset=\"utf-8\"><title>rbc2d: the seed rebuilt ({0})</title>\n"
         "<style>body{{font-family:sans-serif;max-width:1100px;margin:auto}} figure{{margin:1.5em 0}} "
@@ -139,7 +132,7 @@ int main(int argc, char** argv) {
         "<p>Profile <code>{0}</code> (study/profiles/{0}.toml; cost and accuracy of each profile: "
         "README.md). Every figure below is made by <code>make figures PROFILE={0}</code> from the runs in "
         "runs/{0}/; error bars are standard errors from block averaging.</p>\n{2}{3}{1}{4}</body></html>\n",
-        escaped(profile), body, claims, cost.empty() ? "" : table_html(text_of(cost)), table1_html(table1));
+        escaped(profile), body, claims, cost.empty() ? "" : table_html(rbc::io::read_text_file(cost)), table1_html(table1));
     rbc::io::OutputFile output(out, overwrite);
     std::ofstream(output.partial()) << page;
     output.commit();

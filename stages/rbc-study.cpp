@@ -9,12 +9,12 @@
 #include <filesystem>
 #include <fstream>
 #include <iostream>
-#include <sstream>
 #include <stdexcept>
 #include <string>
 
 #include <fmt/format.h>
 
+#include "io/text_file.hpp"
 #include "run/stage.hpp"
 #include "study/products.hpp"
 #include "study/study.hpp"
@@ -23,13 +23,6 @@
 namespace fs = std::filesystem;
 
 namespace {
-
-std::string read(const fs::path& p) {
-  std::ifstream in(p);
-  std::stringstream s;
-  s << in.rdbuf();
-  return s.str();
-}
 
 // Studies share cases (velocity- and viscosity-hematocrit are the runs of flux-hematocrit), and
 // `make -j` expands them at once: each process writes its own partial file, so no writer renames
@@ -50,7 +43,7 @@ void write_atomically(const fs::path& p, const std::string& text) {
 }
 
 void write_if_changed(const fs::path& p, const std::string& text) {
-  if (fs::exists(p) && read(p) == text) return;
+  if (fs::exists(p) && rbc::io::read_text_file(p.string()) == text) return;
   write_atomically(p, text);
 }
 
@@ -76,7 +69,7 @@ int main(int argc, char** argv) {
       throw std::invalid_argument("--top-up needs --seeds and takes no --make");
     rbc::study::ExtraSeeds extra;
     if (!seeds_file.empty() && fs::exists(seeds_file))
-      extra = rbc::study::parse_extra_seeds(read(seeds_file), seeds_file);
+      extra = rbc::study::parse_extra_seeds(rbc::io::read_text_file(seeds_file), seeds_file);
     const rbc::study::Study study = rbc::study::expand(study_path, profile, extra);
     if (top_up) {
       for (const auto& t : rbc::study::top_up(study, runs, extra))
