@@ -1,9 +1,14 @@
 #include "io/hdf5_file.hpp"
 
+#include <algorithm>
 #include <filesystem>
 #include <stdexcept>
 
 namespace rbc::io {
+
+namespace {
+constexpr hsize_t compress_from = 16384;  ///< values: smaller tables are stored as they are
+}  // namespace
 
 void write_attribute(H5::H5Object& object, const std::string& name, const std::string& value) {
   const H5::StrType type(H5::PredType::C_S1, H5T_VARIABLE);
@@ -36,7 +41,16 @@ void write_dataset(H5::Group& group, const std::string& name, const std::vector<
     throw std::logic_error("dataset " + name + ": values do not fill whole rows");
   const hsize_t dims[2] = {values.size() / width, width};
   const int rank = width == 1 ? 1 : 2;
-  const H5::DataSet dataset = group.createDataSet(name, stored, H5::DataSpace(rank, dims));
+  // Large tables (fields, membrane snapshots) are stored compressed: byte-shuffled floats of
+  // smooth fields deflate to a fraction, which keeps the archive's extracts small.
+  H5::DSetCreatPropList compressed;
+  if (rank == 2 && values.size() >= compress_from) {
+    const hsize_t chunk[2] = {std::max<hsize_t>(1, std::min<hsize_t>(dims[0], compress_from / width)), width};
+    compressed.setChunk(2, chunk);
+    compressed.setShuffle();
+    compressed.setDeflate(4);
+  }
+  const H5::DataSet dataset = group.createDataSet(name, stored, H5::DataSpace(rank, dims), compressed);
   if (!values.empty()) dataset.write(values.data(), H5::PredType::NATIVE_DOUBLE);
 }
 

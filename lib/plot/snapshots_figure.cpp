@@ -8,31 +8,11 @@
 #include <fstream>
 #include <stdexcept>
 
+#include "io/figure_extract.hpp"
 #include "io/run_files.hpp"
 #include "plot/membranes_table.hpp"
 
 namespace rbc::plot {
-namespace {
-
-constexpr std::size_t max_times = 3;
-
-// The snapshots nearest to strains T/n, 2T/n, ..., T (T the last), made distinct when the
-// snapshots are few: n = min(3, snapshots).
-std::vector<std::size_t> chosen(const std::vector<double>& strain, std::size_t n) {
-  std::vector<std::size_t> picks;
-  for (std::size_t k = 0; k < n; ++k) {
-    const double t = strain.back() * static_cast<double>(k + 1) / static_cast<double>(n);
-    std::size_t best = 0;
-    for (std::size_t s = 1; s < strain.size(); ++s)
-      if (std::abs(strain[s] - t) < std::abs(strain[best] - t)) best = s;
-    picks.push_back(k > 0 ? std::max(best, picks.back() + 1) : best);
-  }
-  for (std::size_t k = n; k-- > 0;)  // pushed past the end: pull back, keeping them distinct
-    picks[k] = std::min(picks[k], strain.size() - n + k);
-  return picks;
-}
-
-}  // namespace
 
 std::map<std::string, std::string> snapshots_figure(const SnapshotsSpec& spec, const Inputs& in,
                                                     const std::string& dir) {
@@ -67,14 +47,14 @@ std::map<std::string, std::string> snapshots_figure(const SnapshotsSpec& spec, c
   const std::string table = dir + "/" + spec.name + ".dat";
   std::ofstream out(table);
   out << "# x/W, y/W, cell: one block per panel, rows by ascending eps_bar\n";
-  std::size_t columns = by_time ? max_times : hematocrits.size();
+  std::size_t columns = by_time ? io::most_drawn_times : hematocrits.size();
   if (by_time)
     for (const io::RawSeries& raw : runs) columns = std::min(columns, raw.snapshot_strain.size());
   std::map<std::string, std::string> vars;
   std::size_t panel = 0;
   for (const io::RawSeries& raw : runs) {
     const std::vector<std::size_t> picks =
-        by_time ? chosen(raw.snapshot_strain, columns)
+        by_time ? io::drawn_snapshots(raw.snapshot_strain, columns)
                 : std::vector<std::size_t>{raw.snapshot_strain.size() - 1};
     for (const std::size_t s : picks) {
       write_membranes(raw, s, out);

@@ -6,6 +6,7 @@
 #include <algorithm>
 
 #include "io/archive.hpp"
+#include "io/figure_extract.hpp"
 #include "io/run_files.hpp"
 #include "pipeline_fixture.hpp"
 
@@ -92,7 +93,7 @@ std::string only_case(const fs::path& runs) {
 
 TEST_F(Pipeline, ArchiveKeepsTheFiguresExtractOfARun) {
   const std::string profile = write("tiny.toml", "[numerics]\nradius_lattice = 5.0\n[run]\nstrain = 0.2\n"
-                                                 "output_every = 0.01\nsnapshot_every = 0.1\nfield_every = 0.1\n");
+                                                 "output_every = 0.01\nsnapshot_every = 0.02\nfield_every = 0.1\n");
   ASSERT_EQ(run("rbc-study", "'" + source("study/schematic.toml") + "' --profile " + profile + " --runs runs").status, 0);
   const std::string c = "runs/" + only_case(dir / "runs");
   ASSERT_EQ(run("rbc-init", c + "/scene.toml -o " + c + "/init.h5").status, 0);
@@ -102,8 +103,27 @@ TEST_F(Pipeline, ArchiveKeepsTheFiguresExtractOfARun) {
   const io::RawSeries raw = io::read_raw((dir / c / "raw.h5").string());
   const io::RawSeries extract = io::read_raw((dir / c / "extract.h5").string());
   ASSERT_GE(raw.field_strain.size(), 2u);
-  EXPECT_EQ(extract.snapshot_strain, raw.snapshot_strain);
-  EXPECT_EQ(extract.snapshot_nodes, raw.snapshot_nodes);
+  // Of the 11 membrane snapshots, those a figure draws: for one, two or three times side by side
+  // (the same strains from the extract as from the run, with the same nodes) and beside the last
+  // field; nothing else.
+  ASSERT_EQ(raw.snapshot_strain.size(), 11u);
+  const auto strains = [](const io::RawSeries& r, std::size_t n) {
+    std::vector<double> out;
+    for (const std::size_t s : io::drawn_snapshots(r.snapshot_strain, n)) out.push_back(r.snapshot_strain[s]);
+    return out;
+  };
+  for (std::size_t n = 1; n <= io::most_drawn_times; ++n) EXPECT_EQ(strains(extract, n), strains(raw, n)) << n;
+  EXPECT_EQ(extract.snapshot_strain, (std::vector<double>{raw.snapshot_strain[3], raw.snapshot_strain[5],
+                                                          raw.snapshot_strain[7], raw.snapshot_strain[10]}));
+  const std::size_t block = raw.snapshot_nodes.size() / raw.snapshot_strain.size();
+  for (std::size_t k = 0; k < extract.snapshot_strain.size(); ++k) {
+    const std::size_t s = static_cast<std::size_t>(
+        std::find(raw.snapshot_strain.begin(), raw.snapshot_strain.end(), extract.snapshot_strain[k]) - raw.snapshot_strain.begin());
+    EXPECT_TRUE(std::equal(extract.snapshot_nodes.begin() + static_cast<std::ptrdiff_t>(k * block),
+                           extract.snapshot_nodes.begin() + static_cast<std::ptrdiff_t>((k + 1) * block),
+                           raw.snapshot_nodes.begin() + static_cast<std::ptrdiff_t>(s * block)))
+        << k;
+  }
   EXPECT_EQ(extract.field_strain, std::vector<double>{raw.field_strain.back()});
   EXPECT_EQ(extract.fields(0).velocity_x, raw.fields(raw.field_strain.size() - 1).velocity_x);
   EXPECT_EQ(extract.rows(), 0u);
