@@ -7,7 +7,7 @@
 namespace rbc::io {
 
 namespace {
-constexpr hsize_t compress_from = 16384;  ///< values: smaller tables are stored as they are
+constexpr hsize_t compress_from = 4096;   ///< values: smaller tables are stored as they are
 }  // namespace
 
 void write_attribute(H5::H5Object& object, const std::string& name, const std::string& value) {
