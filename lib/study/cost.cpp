@@ -2,28 +2,68 @@
 
 #include <fmt/format.h>
 
+#include <algorithm>
+#include <map>
 #include <set>
 #include <stdexcept>
 
 namespace rbc::study {
 
-CostTally tally(const std::vector<CaseCost>& cases) {
+namespace {
+
+double median(std::vector<double> v) {
+  std::sort(v.begin(), v.end());
+  const std::size_t n = v.size();
+  return n % 2 ? v[n / 2] : (v[n / 2 - 1] + v[n / 2]) / 2;
+}
+
+}  // namespace
+
+CostTally tally(const std::vector<CaseCost>& cases, const std::vector<CaseCost>& known) {
+  std::map<std::string, std::vector<double>> of_point, of_numerics;
+  for (const CaseCost& c : known) {
+    if (!c.finished || !c.cost) continue;
+    if (!c.point.empty()) of_point[c.point].push_back(c.cost->cpu_seconds);
+    if (!c.numerics.empty()) of_numerics[c.numerics].push_back(c.cost->cpu_seconds);
+  }
   CostTally t;
   std::set<std::string> seen;
+  std::vector<double> finished_cpu;
+  std::vector<const CaseCost*> unfinished;
   for (const CaseCost& c : cases) {
     if (!seen.insert(c.name).second) continue;
     ++t.runs;
     if (c.stopped) ++t.stopped;
-    if (!c.finished) continue;
+    if (!c.finished) {
+      unfinished.push_back(&c);
+      continue;
+    }
     ++t.finished;
     if (!c.cost) continue;
     ++t.recorded;
+    finished_cpu.push_back(c.cost->cpu_seconds);
     t.cpu_seconds += c.cost->cpu_seconds;
     t.wall_seconds += c.cost->wall_seconds;
     t.lattice_updates += c.cost->lattice_updates;
     if (c.cost->wall_seconds > t.longest_wall_seconds) {
       t.longest_wall_seconds = c.cost->wall_seconds;
       t.longest_case = c.name;
+    }
+  }
+  for (const CaseCost* c : unfinished) {
+    const auto seeds = of_point.find(c->point);
+    const auto alike = of_numerics.find(c->numerics);
+    if (seeds != of_point.end()) {
+      double sum = 0;
+      for (const double v : seeds->second) sum += v;
+      t.cpu_seconds_to_go += sum / static_cast<double>(seeds->second.size());
+    } else if (alike != of_numerics.end()) {
+      t.cpu_seconds_to_go += median(alike->second);
+    } else if (!finished_cpu.empty()) {
+      t.cpu_seconds_to_go += median(finished_cpu);
+      ++t.estimated_from_the_median;
+    } else {
+      ++t.unestimated;
     }
   }
   return t;
@@ -36,8 +76,11 @@ std::string row(const std::string& what, const CostTally& t) {
       t.recorded == t.finished ? fmt::format("{}", t.finished) : fmt::format("{} ({} recorded their cost)", t.finished, t.recorded);
   const std::string longest =
       t.longest_case.empty() ? "" : fmt::format("{:.3g} ({})", t.longest_wall_seconds / 60, t.longest_case);
-  return fmt::format("| {} | {} | {} | {} | {:.3g} | {:.3g} | {} |\n", what, t.runs, finished, t.stopped,
-                     t.cpu_seconds / 3600, t.wall_seconds / 3600, longest);
+  std::string to_go = t.finished == t.runs ? "0" : fmt::format("{:.3g}", t.cpu_seconds_to_go / 3600);
+  if (t.estimated_from_the_median > 0) to_go += fmt::format(" ({} from the median)", t.estimated_from_the_median);
+  if (t.unestimated > 0) to_go += fmt::format(" (+ {} unknown)", t.unestimated);
+  return fmt::format("| {} | {} | {} | {} | {:.3g} | {:.3g} | {} | {} |\n", what, t.runs, finished, t.stopped,
+                     t.cpu_seconds / 3600, t.wall_seconds / 3600, longest, to_go);
 }
 
 }  // namespace
@@ -49,15 +92,17 @@ std::string cost_table(const std::string& profile, const std::vector<StudyRuns>&
   for (const StudyRuns& s : studies) {
     if (s.cases.empty()) throw std::invalid_argument("study " + s.study + " has no runs");
     if (!names.insert(s.study).second) throw std::invalid_argument("study " + s.study + " named twice");
-    rows += row(s.study, tally(s.cases));
     every.insert(every.end(), s.cases.begin(), s.cases.end());
   }
-  const CostTally all = tally(every);
+  for (const StudyRuns& s : studies) rows += row(s.study, tally(s.cases, every));
+  const CostTally all = tally(every, every);
   return fmt::format(
       "# Cost of profile {}\n\n"
-      "| study | runs | finished | stopped on a guard | CPU hours | run time, hours | the longest run, min |\n"
-      "|---|---|---|---|---|---|---|\n{}{}\n"
-      "A run stopped on a guard says where and why in its raw.h5.failed. Run time is summed over the runs: divide by the runs made side by side (JOBS) for the time "
+      "| study | runs | finished | stopped on a guard | CPU hours | run time, hours | the longest run, min | to run, CPU hours |\n"
+      "|---|---|---|---|---|---|---|---|\n{}{}\n"
+      "A run stopped on a guard says where and why in its raw.h5.failed. An unfinished run is estimated "
+      "at the mean CPU time of its point's finished seeds, else at the median of the finished runs with its numerics "
+      "(resolution, Reynolds number, run length), else at the median of its study's finished runs. Run time is summed over the runs: divide by the runs made side by side (JOBS) for the time "
       "to wait. A run shared by several studies counts in each study's row and once in the last; "
       "{:.3g} million lattice updates per CPU second overall.\n",
       profile, rows, row("every run once", all), all.cpu_seconds > 0 ? all.lattice_updates / all.cpu_seconds / 1e6 : 0.0);

@@ -1,8 +1,9 @@
 #pragma once
 // What a profile's studies cost and how far they are: per study, its runs, how many have
-// finished, and the CPU and run time their avg.json recorded; then the profile with each run
-// counted once (studies share runs, scene for scene). rbc-archive tally writes it as a Markdown
-// table, for `make progress` while the runs are under way and for the report of `make validate`.
+// finished, the CPU and run time their avg.json recorded, and what the rest will take; then the
+// profile with each run counted once (studies share runs, scene for scene). rbc-archive tally
+// writes it as a Markdown table, for `make progress` while the runs are under way and for the
+// report of `make validate`.
 #include <optional>
 #include <string>
 #include <vector>
@@ -16,6 +17,8 @@ struct CaseCost {
   bool finished = false;              ///< its avg.json exists (in runs/ or the archive)
   std::optional<results::Cost> cost;  ///< what it recorded; nullopt if unfinished or not recorded
   bool stopped = false;               ///< it stopped on a guard (its raw.h5.failed says where and why)
+  std::string point;                  ///< its scene but for the placement seed (empty: unknown)
+  std::string numerics;               ///< its scene but for the physics it sweeps (empty: unknown)
 };
 
 struct StudyRuns {
@@ -28,10 +31,17 @@ struct CostTally {
   double cpu_seconds = 0, wall_seconds = 0, lattice_updates = 0;
   double longest_wall_seconds = 0;
   std::string longest_case;  ///< empty if no run recorded its cost
+  /// CPU seconds the unfinished runs will take: each the mean of its point's finished seeds in
+  /// `known`, else the median of the finished runs there with its numerics (resolution,
+  /// Reynolds number, run length: what sets a run's steps), else the median of the cases'
+  /// finished runs; `unestimated` where none exists.
+  double cpu_seconds_to_go = 0;
+  std::size_t estimated_from_the_median = 0, unestimated = 0;
 };
 
-/// The cases' tally; a case listed twice counts once.
-CostTally tally(const std::vector<CaseCost>& cases);
+/// The cases' tally, the unfinished ones estimated from the finished runs of `known` (a case
+/// listed twice counts once).
+CostTally tally(const std::vector<CaseCost>& cases, const std::vector<CaseCost>& known);
 
 /// "# Cost of profile P", one row a study, the row of every run once, and a line on what the
 /// numbers mean. Throws std::invalid_argument for a study without runs or named twice.

@@ -7,16 +7,23 @@
 namespace rbc::study {
 namespace {
 
-CaseCost done(const std::string& name, double cpu, double wall) {
+CaseCost done(const std::string& name, double cpu, double wall, const std::string& point = "",
+              const std::string& numerics = "") {
   results::Cost c;
   c.cpu_seconds = cpu;
   c.wall_seconds = wall;
   c.lattice_updates = 1e6 * cpu;
-  return {name, true, c, false};
+  return {name, true, c, false, point, numerics};
+}
+
+CaseCost to_run(const std::string& name, const std::string& point, const std::string& numerics = "") {
+  return {name, false, std::nullopt, false, point, numerics};
 }
 
 TEST(CostTally, SumsTheFinishedRunsAndCountsTheRest) {
-  const CostTally t = tally({done("a", 3600, 7200), {"b", false, std::nullopt, true}, done("c", 1800, 600), {"d", true, std::nullopt}});
+  const std::vector<CaseCost> cases{done("a", 3600, 7200), {"b", false, std::nullopt, true, "", ""}, done("c", 1800, 600),
+                                    {"d", true, std::nullopt, false, "", ""}};
+  const CostTally t = tally(cases, cases);
   EXPECT_EQ(t.runs, 4u);
   EXPECT_EQ(t.finished, 3u);
   EXPECT_EQ(t.recorded, 2u);
@@ -28,24 +35,43 @@ TEST(CostTally, SumsTheFinishedRunsAndCountsTheRest) {
 }
 
 TEST(CostTally, ARunListedTwiceCountsOnce) {
-  const CostTally t = tally({done("a", 100, 100), done("a", 100, 100)});
+  const std::vector<CaseCost> twice{done("a", 100, 100), done("a", 100, 100)};
+  const CostTally t = tally(twice, twice);
   EXPECT_EQ(t.runs, 1u);
   EXPECT_DOUBLE_EQ(t.cpu_seconds, 100);
 }
 
+// An unfinished run costs what its point's finished seeds cost on average (found among every
+// study's runs), else the median of the runs with its numerics, else its study's median run;
+// with no finished run it is counted as unknown.
+TEST(CostTally, EstimatesAnUnfinishedRunFromItsPointsSeedsElseItsNumericsElseTheMedian) {
+  const std::vector<CaseCost> known{done("p_s1", 100, 1, "p", "fast"), done("p_s2", 300, 1, "p", "fast"),
+                                    done("q_s1", 1000, 1, "q", "slow"), done("r_s1", 10, 1, "r", "fast"),
+                                    done("s_s1", 40, 1, "s", "fast")};
+  const CostTally t = tally({to_run("p_s3", "p"), to_run("new", "n"), to_run("alike", "m", "slow"),
+                             done("r_s1", 10, 1, "r"), done("q_s1", 1000, 1, "q")},
+                            known);
+  EXPECT_DOUBLE_EQ(t.cpu_seconds_to_go, 200 + 505 + 1000);  // p's mean; the median of 10 and 1000; q's numerics
+  EXPECT_EQ(t.estimated_from_the_median, 1u);
+  EXPECT_EQ(t.unestimated, 0u);
+  const CostTally none = tally({to_run("x", "x")}, {});
+  EXPECT_EQ(none.unestimated, 1u);
+  EXPECT_DOUBLE_EQ(none.cpu_seconds_to_go, 0);
+}
+
 TEST(CostTable, ARowAStudyAndTheSharedRunsOnceInTheLast) {
-  const std::string md = cost_table("paper", {{"flux", {done("a", 3600, 7200), {"b", false, std::nullopt}}},
+  const std::string md = cost_table("paper", {{"flux", {done("a", 3600, 7200, "pa"), to_run("b", "pa")}},
                                               {"viscosity", {done("a", 3600, 7200), done("c", 7200, 7200)}}});
   EXPECT_EQ(md.rfind("# Cost of profile paper\n", 0), 0u) << md;
-  EXPECT_NE(md.find("| flux | 2 | 1 | 0 | 1 | 2 | 120 (a) |\n"), std::string::npos) << md;
-  EXPECT_NE(md.find("| viscosity | 2 | 2 | 0 | 3 | 4 | 120 (a) |\n"), std::string::npos) << md;
-  EXPECT_NE(md.find("| every run once | 3 | 2 | 0 | 3 | 4 | 120 (a) |\n"), std::string::npos) << md;
+  EXPECT_NE(md.find("| flux | 2 | 1 | 0 | 1 | 2 | 120 (a) | 1 |\n"), std::string::npos) << md;
+  EXPECT_NE(md.find("| viscosity | 2 | 2 | 0 | 3 | 4 | 120 (a) | 0 |\n"), std::string::npos) << md;
+  EXPECT_NE(md.find("| every run once | 3 | 2 | 0 | 3 | 4 | 120 (a) | 1 |\n"), std::string::npos) << md;
   EXPECT_NE(md.find("1 million lattice updates per CPU second"), std::string::npos) << md;
 }
 
 TEST(CostTable, SaysWhenFinishedRunsDidNotRecordTheirCostAndWhichStopped) {
-  const std::string md = cost_table("quick", {{"s", {{"a", true, std::nullopt}, {"b", false, std::nullopt, true}}}});
-  EXPECT_NE(md.find("| s | 2 | 1 (0 recorded their cost) | 1 | 0 | 0 |  |\n"), std::string::npos) << md;
+  const std::string md = cost_table("quick", {{"s", {{"a", true, std::nullopt, false, "", ""}, {"b", false, std::nullopt, true, "", ""}}}});
+  EXPECT_NE(md.find("| s | 2 | 1 (0 recorded their cost) | 1 | 0 | 0 |  | 0 (+ 1 unknown) |\n"), std::string::npos) << md;
 }
 
 TEST(CostTable, RefusesAStudyWithoutRunsOrNamedTwice) {
