@@ -72,16 +72,9 @@ rbc::study::StudyRuns study_runs(const std::string& arg, const fs::path& runs, c
     rbc::study::CaseCost c{name, false, std::nullopt, fs::exists(runs / name / "raw.h5.failed"), "", ""};
     for (const fs::path& where : {runs / name / "scene.toml", archive / name / "scene.toml"}) {
       if (!fs::exists(where)) continue;
-      rbc::units::Scene scene = rbc::units::read_scene_file(where.string());
-      scene.cells.seed = 1;  // the point: its seeds are one another's estimates
-      c.point = rbc::units::to_toml(scene);
-      // Its numerics: the point without the physics the studies sweep.
-      scene.cells.hematocrit = 0;
-      scene.cells.count.reset();
-      scene.cells.viscosity_contrast = 1;
-      scene.flow.capillary = 1;
-      scene.adhesion.energy = 0;
-      c.numerics = rbc::units::to_toml(scene);
+      const rbc::study::RunKeys keys = rbc::study::run_keys(rbc::units::read_scene_file(where.string()));
+      c.point = keys.point;
+      c.numerics = keys.numerics;
       break;
     }
     for (const fs::path& where : {runs / name / "avg.json", archive / name / "avg.json"}) {

@@ -19,6 +19,19 @@ double median(std::vector<double> v) {
 
 }  // namespace
 
+RunKeys run_keys(units::Scene scene) {
+  RunKeys keys;
+  scene.cells.seed = 1;
+  keys.point = units::to_toml(scene);
+  scene.cells.hematocrit = 0;
+  scene.cells.count.reset();
+  scene.cells.viscosity_contrast = 1;
+  scene.flow.capillary = 1;
+  scene.adhesion.energy = 0;
+  keys.numerics = units::to_toml(scene);
+  return keys;
+}
+
 CostTally tally(const std::vector<CaseCost>& cases, const std::vector<CaseCost>& known) {
   std::map<std::string, std::vector<double>> of_point, of_numerics;
   for (const CaseCost& c : known) {
@@ -33,7 +46,10 @@ CostTally tally(const std::vector<CaseCost>& cases, const std::vector<CaseCost>&
   for (const CaseCost& c : cases) {
     if (!seen.insert(c.name).second) continue;
     ++t.runs;
-    if (c.stopped) ++t.stopped;
+    if (c.stopped && !c.finished) {
+      ++t.stopped;
+      continue;
+    }
     if (!c.finished) {
       unfinished.push_back(&c);
       continue;
@@ -76,7 +92,7 @@ std::string row(const std::string& what, const CostTally& t) {
       t.recorded == t.finished ? fmt::format("{}", t.finished) : fmt::format("{} ({} recorded their cost)", t.finished, t.recorded);
   const std::string longest =
       t.longest_case.empty() ? "" : fmt::format("{:.3g} ({})", t.longest_wall_seconds / 60, t.longest_case);
-  std::string to_go = t.finished == t.runs ? "0" : fmt::format("{:.3g}", t.cpu_seconds_to_go / 3600);
+  std::string to_go = t.finished + t.stopped == t.runs ? "0" : fmt::format("{:.3g}", t.cpu_seconds_to_go / 3600);
   if (t.estimated_from_the_median > 0) to_go += fmt::format(" ({} from the median)", t.estimated_from_the_median);
   if (t.unestimated > 0) to_go += fmt::format(" (+ {} unknown)", t.unestimated);
   return fmt::format("| {} | {} | {} | {} | {:.3g} | {:.3g} | {} | {} |\n", what, t.runs, finished, t.stopped,
@@ -100,7 +116,7 @@ std::string cost_table(const std::string& profile, const std::vector<StudyRuns>&
       "# Cost of profile {}\n\n"
       "| study | runs | finished | stopped on a guard | CPU hours | run time, hours | the longest run, min | to run, CPU hours |\n"
       "|---|---|---|---|---|---|---|---|\n{}{}\n"
-      "A run stopped on a guard says where and why in its raw.h5.failed. An unfinished run is estimated "
+      "A run stopped on a guard says where and why in its raw.h5.failed, and is not in what is to run: rerun as it is, it would stop again. An unfinished run is estimated "
       "at the mean CPU time of its point's finished seeds, else at the median of the finished runs with its numerics "
       "(resolution, Reynolds number, run length), else at the median of its study's finished runs. Run time is summed over the runs: divide by the runs made side by side (JOBS) for the time "
       "to wait. A run shared by several studies counts in each study's row and once in the last; "

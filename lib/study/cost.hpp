@@ -9,6 +9,7 @@
 #include <vector>
 
 #include "results/average.hpp"
+#include "units/scene.hpp"
 
 namespace rbc::study {
 
@@ -21,6 +22,15 @@ struct CaseCost {
   std::string numerics;               ///< its scene but for the physics it sweeps (empty: unknown)
 };
 
+/// A run's keys for the estimate of what it will cost: `point`, its scene but for the placement
+/// seed (its seeds are one another's estimates); `numerics`, that point without the physics the
+/// studies sweep (hematocrit and cell count, viscosity contrast, capillary number, adhesion
+/// energy), leaving what sets a run's steps: resolution, Reynolds number, run length.
+struct RunKeys {
+  std::string point, numerics;
+};
+RunKeys run_keys(units::Scene scene);
+
 struct StudyRuns {
   std::string study;
   std::vector<CaseCost> cases;
@@ -31,7 +41,8 @@ struct CostTally {
   double cpu_seconds = 0, wall_seconds = 0, lattice_updates = 0;
   double longest_wall_seconds = 0;
   std::string longest_case;  ///< empty if no run recorded its cost
-  /// CPU seconds the unfinished runs will take: each the mean of its point's finished seeds in
+  /// CPU seconds the unfinished runs will take (a run stopped on a guard is left out: rerun as
+  /// it is, it would stop again): each the mean of its point's finished seeds in
   /// `known`, else the median of the finished runs there with its numerics (resolution,
   /// Reynolds number, run length: what sets a run's steps), else the median of the cases'
   /// finished runs; `unestimated` where none exists.

@@ -59,6 +59,45 @@ TEST(CostTally, EstimatesAnUnfinishedRunFromItsPointsSeedsElseItsNumericsElseThe
   EXPECT_DOUBLE_EQ(none.cpu_seconds_to_go, 0);
 }
 
+// A run that stopped on a guard would stop again if rerun as it is: it is counted, not estimated.
+TEST(CostTally, LeavesARunStoppedOnAGuardOutOfWhatIsToRun) {
+  const std::vector<CaseCost> known{done("p_s1", 100, 1, "p", "fast")};
+  CaseCost stopped = to_run("p_s2", "p", "fast");
+  stopped.stopped = true;
+  const CostTally t = tally({stopped, to_run("p_s3", "p", "fast")}, known);
+  EXPECT_EQ(t.stopped, 1u);
+  EXPECT_DOUBLE_EQ(t.cpu_seconds_to_go, 100);
+  const std::string md = cost_table("paper", {{"s", {done("p_s1", 100, 1, "p", "fast"), stopped}}});
+  EXPECT_NE(md.find("| s | 2 | 1 | 1 | 0.0278 | 0.000278 | 0.0167 (p_s1) | 0 |\n"), std::string::npos) << md;
+}
+
+// A point's key drops only the seed; its numerics also drop the physics the studies sweep and
+// keep what sets a run's steps.
+TEST(RunKeys, APointIsTheSceneButTheSeedItsNumericsAlsoButTheSweptPhysics) {
+  units::Scene a;
+  a.cells.seed = 3;
+  a.cells.hematocrit = 0.3;
+  a.flow.capillary = 0.9;
+  a.adhesion.energy = 220.91;
+  units::Scene seed = a;
+  seed.cells.seed = 7;
+  EXPECT_EQ(run_keys(a).point, run_keys(seed).point);
+  EXPECT_EQ(run_keys(a).numerics, run_keys(seed).numerics);
+  units::Scene swept = a;
+  swept.cells.hematocrit = 0.46;
+  swept.cells.viscosity_contrast = 10;
+  swept.flow.capillary = 90;
+  swept.adhesion.energy = 0;
+  EXPECT_NE(run_keys(a).point, run_keys(swept).point);
+  EXPECT_EQ(run_keys(a).numerics, run_keys(swept).numerics);
+  for (auto change : {+[](units::Scene& s) { s.numerics.radius_lattice = 15; }, +[](units::Scene& s) { s.flow.reynolds = 0.32; },
+                      +[](units::Scene& s) { s.run.strain = 250; }}) {
+    units::Scene other = a;
+    change(other);
+    EXPECT_NE(run_keys(a).numerics, run_keys(other).numerics);
+  }
+}
+
 TEST(CostTable, ARowAStudyAndTheSharedRunsOnceInTheLast) {
   const std::string md = cost_table("paper", {{"flux", {done("a", 3600, 7200, "pa"), to_run("b", "pa")}},
                                               {"viscosity", {done("a", 3600, 7200), done("c", 7200, 7200)}}});
@@ -71,7 +110,7 @@ TEST(CostTable, ARowAStudyAndTheSharedRunsOnceInTheLast) {
 
 TEST(CostTable, SaysWhenFinishedRunsDidNotRecordTheirCostAndWhichStopped) {
   const std::string md = cost_table("quick", {{"s", {{"a", true, std::nullopt, false, "", ""}, {"b", false, std::nullopt, true, "", ""}}}});
-  EXPECT_NE(md.find("| s | 2 | 1 (0 recorded their cost) | 1 | 0 | 0 |  | 0 (+ 1 unknown) |\n"), std::string::npos) << md;
+  EXPECT_NE(md.find("| s | 2 | 1 (0 recorded their cost) | 1 | 0 | 0 |  | 0 |\n"), std::string::npos) << md;
 }
 
 TEST(CostTable, RefusesAStudyWithoutRunsOrNamedTwice) {
