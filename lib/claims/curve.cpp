@@ -21,6 +21,9 @@ Extremum extremum_of(const Curve& c, int kind) {
   const std::size_t n = c.y.size();
   if (n < 2) return e;
   const Measured &front = c.y.front(), &back = c.y.back();
+  // The candidate: the inner point whose distance from the nearer end is the most significant
+  // (the largest share of its threshold t * err), so that its seeds-needed is the fewest; by the
+  // relative distance alone where no error is known.
   double best = -INFINITY;
   for (std::size_t i = 1; i + 1 < n; ++i) {
     const Measured& p = c.y[i];
@@ -31,9 +34,11 @@ Extremum extremum_of(const Curve& c, int kind) {
       e.shown = true;
       e.excess = std::max(e.excess, rel);
     }
-    if (rel > best) {
-      best = rel;
+    const double score = d.ok() && d.err > 0 ? kind * d.mean / (t_quantile(d.dof) * d.err) : rel;
+    if (score > best) {
+      best = score;
       e.best_candidate = {kind * d.mean, d.err, d.dof};
+      e.best_x = c.x[i];
     }
   }
   for (const bool last : {false, true}) {

@@ -26,9 +26,11 @@ struct Extremum {
   bool monotonic = false;  ///< an end point significantly beyond every other point
   bool rising = false;     ///< ... and it is the last (kind = +1: the curve still rises at its end)
   double end_excess = 0;   ///< that end's smallest relative distance from the others
-  /// The inner point nearest to being shown: its distance from the nearer end and the error of
-  /// that distance (for the seeds it would need), NaN if the curve has no inner point.
+  /// The inner point nearest to being shown (its distance from the nearer end the largest share
+  /// of its significance threshold): that distance and its error (for the seeds it would need),
+  /// NaN if the curve has no inner point; best_x is where it lies.
   Measured best_candidate;
+  double best_x = NAN;
 };
 
 /// kind = +1 for a maximum, -1 for a minimum.

@@ -46,7 +46,7 @@ Verdict optimal_hematocrit_exists(const Judged& j) {
       weakest_excess = excess;
       weakest = fmt::format("Ca {}, eps_bar {}: {}", capillary(x), adhesion(x),
                             e.shown ? fmt::format("peak {:.0f} % above the nearer end", 100 * e.excess)
-                                    : fmt::format("best inner point {} above the nearer end", show(e.best_candidate)));
+                                    : fmt::format("best inner point (phi {:.3g}) {} above the nearer end", e.best_x, show(e.best_candidate)));
     }
   }
   Verdict v{1, s,

@@ -12,6 +12,7 @@
 
 #include "claims/claims.hpp"
 #include "claims/criteria.hpp"
+#include "claims/curve.hpp"
 #include "claims/significance.hpp"
 #include "average_fixture.hpp"
 #include "fit/optima.hpp"
@@ -144,6 +145,18 @@ TEST(ClaimOne, TwoSeedsAreNotANormalError) {
   s.seeds = 2;
   s.flux_spread = 0.005;  // two seeds +-d pool to the error d
   EXPECT_EQ(judged(of_flux(s), 1).outcome, Outcome::not_resolved);
+}
+
+// The inner point named for more seeds is the one nearest to significance, not the highest:
+// a high point whose seeds scatter widely needs more seeds than a lower one they agree on.
+TEST(ClaimOne, TheCandidateForMoreSeedsIsTheInnerPointNearestToSignificance) {
+  const Curve c{{0.1, 0.2, 0.35, 0.46}, {{0.117, 0.0036, 1}, {0.197, 0.013, 1}, {0.225, 0.071, 1}, {0.109, 0.010, 1}}};
+  const Extremum e = extremum_of(c, +1);
+  EXPECT_FALSE(e.shown);
+  EXPECT_DOUBLE_EQ(e.best_x, 0.2);
+  EXPECT_NEAR(e.best_candidate.mean, 0.080, 1e-12);
+  EXPECT_LT(seeds_needed(e.best_candidate.mean, e.best_candidate.err, 2),
+            seeds_needed(0.225 - 0.117, std::hypot(0.071, 0.0036), 2));
 }
 
 TEST(ClaimOne, APeakSmallerThanTheResolutionBiasIsNotResolvedAtThisResolution) {
