@@ -4,7 +4,6 @@
 #include "results/average_file.hpp"
 #include "run/average.hpp"
 #include "run/stage.hpp"
-#include "rbc_version.hpp"
 
 int main(int argc, char** argv) {
   CLI::App app{"Time-averages a run over its steady state (avg.json)."};
@@ -20,7 +19,7 @@ int main(int argc, char** argv) {
   return rbc::run::stage_main("rbc-average", argc, argv, app, [&] {
     const rbc::io::RawSeries series = rbc::io::read_raw(raw);
     rbc::results::Average avg = rbc::run::average(series, options);
-    avg.provenance = {rbc::io::results_version, series.simulated_by, rbc::git_version,
+    avg.provenance = {rbc::io::results_version, series.simulated_by, rbc::io::code_version(),
                       rbc::io::scene_digest(series.header.scene_text)};
     rbc::results::write_average(avg, out, overwrite);
   });

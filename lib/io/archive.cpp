@@ -5,8 +5,6 @@
 #include <cstdint>
 #include <stdexcept>
 
-#include "rbc_version.hpp"
-
 namespace rbc::io {
 
 using nlohmann::json;

@@ -8,9 +8,11 @@
 
 namespace rbc::io {
 
+const char* code_version() { return git_version; }
+
 Provenance provenance(int argc, const char* const* argv) {
   Provenance p;
-  p.version = git_version;
+  p.version = code_version();
   for (int i = 0; i < argc; ++i) {
     if (i) p.command += ' ';
     p.command += argv[i];

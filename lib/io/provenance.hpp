@@ -21,6 +21,11 @@ struct Provenance {
   std::string populations = build_populations;  ///< "double" or "float"
 };
 
+/// The git description of the code this binary was built from ("-dirty" where lib/, stages/ or
+/// the build files differ from the commit). Defined in provenance.cpp alone, the one file that
+/// reads the generated version header, so that a commit recompiles one file, not every stage.
+const char* code_version();
+
 Provenance provenance(int argc, const char* const* argv);
 /// Writes the provenance as attributes of a group "provenance".
 void write_provenance(H5::H5File& file, const Provenance& p);

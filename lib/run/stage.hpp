@@ -14,7 +14,7 @@
 #include <stdexcept>
 
 #include "io/archive.hpp"
-#include "rbc_version.hpp"
+#include "io/provenance.hpp"
 #include "run/simulate.hpp"
 
 namespace rbc::run {
@@ -34,7 +34,7 @@ inline const CLI::Validator finite_non_negative(
 template <class Body>
 int stage_main(const char* name, int argc, char** argv, CLI::App& app, Body&& body) {
   H5::Exception::dontPrint();
-  app.set_version_flag("--version", std::string(name) + " " + git_version + " (results version " +
+  app.set_version_flag("--version", std::string(name) + " " + io::code_version() + " (results version " +
                                         std::to_string(io::results_version) + ")");
   try {
     app.parse(argc, argv);
