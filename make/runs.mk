@@ -28,7 +28,7 @@ finished_runs = $(addsuffix /avg.json,$(filter-out $(patsubst %/raw.h5.failed,%,
 # alone (to save disk) leaves its avg.json standing. Precious also means Make never deletes
 # them on an error or interrupt; it need not, since every stage writes <file>.partial and
 # renames it when complete (lib/io/output_file.hpp).
-.PRECIOUS: $(RUNS)/%/init.h5 $(RUNS)/%/raw.h5 $(RUNS)/%/extract.h5
+.PRECIOUS: $(RUNS)/%/init.h5 $(RUNS)/%/raw.h5 $(RUNS)/%/extract.h5 $(RUNS)/%/field.h5
 
 $(RUNS)/%.mk: study/%.toml $(PROFILE_FILE) $(SEEDS_READ) $(wildcard $(BIN)/rbc-study) | build
 	@mkdir -p $(RUNS)
@@ -75,12 +75,17 @@ $(RUNS)/%/avg.json: $(ARCHIVE)/%/avg.json $(RUNS)/%/scene.toml | build
 $(RUNS)/%/avg.json: $(RUNS)/%/raw.h5 | build
 	$(Q)$(BIN)/rbc-average $< -o $@ --overwrite
 
-# What the membrane and field figures read of a run (lib/io/figure_extract.hpp): from the
-# archive where it holds one (checked by the average beside it), else from the run.
+# What the membrane figures (extract.h5) and the streamlines (field.h5) read of a run
+# (lib/io/figure_extract.hpp): from the archive where it holds one (checked by the average
+# beside it), else from the run.
 $(RUNS)/%/extract.h5: $(ARCHIVE)/%/extract.h5 $(RUNS)/%/scene.toml | build
 	@$(BIN)/rbc-archive restore $< --scene $(RUNS)/$*/scene.toml -o $@ --overwrite
 $(RUNS)/%/extract.h5: $(RUNS)/%/raw.h5 | build
 	$(Q)$(BIN)/rbc-archive extract $< -o $@ --overwrite
+$(RUNS)/%/field.h5: $(ARCHIVE)/%/field.h5 $(RUNS)/%/scene.toml | build
+	@$(BIN)/rbc-archive restore $< --scene $(RUNS)/$*/scene.toml -o $@ --overwrite
+$(RUNS)/%/field.h5: $(RUNS)/%/raw.h5 | build
+	$(Q)$(BIN)/rbc-archive field $< -o $@ --overwrite
 
 # [k/n] CASE  its time  ETA: the runs this make has finished of those it has to make, this one's
 # wall time, and the time the rest would take at this make's pace so far (a shell command, in
@@ -96,7 +101,7 @@ ALL_RUNS = $(sort $(foreach s,$(FIGURE_STUDIES),$($(s)_CASES)))
 # own files, or all the figures'), how many of them this make has to run (neither averages nor a run yet), how
 # many runs there were when it started, and when.
 GOAL_CASES := $(sort $(foreach g,$(MAKECMDGOALS),$($(patsubst study-%,%,$(patsubst figure-%,%,$(g)))_CASES)) \
-  $(foreach f,$(filter %/avg.json %/raw.h5 %/extract.h5,$(MAKECMDGOALS)),$(RUNS)/$(notdir $(patsubst %/,%,$(dir $(f))))))
+  $(foreach f,$(filter %/avg.json %/raw.h5 %/extract.h5 %/field.h5,$(MAKECMDGOALS)),$(RUNS)/$(notdir $(patsubst %/,%,$(dir $(f))))))
 GOAL_CASES := $(or $(GOAL_CASES),$(ALL_RUNS))
 RAW_AT_START := $(words $(wildcard $(GOAL_CASES:%=%/raw.h5)))
 # (an archived case is restored, not run)

@@ -1,12 +1,15 @@
 // rbc-archive: the results archive (lib/io/archive.hpp).
 //   rbc-archive restore ARCHIVED/avg.json --scene runs/P/CASE/scene.toml -o runs/P/CASE/avg.json
 //       an archived average in place of a run, once its results version and scene are checked;
-//       ARCHIVED/extract.h5 likewise (checked by its avg.json beside it and its own scene)
+//       ARCHIVED/extract.h5 and field.h5 likewise (checked by the avg.json beside them and
+//       their own scene)
 //   rbc-archive extract runs/P/CASE/raw.h5 -o runs/P/CASE/extract.h5
-//       what the membrane and field figures read of a run (lib/io/figure_extract.hpp)
+//       what the membrane figures read of a run (lib/io/figure_extract.hpp)
+//   rbc-archive field runs/P/CASE/raw.h5 -o runs/P/CASE/field.h5
+//       what the streamlines read of a run: its last field and the membranes beside it
 //   rbc-archive store runs/P/CASE results/P
-//       a finished case into the archive (avg.json, scene.toml and extract.h5 if made); an
-//       entry already there is kept, and one that differs is reported
+//       a finished case into the archive (avg.json, scene.toml, and extract.h5 and field.h5 if
+//       made); an entry already there is kept, and one that differs is reported
 //   rbc-archive compare A.json B.json
 //       exit 0 if two averages agree in every field but cost and provenance, else 1 and the list
 //   rbc-archive tally --runs runs/P --archive results/P --profile P STUDY=CASE,CASE... [-o cost.md]
@@ -101,10 +104,14 @@ int main(int argc, char** argv) {
   restore->add_option("-o,--output", out, "avg.json to write")->required();
   restore->add_flag("--overwrite", overwrite, "replace an existing output");
   std::string raw;
-  CLI::App* extract = app.add_subcommand("extract", "what the membrane and field figures read of a run");
+  CLI::App* extract = app.add_subcommand("extract", "what the membrane figures read of a run");
   extract->add_option("raw", raw, "runs/PROFILE/CASE/raw.h5")->required()->check(CLI::ExistingFile);
   extract->add_option("-o,--output", out, "extract.h5 to write")->required();
   extract->add_flag("--overwrite", overwrite, "replace an existing output");
+  CLI::App* field = app.add_subcommand("field", "what the streamlines read of a run: its last field and the membranes beside it");
+  field->add_option("raw", raw, "runs/PROFILE/CASE/raw.h5")->required()->check(CLI::ExistingFile);
+  field->add_option("-o,--output", out, "field.h5 to write")->required();
+  field->add_flag("--overwrite", overwrite, "replace an existing output");
   CLI::App* store = app.add_subcommand("store", "a finished case into the archive");
   store->add_option("run", run_dir, "runs/PROFILE/CASE (with avg.json and scene.toml)")->required()->check(CLI::ExistingDirectory);
   store->add_option("archive", archive_dir, "results/PROFILE")->required();
@@ -128,36 +135,39 @@ int main(int argc, char** argv) {
       rbc::io::OutputFile output(out, overwrite);
       fs::copy_file(archived, output.partial(), fs::copy_options::overwrite_existing);
       output.commit();
-    } else if (*extract) {
+    } else if (*extract || *field) {
       const rbc::io::RawSeries run = rbc::io::read_raw(raw);
+      const rbc::io::RawSeries part = *extract ? rbc::io::figure_extract(run) : rbc::io::field_extract(run);
       rbc::io::Provenance p = rbc::io::provenance(argc, argv);
       p.version = run.simulated_by;  // the extract's numbers are the run's
       p.populations = run.populations;
       rbc::io::OutputFile output(out, overwrite);
-      rbc::io::write_raw(output.partial(), rbc::io::figure_extract(run), p);
+      rbc::io::write_raw(output.partial(), part, p);
       output.commit();
     } else if (*store) {
       const fs::path from(run_dir), entry = fs::path(archive_dir) / from.filename();
       const nlohmann::json avg = rbc::io::read_json_file((from / "avg.json").string());
       rbc::io::check_archived(avg, rbc::io::read_text_file((from / "scene.toml").string()), (from / "avg.json").string());
-      const bool has_extract = fs::exists(from / "extract.h5");
+      const std::vector<std::string> parts = {"extract.h5", "field.h5"};
       if (fs::exists(entry / "avg.json")) {
         const auto d = rbc::io::differing_fields(canonical_average(from / "avg.json"), canonical_average(entry / "avg.json"));
         if (!d.empty()) {
           std::cerr << "rbc-archive: " << entry.string() << " kept; the run's averages differ in " << d.front() << "\n";
           return;
         }
-        // The same averages: an extract made since is added to the entry.
-        if (has_extract && !fs::exists(entry / "extract.h5")) {
-          copy_file_whole(from / "extract.h5", entry / "extract.h5");
-          std::cout << (entry / "extract.h5").string() << "\n";
-        }
+        // The same averages: a figure's part made since is added to the entry.
+        for (const std::string& f : parts)
+          if (fs::exists(from / f) && !fs::exists(entry / f)) {
+            copy_file_whole(from / f, entry / f);
+            std::cout << (entry / f).string() << "\n";
+          }
         return;
       }
       fs::create_directories(entry);
       copy_file_whole(from / "scene.toml", entry / "scene.toml");
       copy_file_whole(from / "avg.json", entry / "avg.json");
-      if (has_extract) copy_file_whole(from / "extract.h5", entry / "extract.h5");
+      for (const std::string& f : parts)
+        if (fs::exists(from / f)) copy_file_whole(from / f, entry / f);
       std::cout << entry.string() << "\n";
     } else if (*tally) {
       std::vector<rbc::study::StudyRuns> studies;

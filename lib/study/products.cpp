@@ -48,9 +48,10 @@ void placeholder(const std::string& study, const std::string& inner, const std::
     for (const char ch : "$(" + make + ")") doubled += ch == '$' ? std::string("$$") : std::string(1, ch);
     e.prerequisites.push_back(doubled);
   };
-  if ((name == "averages" || name == "extracts") && part.size() <= 2) {
+  if ((name == "averages" || name == "extracts" || name == "fields") && part.size() <= 2) {
     // (addsuffix, not a substitution reference: its ':' would read as a rule's in a prerequisite)
-    both(fmt::format("addsuffix /{},$({}_CASES)", name == "averages" ? "avg.json" : "extract.h5", other(1)));
+    const char* file = name == "averages" ? "avg.json" : name == "extracts" ? "extract.h5" : "field.h5";
+    both(fmt::format("addsuffix /{},$({}_CASES)", file, other(1)));
   } else if (name == "finished" && part.size() == 1) {
     both("call finished_runs," + study);
   } else if (name == "failed" && part.size() == 1) {
@@ -154,7 +155,7 @@ std::vector<Product> read_products(const std::string& study_path) {
   for (const Product& p : out)
     for (std::size_t at = p.command.find('{'); at != std::string::npos; at = p.command.find('{', at + 1)) {
       const std::vector<std::string> part = split(p.command.substr(at + 1, p.command.find('}', at) - at - 1));
-      const bool names_study = ((part[0] == "averages" || part[0] == "extracts") && part.size() == 2) ||
+      const bool names_study = ((part[0] == "averages" || part[0] == "extracts" || part[0] == "fields") && part.size() == 2) ||
                                (part[0] == "fit" && part.size() == 3);
       if (names_study && !std::filesystem::exists(dir / (part[1] + ".toml")))
         fail(study_path + ": product " + p.output + " reads study " + part[1] + ", but " +

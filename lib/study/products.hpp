@@ -11,7 +11,8 @@
 // `study-NAME` for all of them. The command is one stage (rbc-...) and its arguments; the
 // placeholders name what it reads, and every file they name is a prerequisite:
 //     {averages}, {averages:STUDY}   the avg.json of every case of this study (or STUDY)
-//     {extracts}, {extracts:STUDY}   their extract.h5 (what the membrane and field figures read)
+//     {extracts}, {extracts:STUDY}   their extract.h5 (what the membrane figures read)
+//     {fields}, {fields:STUDY}       their field.h5 (the last field and the membranes beside it)
 //     {finished}                     the avg.json of this study's cases that did not stop on a
 //                                    guard (with {failed}: the raw.h5.failed of those that did,
 //                                    as "--failed FILES", nothing when none did)

@@ -81,8 +81,9 @@ TEST_F(Pipeline, ArchiveStoresRestoresAndRefusesStaleEntries) {
 }
 
 // What the membrane and field figures read of a run goes into the archive beside its averages:
-// every membrane snapshot and the last field, no channel time series; a figure is drawn from
-// it, and it is restored only for the scene it was made of.
+// the membrane snapshots a figure draws, no field and no channel time series; the streamlines'
+// part beside it holds the last field and the membranes nearest it. A figure is drawn from
+// each, and each is restored only for the scene it was made of.
 std::string only_case(const fs::path& runs) {
   std::vector<std::string> names;
   for (const auto& e : fs::directory_iterator(runs))
@@ -103,9 +104,8 @@ TEST_F(Pipeline, ArchiveKeepsTheFiguresExtractOfARun) {
   const io::RawSeries raw = io::read_raw((dir / c / "raw.h5").string());
   const io::RawSeries extract = io::read_raw((dir / c / "extract.h5").string());
   ASSERT_GE(raw.field_strain.size(), 2u);
-  // Of the 11 membrane snapshots, those a figure draws: for one, two or three times side by side
-  // (the same strains from the extract as from the run, with the same nodes) and beside the last
-  // field; nothing else.
+  // Of the 11 membrane snapshots, those a figure draws for one, two or three times side by side
+  // (the same strains from the extract as from the run, with the same nodes); nothing else.
   ASSERT_EQ(raw.snapshot_strain.size(), 11u);
   const auto strains = [](const io::RawSeries& r, std::size_t n) {
     std::vector<double> out;
@@ -124,9 +124,20 @@ TEST_F(Pipeline, ArchiveKeepsTheFiguresExtractOfARun) {
                            raw.snapshot_nodes.begin() + static_cast<std::ptrdiff_t>(s * block)))
         << k;
   }
-  EXPECT_EQ(extract.field_strain, std::vector<double>{raw.field_strain.back()});
-  EXPECT_EQ(extract.fields(0).velocity_x, raw.fields(raw.field_strain.size() - 1).velocity_x);
+  EXPECT_TRUE(extract.field_strain.empty());
+  EXPECT_TRUE(extract.field_velocity_x.empty());
   EXPECT_EQ(extract.rows(), 0u);
+  // The streamlines' part: the last field, whole, and the snapshot nearest it (the last, here).
+  ASSERT_EQ(run("rbc-archive", "field " + c + "/raw.h5 -o " + c + "/field.h5").status, 0);
+  const io::RawSeries field = io::read_raw((dir / c / "field.h5").string());
+  EXPECT_EQ(field.field_strain, std::vector<double>{raw.field_strain.back()});
+  EXPECT_EQ(field.fields(0).velocity_x, raw.fields(raw.field_strain.size() - 1).velocity_x);
+  EXPECT_EQ(field.fields(0).inside, raw.fields(raw.field_strain.size() - 1).inside);
+  EXPECT_EQ(field.snapshot_strain, std::vector<double>{raw.snapshot_strain.back()});
+  EXPECT_TRUE(std::equal(field.snapshot_nodes.begin(), field.snapshot_nodes.end(),
+                         raw.snapshot_nodes.end() - static_cast<std::ptrdiff_t>(field.snapshot_nodes.size())));
+  EXPECT_EQ(field.rows(), 0u);
+  EXPECT_EQ(field.simulated_by, raw.simulated_by);
   EXPECT_EQ(extract.simulated_by, raw.simulated_by);
   EXPECT_LT(fs::file_size(dir / c / "extract.h5"), fs::file_size(dir / c / "raw.h5"));
   EXPECT_EQ(run("rbc-plot", "schematic " + c + "/extract.h5 --script '" + source("figures/schematic.gp") +
@@ -135,6 +146,9 @@ TEST_F(Pipeline, ArchiveKeepsTheFiguresExtractOfARun) {
   ASSERT_EQ(run("rbc-archive", "store " + c + " results").status, 0);
   const std::string entry = "results/" + only_case(dir / "runs");
   ASSERT_TRUE(fs::exists(dir / entry / "extract.h5"));
+  ASSERT_TRUE(fs::exists(dir / entry / "field.h5"));
+  ASSERT_EQ(run("rbc-archive", "restore " + entry + "/field.h5 --scene " + c + "/scene.toml -o restored-field.h5").status, 0);
+  EXPECT_EQ(read("restored-field.h5"), read(c + "/field.h5"));
   ASSERT_EQ(run("rbc-archive", "restore " + entry + "/extract.h5 --scene " + c + "/scene.toml -o restored.h5").status, 0);
   EXPECT_EQ(read("restored.h5"), read(c + "/extract.h5"));
   // Of another scene: refused, nothing written.

@@ -154,6 +154,7 @@ TEST_F(Pipeline, EveryStageRefusesEveryKindOfBadInput) {
       {"rbc-validate", "--flux-fit lacking.json -o out.md", "out.md"},
       {"rbc-validate", "--flux-runs lacking.json -o out.md", "out.md"},
       {"rbc-report", "poiseuille --cost missing.md -o out.html", "out.html"},
+      {"rbc-archive", "field raw.h5 -o out.h5", "out.h5"},  // a run that wrote no field
       {"rbc-archive", "tally --runs tally --archive tally --profile p flux", ""},
       {"rbc-archive", "tally --runs tally --archive tally --profile p flux=c -o out.md", "out.md"},
       {"rbc-report", "poiseuille --table1 lacking.json -o out.html", "out.html"},

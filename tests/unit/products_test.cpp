@@ -30,7 +30,7 @@ command = "rbc-fit tradeoff {averages} {averages:other} -o {fits}/t.json --table
 output = "t.pdf"
 needs = ["t.md"]
 reads = ["figures/shared.gp"]
-command = "rbc-plot t {fit:hematocrit} {fit:other:adhesion} {extracts} --script {file:figures/t.gp} --profile {profile} --accuracy {profile_file} -o {output}"
+command = "rbc-plot t {fit:hematocrit} {fit:other:adhesion} {extracts} {fields:other} --script {file:figures/t.gp} --profile {profile} --accuracy {profile_file} -o {output}"
 )");
   EXPECT_NE(r.find("s_PRODUCTS := $(FIG_DIR)/t.md $(FIG_DIR)/t.pdf\nstudy-s: $(s_PRODUCTS)\n"), std::string::npos) << r;
   EXPECT_NE(r.find("$(FIG_DIR)/t.md: $$(addsuffix /avg.json,$$(s_CASES)) $$(addsuffix /avg.json,$$(other_CASES)) | build\n"),
@@ -39,7 +39,7 @@ command = "rbc-plot t {fit:hematocrit} {fit:other:adhesion} {extracts} --script 
                    "-o $(FITS_DIR)/t.json --table $@ --overwrite\n"),
             std::string::npos) << r;
   EXPECT_NE(r.find("$(FIG_DIR)/t.pdf: $$(FITS_DIR)/s-hematocrit.json $$(FITS_DIR)/other-adhesion.json "
-                   "$$(addsuffix /extract.h5,$$(s_CASES)) figures/t.gp $$(PROFILE_FILE) $(FIG_DIR)/t.md figures/shared.gp | build\n"),
+                   "$$(addsuffix /extract.h5,$$(s_CASES)) $$(addsuffix /field.h5,$$(other_CASES)) figures/t.gp $$(PROFILE_FILE) $(FIG_DIR)/t.md figures/shared.gp | build\n"),
             std::string::npos) << r;
   EXPECT_NE(r.find("--script figures/t.gp --profile $(PROFILE) --accuracy $(PROFILE_FILE) -o $@ --overwrite"), std::string::npos) << r;
 }
