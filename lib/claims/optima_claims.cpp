@@ -84,8 +84,9 @@ Verdict optimal_hematocrit_moves(const Judged& j) {
   Verdict v{2, s, "phi* at Ca = 0.9: " + all,
             fmt::format("phi* (where the data show the maximum, claim 1's rule) at the largest eps_bar against eps_bar = 0 at {:.0f} %: reproduced if significantly higher, "
                         "or if the flux still rises significantly at the largest phi there (phi* beyond the range) while phi* at eps_bar = 0 lies significantly inside it; "
-                        "not reproduced if significantly lower (or falling from the smallest phi); the resolution bias of phi* is not measured and not allowed for",
-                        100 * confidence),
+                        "not reproduced if significantly lower (or falling from the smallest phi); neither where a fit compared misses its data (chi^2 beyond its {:.0f} % quantile: "
+                        "its phi* is the model's); the resolution bias of phi* is not measured and not allowed for",
+                        100 * confidence, 100 * confidence),
             Outcome::not_resolved, {}, {}};
   if (!e0.shown || !p0.ok()) {
     v.would_change = "a maximum shown at eps_bar = 0 (claim 1)";
@@ -96,6 +97,19 @@ Verdict optimal_hematocrit_moves(const Judged& j) {
   else if (e1.monotonic) sign = e1.rising ? (compare(p0, c1.x.back()) < 0 ? 1 : 0) : (compare(p0, c1.x.front()) > 0 ? -1 : 0);
   v.measured += e1.monotonic ? fmt::format(" (eps_bar {}: Qc/Q0 still {} at the end of the phi range)", eps1, e1.rising ? "rising" : "falling") : "";
   v.outcome = sign > 0 ? Outcome::reproduced : sign < 0 ? Outcome::not_reproduced : Outcome::not_resolved;
+  std::string missed;
+  for (const auto& [eps, g] : {std::pair{0.0, &g0}, std::pair{eps1, &g1}})
+    if ((g == &g0 || e1.shown) && fit_misses_its_data(*g))
+      missed += fmt::format("{}eps_bar {} (chi2/dof = {:.3g} on {} dof)", missed.empty() ? "" : ", ", eps, *g->chi2_per_dof,
+                            g->data.size() - g->coefficients.size());
+  if (!missed.empty()) {
+    v.measured += "; the fit misses its data at " + missed;
+    v.would_change = "a fit that follows the data about the peak, or hematocrits closer together there";
+    if (v.outcome != Outcome::not_resolved)
+      v.would_change += fmt::format(" (this fit's phi* would read {})", v.outcome == Outcome::reproduced ? "reproduced" : "not reproduced");
+    v.outcome = Outcome::not_resolved;
+    return v;
+  }
   if (sign == 0 && e1.shown && p1.ok()) {
     const Measured d = difference(p1, p0);
     v.would_change = fmt::format("the shift {} would need {}", show(d),

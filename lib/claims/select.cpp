@@ -1,6 +1,7 @@
 #include "claims/select.hpp"
 
 #include <fmt/format.h>
+#include <gsl/gsl_cdf.h>
 
 #include <algorithm>
 #include <limits>
@@ -19,6 +20,12 @@ double fit_dof(const results::FitGroup& group) {
   double dof = std::numeric_limits<double>::infinity();
   for (const results::FitPoint& d : group.data) dof = std::min(dof, d.dof);
   return dof;
+}
+
+bool fit_misses_its_data(const results::FitGroup& group) {
+  if (!group.chi2_per_dof || group.data.size() <= group.coefficients.size()) return false;
+  const auto dof = static_cast<double>(group.data.size() - group.coefficients.size());
+  return *group.chi2_per_dof * dof > gsl_cdf_chisq_Pinv(confidence, dof);
 }
 
 Measured of_star(const results::FitGroup& group) {

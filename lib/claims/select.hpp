@@ -22,6 +22,11 @@ Measured of_point(const results::FitPoint& point);
 /// rest on (and the seeds a point has, for a projection of the seeds needed).
 double fit_dof(const results::FitGroup& group);
 
+/// Whether the group's data reject its fit: chi^2 beyond its quantile at the claims' confidence
+/// for the residual dof. Its extreme then lies where the model puts it, not where the data do
+/// (the Birge ratio widens the errors, it does not move the vertex).
+bool fit_misses_its_data(const results::FitGroup& group);
+
 /// A group's fitted extreme: where it lies (star) and its value there, each with the effective
 /// dof the fit gave its error (absent: not measured).
 Measured of_star(const results::FitGroup& group);

@@ -13,6 +13,7 @@
 #include "claims/claims.hpp"
 #include "claims/criteria.hpp"
 #include "claims/curve.hpp"
+#include "claims/select.hpp"
 #include "claims/significance.hpp"
 #include "average_fixture.hpp"
 #include "fit/optima.hpp"
@@ -60,6 +61,8 @@ struct Sweep {
   std::map<double, std::vector<double>> eps_by_ca;
   std::function<std::pair<double, double>(double ca, double eps)> optimum;  // (phi*, q*)
   std::function<double(double ca, double eps, double phi)> eta = [](double, double, double) { return 3.0; };
+  // Qc/Q0(phi) through (phi*, q*): the hematocrit fit's own model unless told otherwise.
+  std::function<double(double phi, double phi_star, double q_star)> shape = parabola;
   int seeds = 4;
   double flux_spread = 0.004, eta_spread = 0.02, lambda = 1.0, strain = 50.0;
 
@@ -71,7 +74,7 @@ struct Sweep {
           for (int s = 1; s <= seeds; ++s) {
             json a = run(ca, eps, phi, s, lambda, strain);
             const auto [phi_star, q_star] = optimum(ca, eps);
-            a["flux_ratio"] = estimate(parabola(phi, phi_star, q_star) + jitter(s) * flux_spread, 0.001);
+            a["flux_ratio"] = estimate(shape(phi, phi_star, q_star) + jitter(s) * flux_spread, 0.001);
             const double e = eta(ca, eps, phi) + jitter(s) * eta_spread;
             a["normalized_viscosity"] = estimate(e, 0.005);
             a["relative_viscosity"] = estimate(1 + phi * e, 0.002);
@@ -205,6 +208,31 @@ TEST(ClaimTwo, NotResolvedWhenTheShiftIsWithinTheInterval) {
   s.flux_spread = 0.01;
   const Verdict v = judged(of_flux(s), 2);
   EXPECT_EQ(v.outcome, Outcome::not_resolved) << v.measured;
+}
+
+// A peak sharper than the cubic can follow: the fit's phi* is the model's, and falls as it
+// would on a good fit, but gives no verdict.
+TEST(ClaimTwo, AFitThatMissesItsDataGivesNoVerdict) {
+  Sweep s = moving(0.22);
+  s.shape = [](double phi, double phi_star, double q_star) { return q_star * (1 - std::abs(phi - phi_star) / 0.3); };
+  const Evidence e = of_flux(s);
+  const Verdict v = judged(e, 2);
+  EXPECT_EQ(v.outcome, Outcome::not_resolved) << v.measured;
+  EXPECT_NE(v.measured.find("the fit misses its data at eps_bar 0"), std::string::npos) << v.measured;
+  EXPECT_NE(v.would_change.find("a fit that follows the data about the peak"), std::string::npos) << v.would_change;
+  EXPECT_EQ(judged(of_flux(moving(0.22)), 2).outcome, Outcome::not_reproduced);  // on the model's own shape
+}
+
+TEST(FitMissesItsData, WhenChiSquaredPassesItsQuantile) {
+  results::FitGroup g;
+  g.data.resize(7);
+  g.coefficients = {1, 2, 3};  // four residual dof: chi^2 at 95 % is 9.49
+  g.chi2_per_dof = 2.3;
+  EXPECT_FALSE(fit_misses_its_data(g));
+  g.chi2_per_dof = 2.4;
+  EXPECT_TRUE(fit_misses_its_data(g));
+  g.coefficients.resize(7);  // no residual dof: nothing to miss
+  EXPECT_FALSE(fit_misses_its_data(g));
 }
 
 TEST(ClaimTwo, AnOptimumMovedBeyondThePhiRangeCounts) {
