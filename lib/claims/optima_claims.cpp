@@ -124,19 +124,24 @@ Verdict optimal_adhesion_exists(const Judged& j) {
   if (!g || g->empty()) return missing(3, s, "no optimal-adhesion fit");
   const analysis::BiasRange& bias = j.runs.bias.flux_ratio;
   // (The adhesion fit's points are other fits' maxima, each with that fit's dof.)
+  // eps_bar* of a fit its data reject is the model's: left out of the comparison, and then the
+  // rise over every Ca cannot be shown.
   std::vector<std::pair<double, Measured>> stars;
-  int shown = 0, beyond = 0, monotonic = 0;
+  int shown = 0, beyond = 0, monotonic = 0, rejected = 0;
   std::string measured;
   for (const results::FitGroup& x : *g) {
     const double ca = capillary(x);
     const Extremum e = extremum_of(curve_of(x), +1);
     const Measured star = of_star(x);
+    const bool misses = fit_misses_its_data(x);
     shown += e.shown;
     beyond += e.shown && !within_bias(e.excess, bias);
     monotonic += e.monotonic && !within_bias(e.end_excess, bias);
-    if (e.shown && star.ok()) stars.emplace_back(ca, star);
+    rejected += e.shown && star.ok() && misses;
+    if (e.shown && star.ok() && !misses) stars.emplace_back(ca, star);
     measured += fmt::format("{}Ca {}: {}", measured.empty() ? "" : "; ", ca,
                             star.ok() ? fmt::format("{} (eps_bar*/Ca = {:.3g})", show(star), star.mean / ca) : "no vertex");
+    if (star.ok() && misses) measured += fmt::format(" (the fit misses its data: chi2/dof = {:.3g})", *x.chi2_per_dof);
     measured += e.shown ? fmt::format(", peak {:.0f} % above the nearer end", 100 * e.excess)
                 : e.monotonic ? ", monotonic" : ", no peak shown by the data";
   }
@@ -146,20 +151,23 @@ Verdict optimal_adhesion_exists(const Judged& j) {
     falls = falls || compare(stars[k].second, stars[k - 1].second) < 0;
     grows = grows && compare(stars[k].second, stars[k - 1].second) >= 0;
   }
-  grows = grows && compare(stars.back().second, stars.front().second) > 0;
+  grows = grows && rejected == 0 && compare(stars.back().second, stars.front().second) > 0;
   const auto n = static_cast<int>(g->size());
   Verdict v{3, s, "eps_bar*: " + measured,
             fmt::format("at {:.0f} %: reproduced if every Ca's data show a maximum inside the eps_bar range (an inner point above both ends) exceeding the nearer end by more than the bias of Qc/Q0, "
                         "and eps_bar* rises significantly from the lowest to the highest Ca without a significant fall; "
-                        "not reproduced if some Ca's max Qc/Q0 is significantly monotonic in eps_bar by more than the bias, or eps_bar* falls significantly from one Ca to the next",
-                        100 * confidence),
+                        "not reproduced if some Ca's max Qc/Q0 is significantly monotonic in eps_bar by more than the bias, or eps_bar* falls significantly from one Ca to the next; "
+                        "an eps_bar* whose fit misses its data (chi^2 beyond its {:.0f} % quantile) is the model's and not compared",
+                        100 * confidence, 100 * confidence),
             Outcome::not_resolved, {}, {}};
   if (beyond == n && grows) v.outcome = Outcome::reproduced;
   else if (monotonic > 0 || falls) v.outcome = Outcome::not_reproduced;
   else if (shown == n && grows) {
     v.qualifier = "at this resolution";
     v.would_change = "a finer R0: " + bias_text("Qc/Q0", bias);
-  } else
+  } else if (rejected > 0 && shown == n)
+    v.would_change = fmt::format("a fit that follows the data about the peak at {} Ca", rejected);
+  else
     v.would_change = fmt::format("{} of {} Ca show a maximum; more seeds or more eps_bar points at the others", shown, n);
   return v;
 }

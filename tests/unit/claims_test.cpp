@@ -270,8 +270,8 @@ TEST(ClaimThree, ReproducedWhenEveryCaPeaksAndTheOptimumGrows) {
 }
 
 // The same optima as a Gaussian bump in ln eps_bar: the parabola through four energies misses it
-// (chi^2/dof ~ 150), its error is scaled by that misfit from a single residual degree of freedom,
-// and eps_bar* is then known too poorly to say whether it grows.
+// (chi^2/dof ~ 150), so its eps_bar* is the model's and is not compared (its error, scaled by
+// that misfit from a single residual degree of freedom, would not tell either).
 TEST(ClaimThree, NotResolvedWhenTheFitMissesItsFourEnergies) {
   const Evidence e = of_flux(adhesive({{9.0, 53.0}, {25.0, 120.0}}, 0.06, true));
   for (const results::FitGroup& g : e.adhesion_fit.groups) {
@@ -280,6 +280,8 @@ TEST(ClaimThree, NotResolvedWhenTheFitMissesItsFourEnergies) {
   }
   const Verdict v = judged(e, 3);
   EXPECT_EQ(v.outcome, Outcome::not_resolved) << v.measured;
+  EXPECT_NE(v.measured.find("the fit misses its data"), std::string::npos) << v.measured;
+  EXPECT_NE(v.would_change.find("a fit that follows the data about the peak at 2 Ca"), std::string::npos) << v.would_change;
 }
 
 TEST(ClaimThree, NotReproducedWhenTheOptimumFallsWithCa) {
@@ -419,6 +421,18 @@ TEST(ClaimSix, ReproducedWhenEachCaHasAMinimumAndTheyDiffer) {
 TEST(ClaimSix, NotReproducedWhenViscosityIsMonotonicAtSomeCa) {
   const Verdict v = judged(of_flux(dense_minimum({{9.0, 53.0}, {25.0, 5000.0}})), 6);
   EXPECT_EQ(v.outcome, Outcome::not_reproduced) << v.measured;
+}
+
+// The same minima as narrow wells in ln eps_bar, which the parabola misses: not compared.
+TEST(ClaimSix, MinimaOfFitsThatMissTheirDataAreNotCompared) {
+  Sweep s = dense_minimum({{9.0, 53.0}, {25.0, 147.0}});
+  s.eta = [](double ca, double eps, double) {
+    const double star = ca == 9.0 ? 53.0 : 147.0;
+    return eps == 0 ? 4.0 : 4.0 - 1.5 * std::exp(-std::pow(std::log(eps / star), 2) / 0.1);
+  };
+  const Verdict v = judged(of_flux(s), 6);
+  EXPECT_EQ(v.outcome, Outcome::not_resolved) << v.measured;
+  EXPECT_NE(v.measured.find("the fit misses its data"), std::string::npos) << v.measured;
 }
 
 TEST(ClaimSix, NotResolvedWhenTheMinimaCannotBeTold) {
