@@ -94,14 +94,14 @@ rbc::study::StudyRuns study_runs(const std::string& arg, const fs::path& runs, c
 }  // namespace
 
 int main(int argc, char** argv) {
-  CLI::App app{"The results archive: restore an archived case, store a finished one, compare two averages, tally a profile's cost."};
+  CLI::App app{"The results archive: restore an archived case, extract what a run's figures draw, store a finished case, compare two averages, tally a profile's cost."};
   app.require_subcommand(1);
   std::string archived, scene, out, run_dir, archive_dir, a, b;
   bool overwrite = false;
-  CLI::App* restore = app.add_subcommand("restore", "an archived avg.json in place of its run");
-  restore->add_option("archived", archived, "results/PROFILE/CASE/avg.json")->required()->check(CLI::ExistingFile);
+  CLI::App* restore = app.add_subcommand("restore", "an archived avg.json, extract.h5 or field.h5 in place of its run's");
+  restore->add_option("archived", archived, "results/PROFILE/CASE/avg.json (or extract.h5, field.h5)")->required()->check(CLI::ExistingFile);
   restore->add_option("--scene", scene, "the scene asked for now (runs/PROFILE/CASE/scene.toml)")->required()->check(CLI::ExistingFile);
-  restore->add_option("-o,--output", out, "avg.json to write")->required();
+  restore->add_option("-o,--output", out, "the file to write (runs/PROFILE/CASE/...)")->required();
   restore->add_flag("--overwrite", overwrite, "replace an existing output");
   std::string raw;
   CLI::App* extract = app.add_subcommand("extract", "what the membrane figures read of a run");
