@@ -12,6 +12,8 @@
 #   make archive        every finished run of PROFILE into results/PROFILE (the archive, in git)
 #   make verify         CASES archived cases rerun and compared with the archive (VERIFY=cheapest)
 #   make progress       per study: its runs, how many have finished (in runs/ or the archive), their cost
+#   make verdicts       the claims judged on the runs finished so far, nothing run
+#                       (figures/PROFILE/so-far/validation.md and the claim studies' tables)
 #   make validate       the seed's claims checked against the runs (figures/PROFILE/validation.md) and
 #                       the report figures/PROFILE/index.html (every figure, caption, claims table)
 #   make bench          run the benchmarks (build/bin/rbc-bench)
@@ -35,7 +37,10 @@ PROGRESS ?=
 JOBS    ?= $(shell nproc 2>/dev/null || echo 2)
 # Cases run JOBS at a time (GNU Make >= 4.3 honours -j set here): a coupled step gains nothing
 # from a second thread on this machine (docs/performance.md), so cases run side by side.
+# (Once: a sub-make, as make verdicts runs, shares its parent's job slots.)
+ifeq ($(MAKELEVEL),0)
 MAKEFLAGS += -j$(JOBS)
+endif
 LAUNCH  ?=
 BUILD   ?= build
 BIN     := $(abspath $(BUILD))/bin
@@ -45,6 +50,11 @@ RUNS    := $(WORK)/runs/$(PROFILE)
 FITS_DIR := $(WORK)/fits/$(PROFILE)
 # Each profile's figures in a folder of their own, so that no report mixes profiles.
 FIG_DIR := $(WORK)/figures/$(PROFILE)
+# make verdicts (SO_FAR=1) reads only the runs finished so far: its fits and tables go apart.
+ifdef SO_FAR
+FITS_DIR := $(FITS_DIR)/so-far
+FIG_DIR := $(FIG_DIR)/so-far
+endif
 PROFILE_FILE := study/profiles/$(PROFILE).toml
 ifeq ($(wildcard $(PROFILE_FILE)),)
 $(error PROFILE=$(PROFILE): no such profile (profiles: $(basename $(notdir $(wildcard study/profiles/*.toml)))))
@@ -80,7 +90,7 @@ PACKAGES := cmake g++ make libeigen3-dev libhdf5-dev libgsl-dev gnuplot-nox libc
             libtomlplusplus-dev nlohmann-json3-dev libfmt-dev libgtest-dev libgmock-dev \
             libbenchmark-dev
 
-.PHONY: help archive verify progress all build deps test test-sanitize test-float figures fits validate top-up adaptive submit bench clean clean-runs $(FIGURES:%=figure-%) $(STUDIES:%=study-%)
+.PHONY: help archive verify progress verdicts all build deps test test-sanitize test-float figures fits validate top-up adaptive submit bench clean clean-runs $(FIGURES:%=figure-%) $(STUDIES:%=study-%)
 # Goals that read no study (the fragments are included for every other goal).
 BUILD_GOALS := all help deps build test test-sanitize test-float bench clean clean-runs
 .DELETE_ON_ERROR:
@@ -89,7 +99,7 @@ all: build
 
 # What there is to make, read from the files: profiles, figures, studies.
 help:
-	@echo "targets:  build test figures figure-NAME study-NAME validate fits archive verify progress bench top-up adaptive submit"
+	@echo "targets:  build test figures figure-NAME study-NAME validate verdicts fits archive verify progress bench top-up adaptive submit"
 	@echo "knobs:    PROFILE (default quick) JOBS (default: cores) LAUNCH (a prefix for each simulation) WORK (where runs go)"
 	@echo "          VERBOSE=1 (show the commands) PROGRESS=SECONDS (each run's progress lines)"
 	@echo "profiles: $(basename $(notdir $(wildcard study/profiles/*.toml)))"

@@ -14,10 +14,10 @@ fits: $(WORK)/fits/table1.json
 $(WORK)/fits/table1.json: study/seed/table1.toml | build
 	@mkdir -p $(WORK)/fits
 	$(Q)$(BIN)/rbc-fit table1 $< -o $@ --overwrite
-$(FITS_DIR)/%-hematocrit.json: $$(addsuffix /avg.json,$$($$*_CASES)) | build
+$(FITS_DIR)/%-hematocrit.json: $$(call case_files,avg.json,$$*) | build
 	@mkdir -p $(FITS_DIR)
 	$(Q)$(BIN)/rbc-fit hematocrit $^ -o $@ --overwrite
-$(FITS_DIR)/%-viscosity.json: $$(addsuffix /avg.json,$$($$*_CASES)) | build
+$(FITS_DIR)/%-viscosity.json: $$(call case_files,avg.json,$$*) | build
 	@mkdir -p $(FITS_DIR)
 	$(Q)$(BIN)/rbc-fit viscosity $^ -o $@ --overwrite
 $(FITS_DIR)/%-adhesion.json: $(FITS_DIR)/%-hematocrit.json | build
@@ -46,3 +46,13 @@ $(FIG_DIR)/cost.md: $(ALL_RUNS:%=%/avg.json) | build
 	$(Q)$(tally) -o $@ --overwrite
 progress: | build
 	@$(tally)
+
+# The claims judged on the runs finished so far (in runs/ or the archive), with nothing run: the
+# answer of a study that runs over days, as it stands. Its fits and tables go to
+# fits/PROFILE/so-far and figures/PROFILE/so-far, apart from the complete study's; a claim study
+# with no finished run yet is left out.
+verdicts: | build
+	@$(MAKE) --no-print-directory SO_FAR=1 so-far-verdicts
+so-far-verdicts: $(FIG_DIR)/validation.md $(foreach s,$(CLAIM_STUDIES),$(if $(call study_cases,$(s)),$(FIG_DIR)/$(s).md))
+	@echo "verdicts on the runs finished so far: $^"
+.PHONY: verdicts so-far-verdicts

@@ -14,10 +14,14 @@ $(foreach s,$(STUDIES),$(if $(filter-out $(wildcard $($(s)_CASES:%=%/scene.toml)
   $(eval $(RUNS)/$(s).mk: rescene)))
 endif
 .PHONY: rescene
+# A study's cases, or with SO_FAR=1 (make verdicts) those finished so far, in runs/ or the
+# archive, so that its products read what there is and nothing is run; case_files: a file of each.
+study_cases = $(if $(SO_FAR),$(strip $(foreach c,$($(1)_CASES),$(if $(wildcard $(c)/avg.json $(ARCHIVE)/$(notdir $(c))/avg.json),$(c)))),$($(1)_CASES))
+case_files = $(addsuffix /$(1),$(call study_cases,$(2)))
 # A study's runs that stopped on a guard (their raw.h5.failed), and the avg.json of the others:
 # for products that read both ({failed}, {finished}).
 failed_runs = $(wildcard $($(1)_CASES:%=%/raw.h5.failed))
-finished_runs = $(addsuffix /avg.json,$(filter-out $(patsubst %/raw.h5.failed,%,$(call failed_runs,$(1))),$($(1)_CASES)))
+finished_runs = $(addsuffix /avg.json,$(filter-out $(patsubst %/raw.h5.failed,%,$(call failed_runs,$(1))),$(call study_cases,$(1))))
 
 # Keep every run's init.h5 and raw.h5: intermediate to Make (reached through the stage chain
 # below), results to us. A pattern, so that it holds whether or not the studies were read (a

@@ -41,7 +41,10 @@ Extremum extremum_of(const Curve& c, int kind) {
       e.best_x = c.x[i];
     }
   }
+  // Monotonic needs an inner point to lie beyond: two points alone say nothing of the interior
+  // (a group of a study only partly run).
   for (const bool last : {false, true}) {
+    if (n < 3) break;
     const std::size_t end = last ? n - 1 : 0;
     bool beyond = true;
     double smallest = INFINITY;

@@ -23,7 +23,7 @@ Curve curve_of(const results::FitGroup& group);
 struct Extremum {
   bool shown = false;      ///< an inner point significantly beyond both ends
   double excess = 0;       ///< the best such point's smaller relative distance from the ends
-  bool monotonic = false;  ///< an end point significantly beyond every other point
+  bool monotonic = false;  ///< an end point significantly beyond every other point (three or more)
   bool rising = false;     ///< ... and it is the last (kind = +1: the curve still rises at its end)
   double end_excess = 0;   ///< that end's smallest relative distance from the others
   /// The inner point nearest to being shown (its distance from the nearer end the largest share

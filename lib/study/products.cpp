@@ -49,9 +49,10 @@ void placeholder(const std::string& study, const std::string& inner, const std::
     e.prerequisites.push_back(doubled);
   };
   if ((name == "averages" || name == "extracts" || name == "fields") && part.size() <= 2) {
-    // (addsuffix, not a substitution reference: its ':' would read as a rule's in a prerequisite)
+    // (case_files, make/runs.mk: every case's file, or with SO_FAR the finished cases'; a call,
+    // not a substitution reference, whose ':' would read as a rule's in a prerequisite)
     const char* file = name == "averages" ? "avg.json" : name == "extracts" ? "extract.h5" : "field.h5";
-    both(fmt::format("addsuffix /{},$({}_CASES)", file, other(1)));
+    both(fmt::format("call case_files,{},{}", file, other(1)));
   } else if (name == "finished" && part.size() == 1) {
     both("call finished_runs," + study);
   } else if (name == "failed" && part.size() == 1) {

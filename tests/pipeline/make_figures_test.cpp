@@ -380,6 +380,46 @@ TEST(MakeFigures, UnknownProfilesFiguresAndStudiesAreRefusedBeforeAnyBuild) {
   fs::remove_all(work);
 }
 
+// make verdicts judges the claims on the runs finished so far and runs nothing: where two of
+// flux-hematocrit's cases have finished, its fit reads those two alone, and the tables go to
+// figures/smoke/so-far, apart from the complete study's.
+TEST(MakeFigures, VerdictsReadTheRunsFinishedSoFarAndRunNothing) {
+  const fs::path work = fresh_work("rbc_make_verdicts");
+  const std::string make = smoke_make(work);
+  ASSERT_EQ(std::system((make + "-n study-poiseuille > '" + (work / "expand.log").string() + "' 2>&1").c_str()), 0)
+      << read(work / "expand.log");
+  // The study's first two cases, from its fragment (flux-hematocrit_CASES := DIR DIR ...).
+  std::istringstream fragment(read(work / "runs" / "smoke" / "flux-hematocrit.mk"));
+  std::vector<fs::path> finished;
+  for (std::string line; std::getline(fragment, line);)
+    if (line.starts_with("flux-hematocrit_CASES := ")) {
+      std::istringstream names(line.substr(line.find("= ") + 2));
+      for (std::string dir; names >> dir && finished.size() < 2;) finished.push_back(work / "runs" / "smoke" / fs::path(dir).filename());
+    }
+  ASSERT_EQ(finished.size(), 2u);
+  std::this_thread::sleep_for(std::chrono::milliseconds(10));
+  for (const fs::path& c : finished)
+    for (const char* f : {"init.h5", "raw.h5", "avg.json"}) std::ofstream(c / f) << "x";
+  const std::string log = (work / "plan.log").string();
+  ASSERT_EQ(std::system((make + "-n verdicts > '" + log + "' 2>&1").c_str()), 0) << read(log);
+  const std::string plan = read(log);
+  EXPECT_EQ(plan.find("bin/rbc-simulate "), std::string::npos) << plan.substr(0, 2000);
+  EXPECT_NE(plan.find("so-far/validation.md"), std::string::npos) << plan.substr(0, 2000);
+  std::istringstream lines(plan);
+  bool fitted = false;
+  for (std::string line; std::getline(lines, line);) {
+    if (line.find("rbc-fit hematocrit") == std::string::npos || line.find("/flux-hematocrit-hematocrit.json") == std::string::npos) continue;
+    fitted = true;
+    std::size_t files = 0;
+    for (std::size_t at = line.find("avg.json"); at != std::string::npos; at = line.find("avg.json", at + 1)) ++files;
+    EXPECT_EQ(files, 2u) << line;
+    for (const fs::path& c : finished) EXPECT_NE(line.find(c.filename().string() + "/avg.json"), std::string::npos) << line;
+    EXPECT_NE(line.find("so-far"), std::string::npos) << line;
+  }
+  EXPECT_TRUE(fitted) << plan.substr(0, 2000);
+  fs::remove_all(work);
+}
+
 // On a tree of finished runs (every case's files in place, newer than its scene), `make -n` of
 // any study's products or any figure plans no simulation: each product reads the runs it names.
 TEST(MakeFigures, OnFinishedRunsNoProductPlansASimulation) {

@@ -223,6 +223,19 @@ TEST(ClaimTwo, AFitThatMissesItsDataGivesNoVerdict) {
   EXPECT_EQ(judged(of_flux(moving(0.22)), 2).outcome, Outcome::not_reproduced);  // on the model's own shape
 }
 
+// Two points are no curve: neither a maximum nor monotonic, however far apart.
+TEST(Extremum, TwoPointsShowNeitherAMaximumNorAMonotonicCurve) {
+  const Curve two{{0.1, 0.4}, {{0.13, 0.001, 3}, {0.21, 0.001, 3}}};
+  const Extremum e = extremum_of(two, +1);
+  EXPECT_FALSE(e.shown);
+  EXPECT_FALSE(e.monotonic);
+  Curve three = two;
+  three.x.push_back(0.46);
+  three.y.push_back({0.25, 0.001, 3});
+  EXPECT_TRUE(extremum_of(three, +1).monotonic);
+  EXPECT_TRUE(extremum_of(three, +1).rising);
+}
+
 TEST(FitMissesItsData, WhenChiSquaredPassesItsQuantile) {
   results::FitGroup g;
   g.data.resize(7);

@@ -33,13 +33,13 @@ reads = ["figures/shared.gp"]
 command = "rbc-plot t {fit:hematocrit} {fit:other:adhesion} {extracts} {fields:other} --script {file:figures/t.gp} --profile {profile} --accuracy {profile_file} -o {output}"
 )");
   EXPECT_NE(r.find("s_PRODUCTS := $(FIG_DIR)/t.md $(FIG_DIR)/t.pdf\nstudy-s: $(s_PRODUCTS)\n"), std::string::npos) << r;
-  EXPECT_NE(r.find("$(FIG_DIR)/t.md: $$(addsuffix /avg.json,$$(s_CASES)) $$(addsuffix /avg.json,$$(other_CASES)) | build\n"),
+  EXPECT_NE(r.find("$(FIG_DIR)/t.md: $$(call case_files,avg.json,s) $$(call case_files,avg.json,other) | build\n"),
             std::string::npos) << r;
-  EXPECT_NE(r.find("\t$(Q)$(BIN)/rbc-fit tradeoff $(addsuffix /avg.json,$(s_CASES)) $(addsuffix /avg.json,$(other_CASES)) "
+  EXPECT_NE(r.find("\t$(Q)$(BIN)/rbc-fit tradeoff $(call case_files,avg.json,s) $(call case_files,avg.json,other) "
                    "-o $(FITS_DIR)/t.json --table $@ --overwrite\n"),
             std::string::npos) << r;
   EXPECT_NE(r.find("$(FIG_DIR)/t.pdf: $$(FITS_DIR)/s-hematocrit.json $$(FITS_DIR)/other-adhesion.json "
-                   "$$(addsuffix /extract.h5,$$(s_CASES)) $$(addsuffix /field.h5,$$(other_CASES)) figures/t.gp $$(PROFILE_FILE) $(FIG_DIR)/t.md figures/shared.gp | build\n"),
+                   "$$(call case_files,extract.h5,s) $$(call case_files,field.h5,other) figures/t.gp $$(PROFILE_FILE) $(FIG_DIR)/t.md figures/shared.gp | build\n"),
             std::string::npos) << r;
   EXPECT_NE(r.find("--script figures/t.gp --profile $(PROFILE) --accuracy $(PROFILE_FILE) -o $@ --overwrite"), std::string::npos) << r;
 }
