@@ -77,15 +77,21 @@ Verdict optimal_hematocrit_moves(const Judged& j) {
   const double eps1 = it->second.rbegin()->first;
   const Curve c0 = curve_of(g0), c1 = curve_of(g1);
   const Extremum e0 = extremum_of(c0, +1), e1 = extremum_of(c1, +1);
-  const Measured p0 = of_star(g0), p1 = of_star(g1);
+  // phi* from the fit where its data accept it; else from the data about the peak, where a model
+  // over the whole phi range would put the vertex off it (a peak sharper than the cubic).
+  const auto position = [](const results::FitGroup& g) {
+    return fit_misses_its_data(g) ? local_extreme_position(curve_of(g), +1) : of_star(g);
+  };
+  const Measured p0 = position(g0), p1 = position(g1);
   std::string all;
   for (const auto& [eps, g] : it->second)
-    all += fmt::format("{}eps_bar {}: {}", all.empty() ? "" : "; ", eps, show(of_star(*g)));
+    all += fmt::format("{}eps_bar {}: {}{}", all.empty() ? "" : "; ", eps, show(position(*g)),
+                       fit_misses_its_data(*g) ? fmt::format(" (about the peak: the fit misses its data, chi2/dof = {:.3g})", *g->chi2_per_dof) : "");
   Verdict v{2, s, "phi* at Ca = 0.9: " + all,
             fmt::format("phi* (where the data show the maximum, claim 1's rule) at the largest eps_bar against eps_bar = 0 at {:.0f} %: reproduced if significantly higher, "
                         "or if the flux still rises significantly at the largest phi there (phi* beyond the range) while phi* at eps_bar = 0 lies significantly inside it; "
-                        "not reproduced if significantly lower (or falling from the smallest phi); neither where a fit compared misses its data (chi^2 beyond its {:.0f} % quantile: "
-                        "its phi* is the model's); the resolution bias of phi* is not measured and not allowed for",
+                        "not reproduced if significantly lower (or falling from the smallest phi). phi* is the fit's; where its data reject the fit (chi^2 beyond its {:.0f} % quantile) "
+                        "it is the vertex through the highest point and its two neighbours, its interval bootstrapped; the resolution bias of phi* is not measured and not allowed for",
                         100 * confidence, 100 * confidence),
             Outcome::not_resolved, {}, {}};
   if (!e0.shown || !p0.ok()) {
@@ -97,19 +103,6 @@ Verdict optimal_hematocrit_moves(const Judged& j) {
   else if (e1.monotonic) sign = e1.rising ? (compare(p0, c1.x.back()) < 0 ? 1 : 0) : (compare(p0, c1.x.front()) > 0 ? -1 : 0);
   v.measured += e1.monotonic ? fmt::format(" (eps_bar {}: Qc/Q0 still {} at the end of the phi range)", eps1, e1.rising ? "rising" : "falling") : "";
   v.outcome = sign > 0 ? Outcome::reproduced : sign < 0 ? Outcome::not_reproduced : Outcome::not_resolved;
-  std::string missed;
-  for (const auto& [eps, g] : {std::pair{0.0, &g0}, std::pair{eps1, &g1}})
-    if ((g == &g0 || e1.shown) && fit_misses_its_data(*g))
-      missed += fmt::format("{}eps_bar {} (chi2/dof = {:.3g} on {} dof)", missed.empty() ? "" : ", ", eps, *g->chi2_per_dof,
-                            g->data.size() - g->coefficients.size());
-  if (!missed.empty()) {
-    v.measured += "; the fit misses its data at " + missed;
-    v.would_change = "a fit that follows the data about the peak, or hematocrits closer together there";
-    if (v.outcome != Outcome::not_resolved)
-      v.would_change += fmt::format(" (this fit's phi* would read {})", v.outcome == Outcome::reproduced ? "reproduced" : "not reproduced");
-    v.outcome = Outcome::not_resolved;
-    return v;
-  }
   if (sign == 0 && e1.shown && p1.ok()) {
     const Measured d = difference(p1, p0);
     v.would_change = fmt::format("the shift {} would need {}", show(d),

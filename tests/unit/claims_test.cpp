@@ -8,6 +8,7 @@
 #include <cmath>
 #include <fstream>
 #include <functional>
+#include <random>
 #include <sstream>
 
 #include "claims/claims.hpp"
@@ -210,30 +211,56 @@ TEST(ClaimTwo, NotResolvedWhenTheShiftIsWithinTheInterval) {
   EXPECT_EQ(v.outcome, Outcome::not_resolved) << v.measured;
 }
 
-// A peak sharper than the cubic can follow: the fit's phi* is the model's, and falls as it
-// would on a good fit, but gives no verdict.
-TEST(ClaimTwo, AFitThatMissesItsDataGivesNoVerdict) {
+// A peak sharper than the cubic can follow (a tent, at phi = 0.3 without adhesion and 0.22 at
+// the largest eps_bar): the cubic misses the data (chi^2/dof in the hundreds), and phi* comes
+// from the data about the peak, 0.3 and 0.2125 (the vertex through the highest point and its
+// neighbours; 0.213 at the study's hematocrits); it falls, as the cubic's would on a curve it follows.
+TEST(ClaimTwo, WhereTheFitMissesTheDataPhiStarIsPlacedByTheDataAboutThePeak) {
   Sweep s = moving(0.22);
   s.shape = [](double phi, double phi_star, double q_star) { return q_star * (1 - std::abs(phi - phi_star) / 0.3); };
   const Evidence e = of_flux(s);
+  for (const results::FitGroup& g : e.flux_fit.groups) EXPECT_TRUE(fit_misses_its_data(g));
   const Verdict v = judged(e, 2);
-  EXPECT_EQ(v.outcome, Outcome::not_resolved) << v.measured;
-  EXPECT_NE(v.measured.find("the fit misses its data at eps_bar 0"), std::string::npos) << v.measured;
-  EXPECT_NE(v.would_change.find("a fit that follows the data about the peak"), std::string::npos) << v.would_change;
-  EXPECT_EQ(judged(of_flux(moving(0.22)), 2).outcome, Outcome::not_reproduced);  // on the model's own shape
+  EXPECT_EQ(v.outcome, Outcome::not_reproduced) << v.measured;
+  EXPECT_NE(v.measured.find("eps_bar 0: 0.3 "), std::string::npos) << v.measured;
+  EXPECT_NE(v.measured.find("eps_bar 220.91: 0.21"), std::string::npos) << v.measured;
+  EXPECT_NE(v.measured.find("about the peak: the fit misses its data"), std::string::npos) << v.measured;
+  EXPECT_EQ(judged(of_flux(moving(0.22)), 2).outcome, Outcome::not_reproduced);  // the cubic's own shape
 }
 
-// Two points are no curve: neither a maximum nor monotonic, however far apart.
-TEST(Extremum, TwoPointsShowNeitherAMaximumNorAMonotonicCurve) {
-  const Curve two{{0.1, 0.4}, {{0.13, 0.001, 3}, {0.21, 0.001, 3}}};
-  const Extremum e = extremum_of(two, +1);
-  EXPECT_FALSE(e.shown);
-  EXPECT_FALSE(e.monotonic);
-  Curve three = two;
-  three.x.push_back(0.46);
-  three.y.push_back({0.25, 0.001, 3});
-  EXPECT_TRUE(extremum_of(three, +1).monotonic);
-  EXPECT_TRUE(extremum_of(three, +1).rising);
+// The local position's interval covers the true peak at least as often as it says: a parabola
+// peaking at 0.33 sampled at the study's seven hematocrits by four seeds a point (noise 0.01 a
+// seed, each point's error from its seeds' spread, 3 dof). (The vertex's propagated error
+// alone, without the bootstrap, covered 84 %.)
+TEST(LocalExtremePosition, ItsIntervalCoversThePeakAtLeastAtItsConfidence) {
+  std::mt19937 rng(7);
+  std::normal_distribution<double> noise(0.0, 0.01);
+  const std::vector<double> x{0.1, 0.2, 0.3, 0.35, 0.4, 0.43, 0.46};
+  int covered = 0;
+  constexpr int trials = 400;
+  for (int draw = 0; draw < trials; ++draw) {
+    Curve c;
+    c.x = x;
+    for (const double phi : x) {
+      double sum = 0, sq = 0;
+      for (int k = 0; k < 4; ++k) {
+        const double y = parabola(phi, 0.33, 0.3) + noise(rng);
+        sum += y;
+        sq += y * y;
+      }
+      const double mean = sum / 4, sd = std::sqrt((sq - 4 * mean * mean) / 3);
+      c.y.push_back({mean, sd / 2, 3});
+    }
+    const Measured p = local_extreme_position(c, +1);
+    ASSERT_TRUE(p.ok());
+    const Interval i = interval(p);
+    covered += i.lo <= 0.33 && 0.33 <= i.hi;
+  }
+  EXPECT_GE(covered, 0.94 * trials) << covered << " of " << trials;
+  // Exact data: the vertex itself, to rounding.
+  Curve exact{x, {}};
+  for (const double phi : x) exact.y.push_back({parabola(phi, 0.33, 0.3), 1e-9, 3});
+  EXPECT_NEAR(local_extreme_position(exact, +1).mean, 0.33, 1e-9);
 }
 
 TEST(FitMissesItsData, WhenChiSquaredPassesItsQuantile) {
