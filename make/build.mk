@@ -24,6 +24,10 @@ else
 build: ;
 endif
 
+# A stage's binary is made by the build. Products depend on the stage that makes them (fits,
+# plots, the judge: seconds to redo), so new code remakes them; runs do not (order-only).
+$(BIN)/rbc-%: | build ;
+
 test: build
 	cmake --build $(BUILD) -j $(JOBS)
 	cd $(BUILD) && ctest --output-on-failure -j $(JOBS)   # ends with the suite's time by label

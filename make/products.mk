@@ -11,23 +11,23 @@ $(FIGURES:%=figure-%): figure-%: $(FIG_DIR)/%.pdf
 
 # Fits (rbc-fit): of a study's averages, rebuilt when any of them changes.
 fits: $(WORK)/fits/table1.json
-$(WORK)/fits/table1.json: study/seed/table1.toml | build
+$(WORK)/fits/table1.json: study/seed/table1.toml $(BIN)/rbc-fit | build
 	@mkdir -p $(WORK)/fits
 	$(Q)$(BIN)/rbc-fit table1 $< -o $@ --overwrite
-$(FITS_DIR)/%-hematocrit.json: $$(call case_files,avg.json,$$*) | build
+$(FITS_DIR)/%-hematocrit.json: $$(call case_files,avg.json,$$*) $(BIN)/rbc-fit | build
 	@mkdir -p $(FITS_DIR)
-	$(Q)$(BIN)/rbc-fit hematocrit $^ -o $@ --overwrite
-$(FITS_DIR)/%-viscosity.json: $$(call case_files,avg.json,$$*) | build
+	$(Q)$(BIN)/rbc-fit hematocrit $(filter %.json,$^) -o $@ --overwrite
+$(FITS_DIR)/%-viscosity.json: $$(call case_files,avg.json,$$*) $(BIN)/rbc-fit | build
 	@mkdir -p $(FITS_DIR)
-	$(Q)$(BIN)/rbc-fit viscosity $^ -o $@ --overwrite
-$(FITS_DIR)/%-adhesion.json: $(FITS_DIR)/%-hematocrit.json | build
+	$(Q)$(BIN)/rbc-fit viscosity $(filter %.json,$^) -o $@ --overwrite
+$(FITS_DIR)/%-adhesion.json: $(FITS_DIR)/%-hematocrit.json $(BIN)/rbc-fit | build
 	$(Q)$(BIN)/rbc-fit adhesion $< -o $@ --overwrite
 
 # The seed's claims (docs/design.md): validation.md is the product of the study that declares
 # it (it reads the fits and runs of the studies it names); the report draws every figure beside it.
 validate: $(FIG_DIR)/index.html
 $(FIG_DIR)/index.html: $(FIG_DIR)/validation.md $(FIG_DIR)/figures.txt $(WORK)/fits/table1.json \
-                       $(FIG_DIR)/cost.md | build
+                       $(FIG_DIR)/cost.md $(BIN)/rbc-report | build
 	$(Q)$(BIN)/rbc-report --profile $(PROFILE) --validation $< --table1 $(WORK)/fits/table1.json \
 	  --cost $(FIG_DIR)/cost.md -o $@ --overwrite $(FIGURES)
 	@echo "report: $@ (the claims: $<)"

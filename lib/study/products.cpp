@@ -97,6 +97,7 @@ Expanded expand_command(const std::string& study, const Product& p, const std::s
     placeholder(study, c.substr(k + 1, close - k - 1), where, e);
     k = close;
   }
+  e.prerequisites.push_back("$(BIN)/" + stage);  // new code remakes the product
   return e;
 }
 

@@ -421,7 +421,8 @@ TEST(MakeFigures, VerdictsReadTheRunsFinishedSoFarAndRunNothing) {
 }
 
 // On a tree of finished runs (every case's files in place, newer than its scene), `make -n` of
-// any study's products or any figure plans no simulation: each product reads the runs it names.
+// any study's products or any figure plans no simulation, even with a newer simulator: each
+// product reads the runs it names. A newer judge remakes the claims table.
 TEST(MakeFigures, OnFinishedRunsNoProductPlansASimulation) {
   const fs::path work = fresh_work("rbc_make_no_rerun");
   const std::string make = smoke_make(work);
@@ -452,9 +453,24 @@ TEST(MakeFigures, OnFinishedRunsNoProductPlansASimulation) {
     if (f != "tradeoff" && f != "adhesion-range") goals.push_back("figure-" + f);
   for (const std::string& goal : goals) {
     const std::string log = (work / "plan.log").string();
-    EXPECT_EQ(std::system((make + "-n " + goal + " > '" + log + "' 2>&1").c_str()), 0) << goal << "\n" << read(log);
+    // (-W: as if the simulator were newer than every run: new code reruns no finished case)
+    EXPECT_EQ(std::system((make + "-n -W '" RBC_BUILD_DIR "/bin/rbc-simulate' " + goal + " > '" + log + "' 2>&1").c_str()), 0)
+        << goal << "\n" << read(log);
     const std::string plan = read(log);
     EXPECT_EQ(plan.find("bin/rbc-simulate "), std::string::npos) << goal << " plans a simulation:\n" << plan.substr(0, 2000);
+  }
+  // A claims table newer than its fit and runs stands, until its judge is newer.
+  std::this_thread::sleep_for(std::chrono::milliseconds(10));
+  fs::create_directories(work / "fits" / "smoke");
+  fs::create_directories(work / "figures" / "smoke");
+  std::ofstream(work / "fits" / "smoke" / "hematocrit-peak-hematocrit.json") << "x";
+  std::this_thread::sleep_for(std::chrono::milliseconds(10));
+  std::ofstream(work / "figures" / "smoke" / "hematocrit-peak.md") << "x";
+  const std::string log = (work / "plan.log").string();
+  for (const bool newer_judge : {false, true}) {
+    const std::string what_if = newer_judge ? "-W '" RBC_BUILD_DIR "/bin/rbc-validate' " : "";
+    ASSERT_EQ(std::system((make + "-n " + what_if + "study-hematocrit-peak > '" + log + "' 2>&1").c_str()), 0) << read(log);
+    EXPECT_EQ(read(log).find("bin/rbc-validate ") != std::string::npos, newer_judge) << read(log);
   }
   fs::remove_all(work);
 }
