@@ -1,11 +1,10 @@
 #include "claims/curve.hpp"
 
-#include <algorithm>
-#include <cmath>
-
 #include <gsl/gsl_randist.h>
 #include <gsl/gsl_rng.h>
 
+#include <algorithm>
+#include <cmath>
 #include <memory>
 
 #include "claims/select.hpp"
