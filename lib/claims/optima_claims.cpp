@@ -77,22 +77,21 @@ Verdict optimal_hematocrit_moves(const Judged& j) {
   const double eps1 = it->second.rbegin()->first;
   const Curve c0 = curve_of(g0), c1 = curve_of(g1);
   const Extremum e0 = extremum_of(c0, +1), e1 = extremum_of(c1, +1);
-  // phi* from the fit where its data accept it; else from the data about the peak, where a model
-  // over the whole phi range would put the vertex off it (a peak sharper than the cubic).
-  const auto position = [](const results::FitGroup& g) {
-    return fit_misses_its_data(g) ? local_extreme_position(curve_of(g), +1) : of_star(g);
-  };
-  const Measured p0 = position(g0), p1 = position(g1);
+  // phi* where the data peak, not the fit's vertex: a peak sharper than the cubic puts that vertex
+  // off the data, and where the points' errors differ tenfold (precise dilute points, scattered
+  // locked aggregates) the model's shape sets it more than the points about the peak do.
+  const Measured p0 = local_extreme_position(c0, +1), p1 = local_extreme_position(c1, +1);
   std::string all;
-  for (const auto& [eps, g] : it->second)
-    all += fmt::format("{}eps_bar {}: {}{}", all.empty() ? "" : "; ", eps, show(position(*g)),
-                       fit_misses_its_data(*g) ? fmt::format(" (about the peak: the fit misses its data, chi2/dof = {:.3g})", *g->chi2_per_dof) : "");
-  Verdict v{2, s, "phi* at Ca = 0.9: " + all,
+  for (const auto& [eps, g] : it->second) {
+    all += fmt::format("{}eps_bar {}: {}", all.empty() ? "" : "; ", eps, show(local_extreme_position(curve_of(*g), +1)));
+    if (fit_misses_its_data(*g)) all += fmt::format(" (the fit misses these data: chi2/dof = {:.3g})", *g->chi2_per_dof);
+  }
+  Verdict v{2, s, fmt::format("phi* at Ca = {} (where the data peak): {}", c.claim2_capillary, all),
             fmt::format("phi* (where the data show the maximum, claim 1's rule) at the largest eps_bar against eps_bar = 0 at {:.0f} %: reproduced if significantly higher, "
                         "or if the flux still rises significantly at the largest phi there (phi* beyond the range) while phi* at eps_bar = 0 lies significantly inside it; "
-                        "not reproduced if significantly lower (or falling from the smallest phi). phi* is the fit's; where its data reject the fit (chi^2 beyond its {:.0f} % quantile) "
-                        "it is the vertex through the highest point and its two neighbours, its interval bootstrapped; the resolution bias of phi* is not measured and not allowed for",
-                        100 * confidence, 100 * confidence),
+                        "not reproduced if significantly lower (or falling from the smallest phi). phi* is where the data peak: the vertex of the parabola through the highest inner point and its two neighbours, "
+                        "its interval bootstrapped (not the fit's vertex, which the model's shape sets); the resolution bias of phi* is not measured and not allowed for",
+                        100 * confidence),
             Outcome::not_resolved, {}, {}};
   if (!e0.shown || !p0.ok()) {
     v.would_change = "a maximum shown at eps_bar = 0 (claim 1)";

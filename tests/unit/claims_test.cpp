@@ -212,10 +212,10 @@ TEST(ClaimTwo, NotResolvedWhenTheShiftIsWithinTheInterval) {
 }
 
 // A peak sharper than the cubic can follow (a tent, at phi = 0.3 without adhesion and 0.22 at
-// the largest eps_bar): the cubic misses the data (chi^2/dof in the hundreds), and phi* comes
-// from the data about the peak, 0.3 and 0.2125 (the vertex through the highest point and its
+// the largest eps_bar): the cubic misses the data (chi^2/dof in the hundreds); phi* comes from
+// the data about the peak, 0.3 and 0.2125 (the vertex through the highest point and its
 // neighbours; 0.213 at the study's hematocrits); it falls, as the cubic's would on a curve it follows.
-TEST(ClaimTwo, WhereTheFitMissesTheDataPhiStarIsPlacedByTheDataAboutThePeak) {
+TEST(ClaimTwo, PhiStarIsWhereTheDataPeakNotWhereTheCubicPutsIt) {
   Sweep s = moving(0.22);
   s.shape = [](double phi, double phi_star, double q_star) { return q_star * (1 - std::abs(phi - phi_star) / 0.3); };
   const Evidence e = of_flux(s);
@@ -224,7 +224,7 @@ TEST(ClaimTwo, WhereTheFitMissesTheDataPhiStarIsPlacedByTheDataAboutThePeak) {
   EXPECT_EQ(v.outcome, Outcome::not_reproduced) << v.measured;
   EXPECT_NE(v.measured.find("eps_bar 0: 0.3 "), std::string::npos) << v.measured;
   EXPECT_NE(v.measured.find("eps_bar 220.91: 0.21"), std::string::npos) << v.measured;
-  EXPECT_NE(v.measured.find("about the peak: the fit misses its data"), std::string::npos) << v.measured;
+  EXPECT_NE(v.measured.find("(the fit misses these data"), std::string::npos) << v.measured;
   EXPECT_EQ(judged(of_flux(moving(0.22)), 2).outcome, Outcome::not_reproduced);  // the cubic's own shape
 }
 
