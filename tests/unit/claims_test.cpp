@@ -228,15 +228,15 @@ TEST(ClaimTwo, PhiStarIsWhereTheDataPeakNotWhereTheCubicPutsIt) {
   EXPECT_EQ(judged(of_flux(moving(0.22)), 2).outcome, Outcome::not_reproduced);  // the cubic's own shape
 }
 
-// The local position's interval covers the true peak at least as often as it says: a parabola
-// peaking at 0.33 sampled at the study's seven hematocrits by four seeds a point (noise 0.01 a
+// The local position's and value's intervals cover the true peak at least as often as they
+// say: a parabola peaking at 0.33 (at 0.3) sampled at the study's seven hematocrits by four seeds a point (noise 0.01 a
 // seed, each point's error from its seeds' spread, 3 dof). (The vertex's propagated error
 // alone, without the bootstrap, covered 84 %.)
-TEST(LocalExtremePosition, ItsIntervalCoversThePeakAtLeastAtItsConfidence) {
+TEST(LocalExtreme, ItsIntervalsCoverThePeakAtLeastAtTheirConfidence) {
   std::mt19937 rng(7);
   std::normal_distribution<double> noise(0.0, 0.01);
   const std::vector<double> x{0.1, 0.2, 0.3, 0.35, 0.4, 0.43, 0.46};
-  int covered = 0;
+  int covered = 0, covered_value = 0;
   constexpr int trials = 400;
   for (int draw = 0; draw < trials; ++draw) {
     Curve c;
@@ -251,16 +251,19 @@ TEST(LocalExtremePosition, ItsIntervalCoversThePeakAtLeastAtItsConfidence) {
       const double mean = sum / 4, sd = std::sqrt((sq - 4 * mean * mean) / 3);
       c.y.push_back({mean, sd / 2, 3});
     }
-    const Measured p = local_extreme_position(c, +1);
-    ASSERT_TRUE(p.ok());
-    const Interval i = interval(p);
-    covered += i.lo <= 0.33 && 0.33 <= i.hi;
+    const LocalExtreme e = local_extreme(c, +1);
+    ASSERT_TRUE(e.at.ok() && e.value.ok());
+    const Interval at = interval(e.at), value = interval(e.value);
+    covered += at.lo <= 0.33 && 0.33 <= at.hi;
+    covered_value += value.lo <= 0.3 && 0.3 <= value.hi;
   }
   EXPECT_GE(covered, 0.94 * trials) << covered << " of " << trials;
+  EXPECT_GE(covered_value, 0.94 * trials) << covered_value << " of " << trials;
   // Exact data: the vertex itself, to rounding.
   Curve exact{x, {}};
   for (const double phi : x) exact.y.push_back({parabola(phi, 0.33, 0.3), 1e-9, 3});
-  EXPECT_NEAR(local_extreme_position(exact, +1).mean, 0.33, 1e-9);
+  EXPECT_NEAR(local_extreme(exact, +1).at.mean, 0.33, 1e-9);
+  EXPECT_NEAR(local_extreme(exact, +1).value.mean, 0.3, 1e-9);
 }
 
 TEST(FitMissesItsData, WhenChiSquaredPassesItsQuantile) {
@@ -322,6 +325,22 @@ TEST(ClaimThree, NotResolvedWhenTheFitMissesItsFourEnergies) {
   EXPECT_EQ(v.outcome, Outcome::not_resolved) << v.measured;
   EXPECT_NE(v.measured.find("the fit misses its data"), std::string::npos) << v.measured;
   EXPECT_NE(v.would_change.find("a fit that follows the data about the peak at 2 Ca"), std::string::npos) << v.would_change;
+}
+
+// The maxima judged are where the data peak: for tent-shaped Q_c/Q_0(phi) (peaked at phi = 0.3,
+// a measured point) the peak itself, 0.331 at eps_bar = 73.63, which the cubic's maximum
+// undershoots.
+TEST(ClaimThree, ItsMaximaAreWhereTheDataPeak) {
+  Sweep s = adhesive({{9.0, 53.0}, {25.0, 120.0}});
+  s.shape = [](double phi, double phi_star, double q_star) { return q_star * (1 - std::abs(phi - phi_star) / 0.3); };
+  const Evidence e = of_flux(s);
+  const Verdict v = judged(e, 3);
+  EXPECT_NE(v.measured.find("73.63: 0.331"), std::string::npos) << v.measured;
+  for (const results::FitGroup& g : e.flux_fit.groups)
+    if (g.key.case_.adhesion_energy == 73.63 && g.extreme) {
+      EXPECT_LT(g.extreme->mean, 0.325);
+    }
+  EXPECT_EQ(v.outcome, Outcome::reproduced) << v.measured;
 }
 
 TEST(ClaimThree, NotReproducedWhenTheOptimumFallsWithCa) {
