@@ -50,9 +50,11 @@ progress: | build
 # The claims judged on the runs finished so far (in runs/ or the archive), with nothing run: the
 # answer of a study that runs over days, as it stands. Its fits and tables go to
 # fits/PROFILE/so-far and figures/PROFILE/so-far, apart from the complete study's; a claim study
-# with no finished run yet is left out.
+# one of whose studies ($(s)_READS) has no finished run yet is left out.
+so_far_ready = $(if $(strip $(foreach r,$($(1)_READS),$(if $(call study_cases,$(r)),,$(r)))),,yes)
 verdicts: | build
 	@$(MAKE) --no-print-directory SO_FAR=1 so-far-verdicts
-so-far-verdicts: $(FIG_DIR)/validation.md $(foreach s,$(CLAIM_STUDIES),$(if $(call study_cases,$(s)),$(FIG_DIR)/$(s).md))
-	@echo "verdicts on the runs finished so far: $^"
+so-far-verdicts: $(if $(call so_far_ready,flux-hematocrit),$(FIG_DIR)/validation.md) \
+                 $(foreach s,$(CLAIM_STUDIES),$(if $(call so_far_ready,$(s)),$(FIG_DIR)/$(s).md))
+	@$(if $^,echo "verdicts on the runs finished so far: $^",echo "verdicts: no claim's studies have finished runs yet (make progress PROFILE=$(PROFILE))" >&2; exit 1)
 .PHONY: verdicts so-far-verdicts

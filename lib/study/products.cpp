@@ -21,6 +21,7 @@ const std::set<std::string>& product_stages() {
 struct Expanded {
   std::string recipe;                      ///< the command with Make references in place
   std::vector<std::string> prerequisites;  ///< secondary-expansion text ($$)
+  std::set<std::string> studies;           ///< the studies whose runs or fits it reads
 };
 
 // "a:b:c" -> {"a", "b", "c"}
@@ -53,8 +54,10 @@ void placeholder(const std::string& study, const std::string& inner, const std::
     // not a substitution reference, whose ':' would read as a rule's in a prerequisite)
     const char* file = name == "averages" ? "avg.json" : name == "extracts" ? "extract.h5" : "field.h5";
     both(fmt::format("call case_files,{},{}", file, other(1)));
+    e.studies.insert(other(1));
   } else if (name == "finished" && part.size() == 1) {
     both("call finished_runs," + study);
+    e.studies.insert(study);
   } else if (name == "failed" && part.size() == 1) {
     e.recipe += fmt::format("$(if $(call failed_runs,{0}),--failed $(call failed_runs,{0}))", study);
   } else if (name == "fit" && (part.size() == 2 || part.size() == 3)) {
@@ -63,6 +66,7 @@ void placeholder(const std::string& study, const std::string& inner, const std::
     if (kind != "hematocrit" && kind != "adhesion" && kind != "viscosity")
       fail(where + ": {fit:" + kind + "}: a study's fits are hematocrit, adhesion and viscosity");
     const std::string file = fmt::format("{}-{}.json", s, kind);
+    e.studies.insert(s);
     e.recipe += "$(FITS_DIR)/" + file;
     e.prerequisites.push_back("$$(FITS_DIR)/" + file);
   } else if (name == "file" && part.size() == 2 && !part[1].empty()) {
@@ -178,14 +182,22 @@ std::string product_rules(const std::string& study, const std::vector<Product>& 
   // A study that declares nothing makes its runs' averages.
   if (products.empty()) paths = fmt::format(" $(addsuffix /avg.json,$({}_CASES))", study);
   std::string text = fmt::format("{}_PRODUCTS :={}\nstudy-{}: $({}_PRODUCTS)\n", study, paths, study, study);
+  std::set<std::string> reads;
   for (const Product& p : products) {
     const Expanded e = expand_command(study, p, "study " + study + ", product " + p.output);
+    reads.insert(e.studies.begin(), e.studies.end());
     std::string prerequisites;
     for (const std::string& q : e.prerequisites) prerequisites += " " + q;
     for (const std::string& n : p.needs) prerequisites += " " + product_path(n);
     for (const std::string& f : p.reads) prerequisites += " " + f;
     text += fmt::format("{}:{} | build\n\t@mkdir -p $(FIG_DIR) $(FITS_DIR)\n\t$(Q){} --overwrite\n", product_path(p.output),
                         prerequisites, e.recipe);
+  }
+  // The studies its products read (make verdicts makes a product only where each has a finished run).
+  if (!reads.empty()) {
+    text += study + "_READS :=";
+    for (const std::string& r : reads) text += " " + r;
+    text += "\n";
   }
   return text;
 }

@@ -381,22 +381,43 @@ TEST(MakeFigures, UnknownProfilesFiguresAndStudiesAreRefusedBeforeAnyBuild) {
 }
 
 // make verdicts judges the claims on the runs finished so far and runs nothing: where two of
-// flux-hematocrit's cases have finished, its fit reads those two alone, and the tables go to
-// figures/smoke/so-far, apart from the complete study's.
+// flux-hematocrit's cases and one of each study its claims table reads have finished, its fit
+// reads its finished ones alone, and the tables go to figures/smoke/so-far, apart from the
+// complete study's. With none finished it says so in one line and fails.
 TEST(MakeFigures, VerdictsReadTheRunsFinishedSoFarAndRunNothing) {
   const fs::path work = fresh_work("rbc_make_verdicts");
   const std::string make = smoke_make(work);
   ASSERT_EQ(std::system((make + "-n study-poiseuille > '" + (work / "expand.log").string() + "' 2>&1").c_str()), 0)
       << read(work / "expand.log");
-  // The study's first two cases, from its fragment (flux-hematocrit_CASES := DIR DIR ...).
-  std::istringstream fragment(read(work / "runs" / "smoke" / "flux-hematocrit.mk"));
+  // A study's cases, from its fragment (NAME_CASES := DIR DIR ...).
+  const auto cases_of = [&](const std::string& study) {
+    std::istringstream fragment(read(work / "runs" / "smoke" / (study + ".mk")));
+    std::vector<std::string> names;
+    for (std::string line; std::getline(fragment, line);)
+      if (line.starts_with(study + "_CASES := ")) {
+        std::istringstream dirs(line.substr(line.find("= ") + 2));
+        for (std::string dir; dirs >> dir;) names.push_back(fs::path(dir).filename().string());
+      }
+    return names;
+  };
+  // Finished: two of flux-hematocrit's cases and one of each other study its claims table reads.
+  const std::vector<std::string> flux = cases_of("flux-hematocrit");
+  ASSERT_GE(flux.size(), 2u);
+  std::set<std::string> done{flux[0], flux[1]};
+  for (const char* other : {"flux-hematocrit-lambda10", "concentration-dense", "viscosity-capillary"}) {
+    const std::vector<std::string> names = cases_of(other);
+    ASSERT_FALSE(names.empty()) << other;
+    done.insert(names.front());
+  }
   std::vector<fs::path> finished;
-  for (std::string line; std::getline(fragment, line);)
-    if (line.starts_with("flux-hematocrit_CASES := ")) {
-      std::istringstream names(line.substr(line.find("= ") + 2));
-      for (std::string dir; names >> dir && finished.size() < 2;) finished.push_back(work / "runs" / "smoke" / fs::path(dir).filename());
-    }
-  ASSERT_EQ(finished.size(), 2u);
+  for (const std::string& name : done) finished.push_back(work / "runs" / "smoke" / name);
+  const auto in_flux = static_cast<std::size_t>(
+      std::count_if(done.begin(), done.end(), [&](const std::string& n) { return std::find(flux.begin(), flux.end(), n) != flux.end(); }));
+  // Before any run has finished: a one-line reason and a failure, nothing made.
+  const std::string none = (work / "none.log").string();
+  EXPECT_NE(std::system((make + "verdicts > '" + none + "' 2>&1").c_str()), 0);
+  EXPECT_NE(read(none).find("verdicts: no claim's studies have finished runs yet"), std::string::npos) << read(none);
+  EXPECT_FALSE(fs::exists(work / "fits" / "smoke" / "so-far"));
   std::this_thread::sleep_for(std::chrono::milliseconds(10));
   for (const fs::path& c : finished)
     for (const char* f : {"init.h5", "raw.h5", "avg.json"}) std::ofstream(c / f) << "x";
@@ -412,8 +433,9 @@ TEST(MakeFigures, VerdictsReadTheRunsFinishedSoFarAndRunNothing) {
     fitted = true;
     std::size_t files = 0;
     for (std::size_t at = line.find("avg.json"); at != std::string::npos; at = line.find("avg.json", at + 1)) ++files;
-    EXPECT_EQ(files, 2u) << line;
-    for (const fs::path& c : finished) EXPECT_NE(line.find(c.filename().string() + "/avg.json"), std::string::npos) << line;
+    EXPECT_EQ(files, in_flux) << line;
+    EXPECT_NE(line.find(flux[0] + "/avg.json"), std::string::npos) << line;
+    EXPECT_NE(line.find(flux[1] + "/avg.json"), std::string::npos) << line;
     EXPECT_NE(line.find("so-far"), std::string::npos) << line;
   }
   EXPECT_TRUE(fitted) << plan.substr(0, 2000);

@@ -42,6 +42,8 @@ command = "rbc-plot t {fit:hematocrit} {fit:other:adhesion} {extracts} {fields:o
                    "$$(call case_files,extract.h5,s) $$(call case_files,field.h5,other) figures/t.gp $$(PROFILE_FILE) $(BIN)/rbc-plot $(FIG_DIR)/t.md figures/shared.gp | build\n"),
             std::string::npos) << r;
   EXPECT_NE(r.find("--script figures/t.gp --profile $(PROFILE) --accuracy $(PROFILE_FILE) -o $@ --overwrite"), std::string::npos) << r;
+  // The studies its products read: its own (averages, extracts, a fit) and the ones named.
+  EXPECT_NE(r.find("s_READS := other s\n"), std::string::npos) << r;
 }
 
 TEST(Products, FinishedAndFailedRunsAreReadApart) {
