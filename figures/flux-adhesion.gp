@@ -1,6 +1,7 @@
 # Seed Fig. 5: the maximal cell flux over phi against the adhesion energy (log axis), one curve
-# per Ca: points are the maxima of the optimal-hematocrit fits (error bars: their errors),
-# lines the quadratic in ln eps_bar, open circles eps_bar* (horizontal bars: its error).
+# per Ca: points are the maxima over phi where the data peak (rbc-fit hematocrit's
+# data_extreme; error bars: their bootstrapped errors), lines the quadratic in ln eps_bar
+# through them (rbc-fit adhesion), open circles eps_bar* (horizontal bars: its error).
 # eps_bar = 0 is drawn at a quarter of the smallest positive eps_bar, labelled 0.
 # Variables from rbc-plot: table, fit_table, curves, curve_labels, min_positive_x; figure_title
 # from a script that loads this one (adhesion-range.gp).

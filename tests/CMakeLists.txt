@@ -46,7 +46,7 @@ rbc_test(unit_suspension unit unit/suspension_test.cpp)
 rbc_test(unit_contact unit unit/contact_test.cpp)
 rbc_test(unit_placement unit unit/placement_test.cpp)
 rbc_test(unit_clusters unit unit/clusters_test.cpp)
-rbc_test(unit_fit unit unit/fit_test.cpp unit/optimum_fit_file_test.cpp unit/tradeoff_test.cpp unit/profile_choice_test.cpp)
+rbc_test(unit_fit unit unit/fit_test.cpp unit/data_extreme_test.cpp unit/optimum_fit_file_test.cpp unit/tradeoff_test.cpp unit/profile_choice_test.cpp)
 set(unit_claims_LIB rbc_claims rbc_fit)
 rbc_test(unit_claims unit unit/significance_test.cpp unit/claims_test.cpp)
 target_compile_definitions(unit_claims PRIVATE RBC_SOURCE_DIR="${CMAKE_SOURCE_DIR}")  # study/seed/claims.toml

@@ -1,12 +1,7 @@
 #include "claims/curve.hpp"
 
-#include <gsl/gsl_randist.h>
-#include <gsl/gsl_rng.h>
-
 #include <algorithm>
 #include <cmath>
-#include <memory>
-#include <utility>
 
 #include "claims/select.hpp"
 
@@ -65,54 +60,6 @@ Extremum extremum_of(const Curve& c, int kind) {
     }
   }
   return e;
-}
-
-namespace {
-
-// The local vertex of y over x and the parabola's value there (see local_extreme): about the
-// extreme inner point.
-std::pair<double, double> local_vertex(const std::vector<double>& x, const std::vector<double>& y, int kind) {
-  std::size_t b = 1;
-  for (std::size_t i = 2; i + 1 < y.size(); ++i)
-    if (kind * y[i] > kind * y[b]) b = i;
-  const double d1 = (y[b] - y[b - 1]) / (x[b] - x[b - 1]), d2 = (y[b + 1] - y[b]) / (x[b + 1] - x[b]);
-  const double c2 = (d2 - d1) / (x[b + 1] - x[b - 1]);
-  if (kind * c2 >= 0) return {x[b], y[b]};
-  const double at = (x[b - 1] + x[b]) / 2 - d1 / (2 * c2);
-  return {at, y[b - 1] + d1 * (at - x[b - 1]) + c2 * (at - x[b - 1]) * (at - x[b])};
-}
-
-}  // namespace
-
-LocalExtreme local_extreme(const Curve& c, int kind) {
-  const std::size_t n = c.y.size();
-  if (n < 3) return {};
-  std::vector<double> y;
-  for (const Measured& p : c.y) {
-    if (!p.ok()) return {};
-    y.push_back(p.mean);
-  }
-  const auto [at, value] = local_vertex(c.x, y, kind);
-  // A fixed generator and seed: the same data give the same interval, here and on any machine.
-  const std::unique_ptr<gsl_rng, void (*)(gsl_rng*)> rng(gsl_rng_alloc(gsl_rng_mt19937), gsl_rng_free);
-  gsl_rng_set(rng.get(), 20261224);
-  constexpr int draws = 2000;
-  std::vector<double> redrawn(n), at_draw, value_draw;
-  for (int k = 0; k < draws; ++k) {
-    for (std::size_t i = 0; i < n; ++i) {
-      const Measured& p = c.y[i];
-      redrawn[i] = p.mean + p.err * (std::isfinite(p.dof) ? gsl_ran_tdist(rng.get(), p.dof) : gsl_ran_ugaussian(rng.get()));
-    }
-    const auto [a, v] = local_vertex(c.x, redrawn, kind);
-    at_draw.push_back(a);
-    value_draw.push_back(v);
-  }
-  const auto error = [](std::vector<double>& v) {
-    std::sort(v.begin(), v.end());
-    const auto quantile = [&](double q) { return v[static_cast<std::size_t>(q * (draws - 1))]; };
-    return (quantile(1 - (1 - confidence) / 2) - quantile((1 - confidence) / 2)) / (2 * t_quantile(INFINITY));
-  };
-  return {{at, error(at_draw), INFINITY}, {value, error(value_draw), INFINITY}};
 }
 
 }  // namespace rbc::claims

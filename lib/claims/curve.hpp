@@ -36,17 +36,4 @@ struct Extremum {
 /// kind = +1 for a maximum, -1 for a minimum.
 Extremum extremum_of(const Curve& c, int kind);
 
-/// Where the data put their extreme and its value, with no model over the whole range: the
-/// vertex of the parabola through the extreme inner point and its two neighbours (the point
-/// itself where they do not curve the right way). The errors come from a parametric bootstrap,
-/// the points redrawn from Student's t with their errors and dof and the extreme point chosen
-/// anew each time, so that the choice is in them: the 95 % percentile interval's half-width, as
-/// an error with infinite dof. Over a smooth peak they cover more often than they say
-/// (claims_test); the propagated error of the vertex alone covered 84 % at a nominal 95 %. Not
-/// measured with fewer than three points.
-struct LocalExtreme {
-  Measured at, value;
-};
-LocalExtreme local_extreme(const Curve& c, int kind);
-
 }  // namespace rbc::claims

@@ -18,30 +18,6 @@ namespace {
 
 const std::vector<results::FitGroup>* groups(const results::OptimumFit& fit) { return &fit.groups; }
 
-// The largest Q_c/Q_0 where the data peak (local_extreme), against eps_bar > 0, of the
-// hematocrit groups an adhesion group spans (its key less eps_bar and Re, as the adhesion fit
-// builds it): the fitted cubic's maxima miss sharp peaks and carry its misfit in their errors.
-Curve maxima_of(const results::FitGroup& adhesion_group, const results::OptimumFit& flux_fit) {
-  const nlohmann::json key = results::to_json(adhesion_group.key);
-  std::vector<std::pair<double, Measured>> points;
-  for (const results::FitGroup& g : flux_fit.groups) {
-    if (g.key.case_.adhesion_energy <= 0) continue;
-    results::GroupCase k = g.key;
-    k.spans_adhesion = true;
-    k.case_.adhesion_energy = k.case_.reynolds = 0;
-    if (results::to_json(k) != key) continue;
-    const Measured v = local_extreme(curve_of(g), +1).value;
-    if (v.ok()) points.emplace_back(g.key.case_.adhesion_energy, v);
-  }
-  std::sort(points.begin(), points.end(), [](const auto& a, const auto& b) { return a.first < b.first; });
-  Curve c;
-  for (const auto& [eps, v] : points) {
-    c.x.push_back(eps);
-    c.y.push_back(v);
-  }
-  return c;
-}
-
 int seeds_of(double dof) { return std::isfinite(dof) ? static_cast<int>(dof) + 1 : 1; }
 
 std::string seeds_phrase(int needed) {
@@ -107,10 +83,10 @@ Verdict optimal_hematocrit_moves(const Judged& j) {
   // phi* where the data peak, not the fit's vertex: a peak sharper than the cubic puts that vertex
   // off the data, and where the points' errors differ tenfold (precise dilute points, scattered
   // locked aggregates) the model's shape sets it more than the points about the peak do.
-  const Measured p0 = local_extreme(c0, +1).at, p1 = local_extreme(c1, +1).at;
+  const Measured p0 = of_data_star(g0), p1 = of_data_star(g1);
   std::string all;
   for (const auto& [eps, g] : it->second) {
-    all += fmt::format("{}eps_bar {}: {}", all.empty() ? "" : "; ", eps, show(local_extreme(curve_of(*g), +1).at));
+    all += fmt::format("{}eps_bar {}: {}", all.empty() ? "" : "; ", eps, show(of_data_star(*g)));
     if (fit_misses_its_data(*g)) all += fmt::format(" (the fit misses these data: chi2/dof = {:.3g})", *g->chi2_per_dof);
   }
   Verdict v{2, s, fmt::format("phi* at Ca = {} (where the data peak): {}", c.claim2_capillary, all),
@@ -142,15 +118,15 @@ Verdict optimal_adhesion_exists(const Judged& j) {
   const std::vector<results::FitGroup>* g = groups(j.pooled.adhesion_fit);
   if (!g || g->empty()) return missing(3, s, "no optimal-adhesion fit");
   const analysis::BiasRange& bias = j.runs.bias.flux_ratio;
-  // Whether a peak is shown: on the maxima where the data peak. eps_bar*: the adhesion fit's
-  // (over the cubic's maxima); of a fit its data reject it is the model's, left out of the
-  // comparison, and then the rise over every Ca cannot be shown.
+  // The adhesion fit's data are the maxima where the data peak in phi (fit/optima.hpp): whether
+  // a peak in eps_bar is shown is read on them, eps_bar* is the fit's; of a fit its data reject it
+  // is the model's, left out of the comparison, and then the rise over every Ca cannot be shown.
   std::vector<std::pair<double, Measured>> stars;
   int shown = 0, beyond = 0, monotonic = 0, rejected = 0;
   std::string measured;
   for (const results::FitGroup& x : *g) {
     const double ca = capillary(x);
-    const Curve maxima = maxima_of(x, j.pooled.flux_fit);
+    const Curve maxima = curve_of(x);
     const Extremum e = extremum_of(maxima, +1);
     const Measured star = of_star(x);
     const bool misses = fit_misses_its_data(x);

@@ -4,6 +4,7 @@
 #include <gsl/gsl_cdf.h>
 
 #include <algorithm>
+#include <cmath>
 #include <limits>
 
 #include "results/pool.hpp"
@@ -34,6 +35,14 @@ Measured of_star(const results::FitGroup& group) {
 
 Measured of_extreme(const results::FitGroup& group) {
   return group.extreme ? Measured{group.extreme->mean, group.extreme->stderr_, group.extreme_dof} : Measured{};
+}
+
+Measured of_data_star(const results::FitGroup& group) {
+  return group.data_star ? Measured{group.data_star->mean, group.data_star->stderr_, INFINITY} : Measured{};
+}
+
+Measured of_data_extreme(const results::FitGroup& group) {
+  return group.data_extreme ? Measured{group.data_extreme->mean, group.data_extreme->stderr_, INFINITY} : Measured{};
 }
 
 std::map<double, std::map<double, const results::FitGroup*>> by_ca_eps(const results::OptimumFit& fit) {

@@ -8,6 +8,7 @@
 #include <map>
 #include <stdexcept>
 
+#include "fit/data_extreme.hpp"
 #include "fit/extremum.hpp"
 #include "fit/polynomial_fit.hpp"
 #include "results/optimum_fit_file.hpp"
@@ -86,6 +87,13 @@ FitGroup fit_group(const GroupCase& key, std::vector<FitPoint> points, const std
   FitGroup g;
   g.key = key;
   g.data = points;
+  std::vector<FitPoint> on_axis = points;  // the data on the fitted axis, x or ln x
+  if (log_x)
+    for (FitPoint& p : on_axis) p.x = std::log(p.x);
+  if (const auto d = data_extreme(on_axis, kind)) {
+    g.data_star = log_x ? results::Estimate{std::exp(d->at.mean), std::exp(d->at.mean) * d->at.stderr_, std::nullopt} : d->at;
+    g.data_extreme = d->value;
+  }
   if (points.size() <= powers.size()) {
     g.shape = "too few points";
     return g;
@@ -137,14 +145,14 @@ OptimumFit optimal_adhesion(const OptimumFit& hematocrit_fit) {
   Groups groups;
   for (const FitGroup& g : hematocrit_fit.groups) {
     const double eps = g.key.case_.adhesion_energy;
-    if (eps <= 0 || !g.extreme) continue;
+    if (eps <= 0 || !g.data_extreme) continue;
     GroupCase key = g.key;
     key.spans_adhesion = true;
     key.case_.adhesion_energy = key.case_.reynolds = 0;
-    add(groups, key, {eps, g.extreme->mean, g.extreme->stderr_, {}, std::nullopt, g.extreme_dof});
+    add(groups, key, {eps, g.data_extreme->mean, g.data_extreme->stderr_, {}, std::nullopt, std::numeric_limits<double>::infinity()});
   }
   OptimumFit out{OptimumKind::optimal_adhesion,
-                 "max Qc/Q0 = b0 + b1 x + b2 x^2, x = ln eps_bar (eps_bar > 0, groups with an interior phi*)",
+                 "max Qc/Q0 = b0 + b1 x + b2 x^2, x = ln eps_bar (eps_bar > 0; max Qc/Q0 where the data peak in phi, groups whose highest point is inside the phi range)",
                  {}, {}, {}};
   for (auto& [name, group] : groups) out.groups.push_back(fit_group(group.first, group.second, {0, 1, 2}, +1, true));
   return out;

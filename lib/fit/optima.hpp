@@ -7,10 +7,14 @@
 //                       phi^2]) weighted by the flux errors. The form is exact at phi -> 0 (no
 //                       cells, no cell flux) and makes <v_c>/ubar0 a low-order polynomial in
 //                       phi; the quadratic term only with 5 points or more (2 degrees of
-//                       freedom left). phi* and max Qc/Q0 by the delta method.
+//                       freedom left). phi* and max Qc/Q0 by the delta method; beside them
+//                       where the data peak (fit/data_extreme.hpp).
 //   optimal_adhesion    per (Ca, lambda, numerics), from an optimal_hematocrit fit: the maximal
-//                       Qc/Q0 of groups with an interior optimum against x = ln eps_bar
-//                       (eps_bar > 0), quadratic in x; eps_bar* = exp(x*).
+//                       Qc/Q0 where the data peak, of groups whose highest point is inside the
+//                       phi range, against x = ln eps_bar (eps_bar > 0), quadratic in x;
+//                       eps_bar* = exp(x*). Not the cubic's maxima: Q_c/Q_0 can peak more
+//                       sharply than the cubic follows, and its maximum then lies below the data.
+// Every group records where its data put the extreme too (on the fitted axis, x or ln x).
 //   minimal_viscosity   per (Ca, lambda, phi, numerics), from avg.json files: [eta] against
 //                       ln eps_bar, quadratic; the eps_bar of minimal [eta].
 // The eps_bar fits group over the channel Reynolds number too: Re is a numerical parameter

@@ -1,8 +1,9 @@
 // Figure "flux-adhesion" (the seed's Fig. 5): the maximal Qc/Q0 over phi against eps_bar, one
 // curve per Ca; "adhesion-range" is the same figure over the extended ladder of
-// study/adhesion-range.toml. Points: each group's fitted maximum (rbc-fit hematocrit; groups whose flux has
-// no interior maximum have none and are left out); curves: the quadratic in ln eps_bar of
-// rbc-fit adhesion over its points, with eps_bar* marked where it is interior.
+// study/adhesion-range.toml. Points: each group's maximum where its data peak in phi (rbc-fit
+// hematocrit's data_extreme, fit/data_extreme.hpp; groups whose highest point is an end of the
+// phi range have none and are left out), the values rbc-fit adhesion fits and claim 3 judges;
+// curves: that fit's quadratic in ln eps_bar, with eps_bar* marked where it is interior.
 #include <fmt/format.h>
 
 #include <cmath>
@@ -28,13 +29,13 @@ std::map<std::string, std::string> flux_adhesion_figure(const std::string& name,
   std::map<double, std::vector<std::array<double, 3>>> points;  // Ca -> (eps_bar, max, err)
   double min_positive = 0.0;
   for (const results::FitGroup& g : maxima.groups) {
-    if (!g.extreme) continue;
+    if (!g.data_extreme) continue;
     const double eps = g.key.case_.adhesion_energy;
-    points[g.key.case_.capillary].push_back({eps, g.extreme->mean, g.extreme->stderr_});
+    points[g.key.case_.capillary].push_back({eps, g.data_extreme->mean, g.data_extreme->stderr_});
     if (eps > 0 && (min_positive == 0.0 || eps < min_positive)) min_positive = eps;
   }
   if (points.empty())
-    throw std::invalid_argument("figure " + name + ": no group of the hematocrit fit has an interior maximum");
+    throw std::invalid_argument("figure " + name + ": no group of the hematocrit fit peaks inside its phi range");
   const std::string data_path = dir + "/" + name + ".dat", fit_path = dir + "/" + name + "-fit.dat";
   std::ofstream data(data_path), curves(fit_path);
   data << "# eps_bar, max Qc/Q0, stderr: one block per Ca\n";

@@ -2,7 +2,8 @@
 // The seed's fitted optima (fit/optima.hpp) as types: one group per set of runs that differ only
 // in the fitted variable, with its pooled data points, the fitted polynomial and, for an
 // interior extreme, where it lies and its value. results/optimum_fit_file.hpp reads and writes
-// them.
+// them. Beside the fitted extreme, where the data put theirs (fit/data_extreme.hpp): the claims
+// and the seed's Fig. 5 read that one where a peak is sharper than the model.
 #include <limits>
 #include <optional>
 #include <string>
@@ -52,6 +53,9 @@ struct FitGroup {
   /// point's).
   double star_dof = std::numeric_limits<double>::infinity();
   double extreme_dof = std::numeric_limits<double>::infinity();
+  /// Where the data put the extreme and the observable there (fit/data_extreme.hpp; errors of
+  /// infinite dof): absent with fewer than three points or where an end point is the extreme.
+  std::optional<Estimate> data_star, data_extreme;
 };
 
 /// What rbc-fit records of the command that made a file.

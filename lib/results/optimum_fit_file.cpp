@@ -94,6 +94,8 @@ json to_json(const OptimumFit& fit) {
            {value + "_extreme", optional_estimate(g.extreme)}};
     if (g.star) j[variable + "_star_dof"] = dof_json(g.star_dof);
     if (g.extreme) j[value + "_extreme_dof"] = dof_json(g.extreme_dof);
+    j[variable + "_data_star"] = optional_estimate(g.data_star);
+    j[value + "_data_extreme"] = optional_estimate(g.data_extreme);
     if (!g.coefficients.empty()) j["coefficients"] = g.coefficients;
     if (g.chi2_per_dof) j["chi2_per_dof"] = *g.chi2_per_dof;
     groups.push_back(j);
@@ -150,6 +152,8 @@ OptimumFit optimum_fit_from_json(const json& j, const std::string& origin) {
     out.extreme = g.optional_estimate((value + "_extreme").c_str());
     out.star_dof = dof_of(g, (variable + "_star_dof").c_str());
     out.extreme_dof = dof_of(g, (value + "_extreme_dof").c_str());
+    out.data_star = g.optional_estimate((variable + "_data_star").c_str());
+    out.data_extreme = g.optional_estimate((value + "_data_extreme").c_str());
     fit.groups.push_back(std::move(out));
   }
   if (j.contains("inputs") && j["inputs"].is_array())

@@ -10,7 +10,7 @@
 namespace rbc::results {
 
 /// The layout version of the optima's fit files (a file without the key has version 1's).
-inline constexpr int fit_schema = 2;
+inline constexpr int fit_schema = 3;
 
 /// "optimal_hematocrit", ... as the files name the kind.
 std::string kind_name(OptimumKind kind);

@@ -228,44 +228,6 @@ TEST(ClaimTwo, PhiStarIsWhereTheDataPeakNotWhereTheCubicPutsIt) {
   EXPECT_EQ(judged(of_flux(moving(0.22)), 2).outcome, Outcome::not_reproduced);  // the cubic's own shape
 }
 
-// The local position's and value's intervals cover the true peak at least as often as they
-// say: a parabola peaking at 0.33 (at 0.3) sampled at the study's seven hematocrits by four seeds a point (noise 0.01 a
-// seed, each point's error from its seeds' spread, 3 dof). (The vertex's propagated error
-// alone, without the bootstrap, covered 84 %.)
-TEST(LocalExtreme, ItsIntervalsCoverThePeakAtLeastAtTheirConfidence) {
-  std::mt19937 rng(7);
-  std::normal_distribution<double> noise(0.0, 0.01);
-  const std::vector<double> x{0.1, 0.2, 0.3, 0.35, 0.4, 0.43, 0.46};
-  int covered = 0, covered_value = 0;
-  constexpr int trials = 400;
-  for (int draw = 0; draw < trials; ++draw) {
-    Curve c;
-    c.x = x;
-    for (const double phi : x) {
-      double sum = 0, sq = 0;
-      for (int k = 0; k < 4; ++k) {
-        const double y = parabola(phi, 0.33, 0.3) + noise(rng);
-        sum += y;
-        sq += y * y;
-      }
-      const double mean = sum / 4, sd = std::sqrt((sq - 4 * mean * mean) / 3);
-      c.y.push_back({mean, sd / 2, 3});
-    }
-    const LocalExtreme e = local_extreme(c, +1);
-    ASSERT_TRUE(e.at.ok() && e.value.ok());
-    const Interval at = interval(e.at), value = interval(e.value);
-    covered += at.lo <= 0.33 && 0.33 <= at.hi;
-    covered_value += value.lo <= 0.3 && 0.3 <= value.hi;
-  }
-  EXPECT_GE(covered, 0.94 * trials) << covered << " of " << trials;
-  EXPECT_GE(covered_value, 0.94 * trials) << covered_value << " of " << trials;
-  // Exact data: the vertex itself, to rounding.
-  Curve exact{x, {}};
-  for (const double phi : x) exact.y.push_back({parabola(phi, 0.33, 0.3), 1e-9, 3});
-  EXPECT_NEAR(local_extreme(exact, +1).at.mean, 0.33, 1e-9);
-  EXPECT_NEAR(local_extreme(exact, +1).value.mean, 0.3, 1e-9);
-}
-
 TEST(FitMissesItsData, WhenChiSquaredPassesItsQuantile) {
   results::FitGroup g;
   g.data.resize(7);
@@ -339,6 +301,13 @@ TEST(ClaimThree, ItsMaximaAreWhereTheDataPeak) {
   for (const results::FitGroup& g : e.flux_fit.groups)
     if (g.key.case_.adhesion_energy == 73.63 && g.extreme) {
       EXPECT_LT(g.extreme->mean, 0.325);
+      // The adhesion fit's data are these maxima where the data peak, not the cubic's.
+      ASSERT_TRUE(g.data_extreme);
+      for (const results::FitGroup& a : e.adhesion_fit.groups)
+        for (const results::FitPoint& p : a.data)
+          if (a.key.case_.capillary == g.key.case_.capillary && p.x == 73.63) {
+            EXPECT_DOUBLE_EQ(p.y, g.data_extreme->mean);
+          }
     }
   EXPECT_EQ(v.outcome, Outcome::reproduced) << v.measured;
 }

@@ -139,7 +139,7 @@ TEST(OptimalAdhesion, RecoversTheOptimumInLogEpsWithHonestErrors) {
     const auto maximum = [&](double e, double mean) {
       results::FitGroup g;
       g.key.case_ = average(25, e, 0.3, 0, 0).case_;
-      g.extreme = results::Estimate{mean, sigma, std::nullopt};
+      g.data_extreme = results::Estimate{mean, sigma, std::nullopt};  // where its data peak in phi
       return g;
     };
     std::vector<results::Average> runs;

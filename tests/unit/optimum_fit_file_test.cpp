@@ -35,6 +35,8 @@ TEST(OptimumFitFile, AFitReadsBackGroupForGroup) {
   EXPECT_TRUE(j["groups"][0]["data"][0].contains("phi"));
   EXPECT_EQ(j["groups"][0]["data"][0]["seeds"], json({1, 2}));
   EXPECT_TRUE(j["groups"][0]["phi_star"].is_object());
+  EXPECT_TRUE(j["groups"][0]["phi_data_star"].is_object());  // where the data peak, beside the fit's vertex
+  EXPECT_TRUE(j["groups"][0]["flux_ratio_data_extreme"].is_object());
   // Degrees of freedom: a point of two seeds has one; the optimum its fit's effective count.
   EXPECT_EQ(j["groups"][0]["data"][0]["dof"], 1.0);
   EXPECT_TRUE(j["groups"][0]["phi_star_dof"].is_number()) << j["groups"][0];
@@ -42,6 +44,7 @@ TEST(OptimumFitFile, AFitReadsBackGroupForGroup) {
   EXPECT_EQ(to_json(back), j);
   EXPECT_DOUBLE_EQ(back.groups[1].key.case_.adhesion_energy, 36.81);
   EXPECT_DOUBLE_EQ(back.groups[0].star->mean, fit.groups[0].star->mean);
+  EXPECT_DOUBLE_EQ(back.groups[0].data_star->mean, fit.groups[0].data_star->mean);
   // The eps_bar fits span adhesion_energy and reynolds: their keys leave them out.
   const OptimumFit adhesion = fit::optimal_adhesion(back);
   const json a = to_json(adhesion);
@@ -77,7 +80,7 @@ TEST(OptimumFitFile, AnotherVersionKindOrLayoutIsRefusedInOneLine) {
   EXPECT_NE(refusal(broken, OptimumKind::optimal_hematocrit).find("lacks \"groups.1.case.kernel\""), std::string::npos);
   json unversioned = j;
   unversioned.erase("schema");  // written before the key: version 1's layout, without the dof
-  EXPECT_NE(refusal(unversioned, OptimumKind::optimal_hematocrit).find("schema version 1, this build reads version 2"),
+  EXPECT_NE(refusal(unversioned, OptimumKind::optimal_hematocrit).find(fmt::format("schema version 1, this build reads version {}", fit_schema)),
             std::string::npos);
 }
 
