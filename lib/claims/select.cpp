@@ -4,7 +4,6 @@
 #include <gsl/gsl_cdf.h>
 
 #include <algorithm>
-#include <cmath>
 #include <limits>
 
 #include "results/pool.hpp"
@@ -38,11 +37,11 @@ Measured of_extreme(const results::FitGroup& group) {
 }
 
 Measured of_data_star(const results::FitGroup& group) {
-  return group.data_star ? Measured{group.data_star->mean, group.data_star->stderr_, INFINITY} : Measured{};
+  return group.data_star ? Measured{group.data_star->mean, group.data_star->stderr_, group.data_star_dof} : Measured{};
 }
 
 Measured of_data_extreme(const results::FitGroup& group) {
-  return group.data_extreme ? Measured{group.data_extreme->mean, group.data_extreme->stderr_, INFINITY} : Measured{};
+  return group.data_extreme ? Measured{group.data_extreme->mean, group.data_extreme->stderr_, group.data_extreme_dof} : Measured{};
 }
 
 std::map<double, std::map<double, const results::FitGroup*>> by_ca_eps(const results::OptimumFit& fit) {

@@ -32,7 +32,7 @@ bool fit_misses_its_data(const results::FitGroup& group);
 Measured of_star(const results::FitGroup& group);
 Measured of_extreme(const results::FitGroup& group);
 /// Where the group's data put the extreme, and its value there (fit/data_extreme.hpp: errors
-/// from a bootstrap, infinite dof; absent: not measured).
+/// and dof from a bootstrap; absent: not measured).
 Measured of_data_star(const results::FitGroup& group);
 Measured of_data_extreme(const results::FitGroup& group);
 

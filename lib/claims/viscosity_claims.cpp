@@ -94,27 +94,27 @@ Verdict dense_viscosity_minimum(const Judged& j) {
       if (!x.key.hematocrit || std::abs(*x.key.hematocrit - c.dense_hematocrit) > 0.01) continue;
       ++count;
       const Extremum e = extremum_of(curve_of(x), -1);
-      const Measured star = of_star(x);
-      // A vertex of a fit its data reject is the model's: not compared.
-      const bool misses = fit_misses_its_data(x);
+      // Where the data dip, not the fit's vertex: a well narrower than the quadratic in ln eps_bar
+      // puts that vertex where the model's shape does (as claim 2's phi*).
+      const Measured star = of_data_star(x);
       shown += e.shown;
       beyond += e.shown && !within_bias(e.excess, bias);
       monotonic += e.monotonic && !within_bias(e.end_excess, bias);
-      if (e.shown && star.ok() && !misses) minima.emplace_back(capillary(x), star);
-      measured += fmt::format("{}Ca {}: {} ({}{})", measured.empty() ? "" : "; ", capillary(x), star.ok() ? show(star) : "no vertex",
+      if (e.shown && star.ok()) minima.emplace_back(capillary(x), star);
+      measured += fmt::format("{}Ca {}: {} ({}{})", measured.empty() ? "" : "; ", capillary(x), star.ok() ? show(star) : "no dip inside the range",
                               e.shown ? fmt::format("minimum {:.0f} % below the nearer end", 100 * e.excess)
                               : e.monotonic ? "monotonic" : "no minimum shown by the data",
-                              star.ok() && misses ? fmt::format("; the fit misses its data: chi2/dof = {:.3g}", *x.chi2_per_dof) : "");
+                              fit_misses_its_data(x) ? fmt::format("; the fit misses its data: chi2/dof = {:.3g}", *x.chi2_per_dof) : "");
     }
   if (count == 0) return missing(6, s, fmt::format("a minimal-viscosity fit at phi = {}", c.dense_hematocrit));
   bool differs = false;
   for (std::size_t a = 0; a < minima.size(); ++a)
     for (std::size_t b = a + 1; b < minima.size(); ++b) differs = differs || compare(minima[a].second, minima[b].second) != 0;
-  Verdict v{6, s, "eps_bar of minimal [eta]: " + measured,
+  Verdict v{6, s, "eps_bar of minimal [eta], where the data dip: " + measured,
             fmt::format("at {:.0f} %: reproduced if every Ca's data show a minimum (an inner point below both ends) deeper than the bias of [eta] and two Ca's eps_bar* differ significantly "
-                        "(of fits that their data accept: chi^2 within its {:.0f} % quantile); "
+                        "(eps_bar* where the data dip: the vertex, in ln eps_bar, of the parabola through the lowest inner point and its two neighbours, its interval bootstrapped); "
                         "not reproduced if some Ca's [eta] is significantly monotonic in eps_bar (an end below every other point) by more than the bias",
-                        100 * confidence, 100 * confidence),
+                        100 * confidence),
             Outcome::not_resolved, {}, {}};
   if (beyond == count && differs) v.outcome = Outcome::reproduced;
   else if (monotonic > 0) v.outcome = Outcome::not_reproduced;

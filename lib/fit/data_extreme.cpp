@@ -12,8 +12,43 @@
 namespace rbc::fit {
 namespace {
 
-constexpr double level = 0.95;  // of the bootstrap interval the errors are taken from
+constexpr double level = 0.95, inner_level = 0.6827;  // the percentile intervals read off the draws
 constexpr int draws = 2000;
+
+struct Spread {
+  double err, dof;
+};
+
+// The t distribution's ratio of its `level` to its `inner_level` quantile at dof nu: 1.96/1 for
+// the normal, rising as the tails grow heavier (6.9 at one dof).
+double tail_ratio(double nu) {
+  const auto q = [nu](double l) { return std::isfinite(nu) ? gsl_cdf_tdist_Pinv(0.5 + l / 2, nu) : gsl_cdf_ugaussian_Pinv(0.5 + l / 2); };
+  return q(level) / q(inner_level);
+}
+
+// The draws as an error and its dof (see data_extreme.hpp).
+Spread spread_of(std::vector<double> v) {
+  std::sort(v.begin(), v.end());
+  const auto half_width = [&](double l) {
+    const auto quantile = [&](double q) { return v[static_cast<std::size_t>(q * (draws - 1))]; };
+    return (quantile(0.5 + l / 2) - quantile(0.5 - l / 2)) / 2;
+  };
+  const double outer = half_width(level), inner = half_width(inner_level);
+  const double ratio = inner > 0 ? outer / inner : 0;
+  double nu = INFINITY;
+  if (ratio >= tail_ratio(1)) {
+    nu = 1;
+  } else if (ratio > tail_ratio(INFINITY)) {
+    double lo = 1, hi = 1e6;  // tail_ratio falls with nu: bisect in ln nu
+    for (int it = 0; it < 60; ++it) {
+      const double mid = std::sqrt(lo * hi);
+      (tail_ratio(mid) > ratio ? lo : hi) = mid;
+    }
+    nu = std::sqrt(lo * hi);
+  }
+  const double t = std::isfinite(nu) ? gsl_cdf_tdist_Pinv(0.5 + level / 2, nu) : gsl_cdf_ugaussian_Pinv(0.5 + level / 2);
+  return {outer / t, nu};
+}
 
 // The vertex about the extreme inner point of y over x, and the parabola's value there.
 std::pair<double, double> local_vertex(const std::vector<double>& x, const std::vector<double>& y, int kind) {
@@ -53,13 +88,8 @@ std::optional<DataExtreme> data_extreme(const std::vector<results::FitPoint>& po
     at_draw.push_back(a);
     value_draw.push_back(v);
   }
-  const auto error = [](std::vector<double>& v) {
-    std::sort(v.begin(), v.end());
-    const auto quantile = [&](double q) { return v[static_cast<std::size_t>(q * (draws - 1))]; };
-    const double tail = (1 - level) / 2;
-    return (quantile(1 - tail) - quantile(tail)) / (2 * gsl_cdf_ugaussian_Pinv(1 - tail));
-  };
-  return DataExtreme{{at, error(at_draw), std::nullopt}, {value, error(value_draw), std::nullopt}};
+  const Spread a = spread_of(std::move(at_draw)), v = spread_of(std::move(value_draw));
+  return DataExtreme{{at, a.err, std::nullopt}, {value, v.err, std::nullopt}, a.dof, v.dof};
 }
 
 }  // namespace rbc::fit

@@ -93,6 +93,8 @@ FitGroup fit_group(const GroupCase& key, std::vector<FitPoint> points, const std
   if (const auto d = data_extreme(on_axis, kind)) {
     g.data_star = log_x ? results::Estimate{std::exp(d->at.mean), std::exp(d->at.mean) * d->at.stderr_, std::nullopt} : d->at;
     g.data_extreme = d->value;
+    g.data_star_dof = d->at_dof;
+    g.data_extreme_dof = d->value_dof;
   }
   if (points.size() <= powers.size()) {
     g.shape = "too few points";
@@ -149,7 +151,7 @@ OptimumFit optimal_adhesion(const OptimumFit& hematocrit_fit) {
     GroupCase key = g.key;
     key.spans_adhesion = true;
     key.case_.adhesion_energy = key.case_.reynolds = 0;
-    add(groups, key, {eps, g.data_extreme->mean, g.data_extreme->stderr_, {}, std::nullopt, std::numeric_limits<double>::infinity()});
+    add(groups, key, {eps, g.data_extreme->mean, g.data_extreme->stderr_, {}, std::nullopt, g.data_extreme_dof});
   }
   OptimumFit out{OptimumKind::optimal_adhesion,
                  "max Qc/Q0 = b0 + b1 x + b2 x^2, x = ln eps_bar (eps_bar > 0; max Qc/Q0 where the data peak in phi, groups whose highest point is inside the phi range)",

@@ -53,9 +53,12 @@ struct FitGroup {
   /// point's).
   double star_dof = std::numeric_limits<double>::infinity();
   double extreme_dof = std::numeric_limits<double>::infinity();
-  /// Where the data put the extreme and the observable there (fit/data_extreme.hpp; errors of
-  /// infinite dof): absent with fewer than three points or where an end point is the extreme.
+  /// Where the data put the extreme and the observable there, with their errors' dof
+  /// (fit/data_extreme.hpp): absent with fewer than three points or where an end point is the
+  /// extreme.
   std::optional<Estimate> data_star, data_extreme;
+  double data_star_dof = std::numeric_limits<double>::infinity();
+  double data_extreme_dof = std::numeric_limits<double>::infinity();
 };
 
 /// What rbc-fit records of the command that made a file.

@@ -96,6 +96,8 @@ json to_json(const OptimumFit& fit) {
     if (g.extreme) j[value + "_extreme_dof"] = dof_json(g.extreme_dof);
     j[variable + "_data_star"] = optional_estimate(g.data_star);
     j[value + "_data_extreme"] = optional_estimate(g.data_extreme);
+    if (g.data_star) j[variable + "_data_star_dof"] = dof_json(g.data_star_dof);
+    if (g.data_extreme) j[value + "_data_extreme_dof"] = dof_json(g.data_extreme_dof);
     if (!g.coefficients.empty()) j["coefficients"] = g.coefficients;
     if (g.chi2_per_dof) j["chi2_per_dof"] = *g.chi2_per_dof;
     groups.push_back(j);
@@ -154,6 +156,8 @@ OptimumFit optimum_fit_from_json(const json& j, const std::string& origin) {
     out.extreme_dof = dof_of(g, (value + "_extreme_dof").c_str());
     out.data_star = g.optional_estimate((variable + "_data_star").c_str());
     out.data_extreme = g.optional_estimate((value + "_data_extreme").c_str());
+    out.data_star_dof = dof_of(g, (variable + "_data_star_dof").c_str());
+    out.data_extreme_dof = dof_of(g, (value + "_data_extreme_dof").c_str());
     fit.groups.push_back(std::move(out));
   }
   if (j.contains("inputs") && j["inputs"].is_array())

@@ -451,16 +451,18 @@ TEST(ClaimSix, NotReproducedWhenViscosityIsMonotonicAtSomeCa) {
   EXPECT_EQ(v.outcome, Outcome::not_reproduced) << v.measured;
 }
 
-// The same minima as narrow wells in ln eps_bar, which the parabola misses: not compared.
-TEST(ClaimSix, MinimaOfFitsThatMissTheirDataAreNotCompared) {
+// The same minima as narrow wells in ln eps_bar, which the parabola misses: compared where the
+// data dip (53 and 147.27, measured energies), so the verdict stands.
+TEST(ClaimSix, MinimaAreWhereTheDataDipWhereTheFitMisses) {
   Sweep s = dense_minimum({{9.0, 53.0}, {25.0, 147.0}});
   s.eta = [](double ca, double eps, double) {
     const double star = ca == 9.0 ? 53.0 : 147.0;
     return eps == 0 ? 4.0 : 4.0 - 1.5 * std::exp(-std::pow(std::log(eps / star), 2) / 0.1);
   };
   const Verdict v = judged(of_flux(s), 6);
-  EXPECT_EQ(v.outcome, Outcome::not_resolved) << v.measured;
+  EXPECT_EQ(v.outcome, Outcome::reproduced) << v.measured;
   EXPECT_NE(v.measured.find("the fit misses its data"), std::string::npos) << v.measured;
+  EXPECT_NE(v.measured.find("Ca 9: 53"), std::string::npos) << v.measured;
 }
 
 TEST(ClaimSix, NotResolvedWhenTheMinimaCannotBeTold) {

@@ -1,6 +1,7 @@
 // Where the data put their extreme (fit/data_extreme.hpp): the vertex through the extreme inner
 // point and its neighbours, its bootstrapped intervals covering a known peak at least as often as
 // they say, and nothing where the data's extreme is an end of the range.
+#include <gsl/gsl_cdf.h>
 #include <gtest/gtest.h>
 
 #include <cmath>
@@ -52,6 +53,21 @@ TEST(DataExtreme, NoneWhereAnEndIsTheExtremeOrWithTwoPoints) {
   EXPECT_FALSE(data_extreme(two, +1));
 }
 
+// The draws summed up like a pooled point: two seeds a point (points of one dof) give an error
+// of about one dof, so that t = 12.7 carries the interval's width; points of known error a normal
+// one.
+TEST(DataExtreme, ItsErrorsCarryTheDofOfTheirDraws) {
+  std::vector<results::FitPoint> points;
+  for (const double phi : phis) points.push_back({phi, parabola(phi, 0.33, 0.3), 0.005, {}, std::nullopt, 1});
+  const auto few = data_extreme(points, +1);
+  ASSERT_TRUE(few);
+  EXPECT_LT(few->value_dof, 2.0) << few->value_dof;
+  for (results::FitPoint& p : points) p.dof = INFINITY;
+  const auto known = data_extreme(points, +1);
+  ASSERT_TRUE(known);
+  EXPECT_GT(known->value_dof, 20.0) << known->value_dof;
+}
+
 // A parabola peaking at 0.33 (at 0.3) sampled at seven hematocrits by four seeds a point (noise
 // 0.01 a seed, each point's error from its seeds' spread, 3 dof): the 95 % intervals cover the
 // position and the value in at least 94 % of 400 draws. (The vertex's propagated error alone
@@ -61,7 +77,6 @@ TEST(DataExtreme, ItsIntervalsCoverThePeakAtLeastAtTheirConfidence) {
   std::normal_distribution<double> noise(0.0, 0.01);
   int covered = 0, covered_value = 0;
   constexpr int trials = 400;
-  const double z = 1.959963984540054;
   for (int draw = 0; draw < trials; ++draw) {
     std::vector<results::FitPoint> points;
     for (const double phi : phis) {
@@ -76,8 +91,9 @@ TEST(DataExtreme, ItsIntervalsCoverThePeakAtLeastAtTheirConfidence) {
     }
     const auto d = data_extreme(points, +1);
     if (!d) continue;  // an end point drawn highest: not covered
-    covered += std::abs(d->at.mean - 0.33) <= z * d->at.stderr_;
-    covered_value += std::abs(d->value.mean - 0.3) <= z * d->value.stderr_;
+    const auto t = [](double dof) { return std::isfinite(dof) ? gsl_cdf_tdist_Pinv(0.975, dof) : 1.959963984540054; };
+    covered += std::abs(d->at.mean - 0.33) <= t(d->at_dof) * d->at.stderr_;
+    covered_value += std::abs(d->value.mean - 0.3) <= t(d->value_dof) * d->value.stderr_;
   }
   EXPECT_GE(covered, 0.94 * trials) << covered << " of " << trials;
   EXPECT_GE(covered_value, 0.94 * trials) << covered_value << " of " << trials;
