@@ -1,11 +1,13 @@
 // Where the data put their extreme (fit/data_extreme.hpp): the vertex through the extreme inner
 // point and its neighbours, its bootstrapped intervals covering a known peak at least as often as
 // they say, and nothing where the data's extreme is an end of the range.
+#include <fmt/format.h>
 #include <gsl/gsl_cdf.h>
 #include <gtest/gtest.h>
 
 #include <cmath>
 #include <random>
+#include <utility>
 
 #include "fit/data_extreme.hpp"
 
@@ -68,26 +70,24 @@ TEST(DataExtreme, ItsErrorsCarryTheDofOfTheirDraws) {
   EXPECT_GT(known->value_dof, 20.0) << known->value_dof;
 }
 
-// A parabola peaking at 0.33 (at 0.3) sampled at seven hematocrits by four seeds a point (noise
-// 0.01 a seed, each point's error from its seeds' spread, 3 dof): the 95 % intervals cover the
-// position and the value in at least 94 % of 400 draws. (The vertex's propagated error alone
-// covered 84 %.)
-TEST(DataExtreme, ItsIntervalsCoverThePeakAtLeastAtTheirConfidence) {
+// How often the 95 % intervals cover the position and the value of a parabola peaking at 0.33
+// (at 0.3) sampled at seven hematocrits by `seeds` seeds a point (noise 0.01 a seed, each
+// point's error from its seeds' spread, seeds - 1 dof), over 400 draws.
+std::pair<int, int> coverage(int seeds, int trials) {
   std::mt19937 rng(7);
   std::normal_distribution<double> noise(0.0, 0.01);
   int covered = 0, covered_value = 0;
-  constexpr int trials = 400;
   for (int draw = 0; draw < trials; ++draw) {
     std::vector<results::FitPoint> points;
     for (const double phi : phis) {
       double sum = 0, sq = 0;
-      for (int k = 0; k < 4; ++k) {
+      for (int k = 0; k < seeds; ++k) {
         const double y = parabola(phi, 0.33, 0.3) + noise(rng);
         sum += y;
         sq += y * y;
       }
-      const double mean = sum / 4, sd = std::sqrt((sq - 4 * mean * mean) / 3);
-      points.push_back({phi, mean, sd / 2, {}, std::nullopt, 3});
+      const double mean = sum / seeds, sd = std::sqrt((sq - seeds * mean * mean) / (seeds - 1));
+      points.push_back({phi, mean, sd / std::sqrt(seeds), {}, std::nullopt, seeds - 1.0});
     }
     const auto d = data_extreme(points, +1);
     if (!d) continue;  // an end point drawn highest: not covered
@@ -95,8 +95,19 @@ TEST(DataExtreme, ItsIntervalsCoverThePeakAtLeastAtTheirConfidence) {
     covered += std::abs(d->at.mean - 0.33) <= t(d->at_dof) * d->at.stderr_;
     covered_value += std::abs(d->value.mean - 0.3) <= t(d->value_dof) * d->value.stderr_;
   }
-  EXPECT_GE(covered, 0.94 * trials) << covered << " of " << trials;
-  EXPECT_GE(covered_value, 0.94 * trials) << covered_value << " of " << trials;
+  return {covered, covered_value};
+}
+
+// At least 94 % with four seeds and with two (the paper profile's most points). (The vertex's
+// propagated error alone covered 84 % with four.)
+TEST(DataExtreme, ItsIntervalsCoverThePeakAtLeastAtTheirConfidence) {
+  constexpr int trials = 400;
+  for (const int seeds : {4, 2}) {
+    const auto [covered, covered_value] = coverage(seeds, trials);
+    RecordProperty(fmt::format("coverage_{}_seeds", seeds), fmt::format("{} {} of {}", covered, covered_value, trials));
+    EXPECT_GE(covered, 0.94 * trials) << seeds << " seeds: " << covered << " of " << trials;
+    EXPECT_GE(covered_value, 0.94 * trials) << seeds << " seeds: " << covered_value << " of " << trials;
+  }
 }
 
 }  // namespace
