@@ -40,10 +40,6 @@ Measured of_data_star(const results::FitGroup& group) {
   return group.data_star ? Measured{group.data_star->mean, group.data_star->stderr_, group.data_star_dof} : Measured{};
 }
 
-Measured of_data_extreme(const results::FitGroup& group) {
-  return group.data_extreme ? Measured{group.data_extreme->mean, group.data_extreme->stderr_, group.data_extreme_dof} : Measured{};
-}
-
 std::map<double, std::map<double, const results::FitGroup*>> by_ca_eps(const results::OptimumFit& fit) {
   std::map<double, std::map<double, const results::FitGroup*>> m;
   for (const results::FitGroup& g : fit.groups) m[capillary(g)][adhesion(g)] = &g;

@@ -31,10 +31,9 @@ bool fit_misses_its_data(const results::FitGroup& group);
 /// dof the fit gave its error (absent: not measured).
 Measured of_star(const results::FitGroup& group);
 Measured of_extreme(const results::FitGroup& group);
-/// Where the group's data put the extreme, and its value there (fit/data_extreme.hpp: errors
-/// and dof from a bootstrap; absent: not measured).
+/// Where the group's data put the extreme (fit/data_extreme.hpp: its error and dof from a
+/// bootstrap; absent: not measured).
 Measured of_data_star(const results::FitGroup& group);
-Measured of_data_extreme(const results::FitGroup& group);
 
 /// A fit's groups by (Ca, eps_bar).
 std::map<double, std::map<double, const results::FitGroup*>> by_ca_eps(const results::OptimumFit& fit);
