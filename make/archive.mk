@@ -1,12 +1,18 @@
 # The results archive: storing and verifying; included by the Makefile after its knobs and lists.
 
 # Every finished run of the profile's studies into the archive (make archive); an entry already
-# there is kept, and one that differs is reported.
+# there is kept, and one that differs is reported. So is an entry that no study names any more
+# (its scene changed with the profile): nothing reads it, and git keeps it once it is removed.
+ALL_CASES = $(sort $(foreach s,$(STUDIES),$($(s)_CASES)))
 archive: | build
-	@fail=0; for c in $(sort $(foreach s,$(STUDIES),$($(s)_CASES))); do \
+	@fail=0; for c in $(ALL_CASES); do \
 	  if [ -f $$c/avg.json ]; then $(BIN)/rbc-archive store $$c $(ARCHIVE) > /dev/null || fail=1; fi; \
 	done; [ ! -f $(SEEDS_FILE) ] || { mkdir -p $(ARCHIVE) && cp $(SEEDS_FILE) $(ARCHIVE)/seeds.json; }; \
-	echo "$(ARCHIVE): $$(ls -d $(ARCHIVE)/*/ 2>/dev/null | wc -l) cases"; exit $$fail
+	echo "$(ARCHIVE): $$(ls -d $(ARCHIVE)/*/ 2>/dev/null | wc -l) cases"; \
+	unnamed=$$(for d in $(ARCHIVE)/*/; do [ -d "$$d" ] || continue; n=$$(basename $$d); \
+	  case " $(notdir $(ALL_CASES)) " in *" $$n "*) ;; *) echo $$n;; esac; done); \
+	[ -z "$$unnamed" ] || echo "$(ARCHIVE): $$(echo $$unnamed | wc -w) cases no study of $(PROFILE) names (git rm them):" $$unnamed; \
+	exit $$fail
 
 # make verify CASES=N: N archived cases, at random (VERIFY=cheapest: the N cheapest with cells), rerun from
 # their archived scene in $(WORK)/verify and compared with the archive in every field but cost

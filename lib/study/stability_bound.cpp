@@ -1,5 +1,6 @@
 #include "study/stability_bound.hpp"
 
+#include <algorithm>
 #include <cmath>
 
 #include "units/lattice_parameters.hpp"
@@ -9,6 +10,23 @@ namespace rbc::study {
 double spring_ratio(const units::Scene& scene) {
   const units::LatticeParameters p = units::derive(scene);
   return p.stretching_constant / p.viscosity;
+}
+
+units::Scene with_adhesion_springs(units::Scene scene, double ratio) {
+  if (ratio <= 0) return scene;
+  const double floor = std::max(1.0, scene.flow.capillary);
+  const double engine = std::max(floor, scene.adhesion.energy / units::adhesion_stiffness_ratio);
+  const double factor = std::max(floor, scene.adhesion.energy / ratio) / engine;
+  if (factor <= 1) return scene;
+  // Up to two significant digits, applied as digits / 10^k so that 100 x 1.9 prints as 190.
+  const int exponent = static_cast<int>(std::floor(std::log10(factor))) - 1;
+  const double digits = std::ceil(factor / std::pow(10.0, exponent) * (1 - 1e-12));
+  const auto scaled = [&](double k) {
+    return exponent < 0 ? k * digits / std::pow(10.0, -exponent) : k * digits * std::pow(10.0, exponent);
+  };
+  scene.numerics.stretching = scaled(scene.numerics.stretching);
+  scene.numerics.area = scaled(scene.numerics.area);
+  return scene;
 }
 
 units::Scene within_stability(units::Scene scene, const StabilityBound& bound) {

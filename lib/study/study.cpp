@@ -11,6 +11,7 @@
 #include <toml++/toml.h>
 
 #include "study/stability_bound.hpp"
+#include "units/lattice_parameters.hpp"
 
 namespace rbc::study {
 namespace {
@@ -192,10 +193,19 @@ Study expand(const std::string& study_path, const std::string& profile_path, con
     const toml::table* t = profile["stability"].as_table();
     if (!t) fail(profile_path + ": stability must be a table");
     for (auto&& [key, node] : *t)
-      if (key.str() != "max_spring_ratio") fail(profile_path + ": unknown key stability." + std::string(key.str()));
-    const auto x = (*t)["max_spring_ratio"].value<double>();
-    if (!x || !(*x > 0) || !std::isfinite(*x)) fail(profile_path + ": stability.max_spring_ratio must be a positive number");
-    bound.max_spring_ratio = *x;
+      if (key.str() != "max_spring_ratio" && key.str() != "adhesion_stiffness_ratio")
+        fail(profile_path + ": unknown key stability." + std::string(key.str()));
+    const auto positive = [&](const char* key) {
+      if (!t->contains(key)) return 0.0;
+      const auto x = (*t)[key].value<double>();
+      if (!x || !(*x > 0) || !std::isfinite(*x)) fail(profile_path + ": stability." + key + " must be a positive number");
+      return *x;
+    };
+    bound.max_spring_ratio = positive("max_spring_ratio");
+    bound.adhesion_stiffness_ratio = positive("adhesion_stiffness_ratio");
+    if (bound.adhesion_stiffness_ratio >= units::adhesion_stiffness_ratio)
+      fail(profile_path + ": stability.adhesion_stiffness_ratio must be below the engine's " +
+           std::to_string(static_cast<int>(units::adhesion_stiffness_ratio)) + " (it only stiffens)");
     profile.erase("stability");
   }
   int seeds = replicas.seeds;
@@ -282,7 +292,14 @@ Study expand(const std::string& study_path, const std::string& profile_path, con
   if (const auto* list = study["sweep"].as_array())
     for (auto& g : *list) groups.push_back(*g.as_table());
   if (groups.empty()) groups.emplace_back();
+  // A study that sets the springs measures them: the profile's adhesion_stiffness_ratio leaves them.
+  const auto names_springs = [](const toml::table* t) {
+    return t && ((*t)["numerics"]["stretching"] || (*t)["numerics"]["area"] || t->contains("numerics.stretching") ||
+                 t->contains("numerics.area"));
+  };
+  const bool study_sets_springs = names_springs(study["base"].as_table()) || names_springs(study["pinned"].as_table());
   for (const toml::table& sweep : groups) {
+    const bool sets_springs = study_sets_springs || names_springs(&sweep);
     std::vector<std::pair<std::string, std::vector<const toml::node*>>> axes;
     for (auto&& [key, node] : sweep) {
       const std::string k(key.str());
@@ -309,7 +326,7 @@ Study expand(const std::string& study_path, const std::string& profile_path, con
       if (scene.cells.count && scene.cells.hematocrit > 0)
         fail(origin + ": give cells.hematocrit or cells.count, not both");
       try {
-        scene = within_stability(scene, bound);
+        scene = within_stability(with_adhesion_springs(scene, sets_springs ? 0 : bound.adhesion_stiffness_ratio), bound);
       } catch (const std::invalid_argument& e) {
         fail(origin + ": " + e.what());
       }

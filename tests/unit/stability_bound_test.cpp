@@ -1,9 +1,12 @@
 // The profile's stability bound (study/stability_bound.hpp): a case whose springs are stiffer
 // than k_l / nu0 allows gets the largest two-digit Re that holds it, a softer case keeps its
-// own, and the bound reaches every study the profile expands.
+// own, and the bound reaches every study the profile expands. Where adhesion outweighs the
+// springs' force scale, a profile's adhesion_stiffness_ratio stiffens the profile's springs.
 #include <gtest/gtest.h>
 
+#include <algorithm>
 #include <cmath>
+#include <string>
 
 #include "study/stability_bound.hpp"
 #include "study/study.hpp"
@@ -85,6 +88,92 @@ hematocrit = 0.2
   for (const char* bad : {"[stability]\nmax_spring_ratio = 0.0\n", "[stability]\nmax_spring = 2.9\n",
                           "stability = 3\n"})
     EXPECT_THROW(expand(study, f.write("bad.toml", bad)), std::invalid_argument) << bad;
+}
+
+units::Scene adhesive(double capillary, double eps_bar) {
+  units::Scene s;
+  s.flow.capillary = capillary;
+  s.adhesion.energy = eps_bar;
+  s.cells.hematocrit = 0.4;
+  return s;
+}
+
+// max(1, Ca, eps_bar / 20) against the engine's max(1, Ca, eps_bar / 40), rounded up to two
+// digits, applied to both springs; where eps_bar / 20 <= max(1, Ca) nothing changes.
+TEST(AdhesionSprings, StiffenWhereEpsBarOver20ExceedsOneAndCa) {
+  struct Row {
+    double ca, eps;
+    int tenths;  // the factor, in tenths: 100 x 1.1 must read 110, not 110.00000000000001
+  };
+  for (const Row& r : {Row{0.9, 36.81, 19},     // 1.8405
+                       Row{0.9, 220.91, 20},    // 11.05 / 5.52
+                       Row{9, 220.91, 13},      // 11.05 / 9
+                       Row{25, 530.18, 11},     // 26.51 / 25
+                       Row{25, 1060.37, 20},    // 53.0 / 26.5
+                       Row{0.9, 15.1, 10},      // 0.755 < 1
+                       Row{25, 220.91, 10},     // 11.05 < 25
+                       Row{90, 1060.37, 10},    // 53.0 < 90
+                       Row{0.9, 0.0, 10}}) {
+    const units::Scene s = with_adhesion_springs(adhesive(r.ca, r.eps), 20);
+    EXPECT_EQ(s.numerics.stretching, 100.0 * r.tenths / 10) << r.ca << " " << r.eps;
+    EXPECT_EQ(s.numerics.area, 1e5 * r.tenths / 10) << r.ca << " " << r.eps;
+    // The stiffened scale is never below the one asked for.
+    EXPECT_GE(s.numerics.stretching / 100.0 * std::max({1.0, r.ca, r.eps / 40}), std::max({1.0, r.ca, r.eps / 20}) * (1 - 1e-12));
+  }
+  // No ratio: the engine's scale.
+  EXPECT_EQ(with_adhesion_springs(adhesive(0.9, 220.91), 0).numerics.stretching, 100.0);
+}
+
+// Through a study: the stiffened case names its springs, and the spring-ratio bound halves its Re
+// with k_l doubled; a soft case keeps the profile's springs and Re.
+TEST(AdhesionSprings, TheProfilesRatioStiffensAStudysStrongAdhesionAndLowersItsRe) {
+  rbc::testing::TempFiles f;
+  const auto study = f.write("s.toml", R"([study]
+name = "fig"
+[base.cells]
+hematocrit = 0.2
+[[sweep]]
+"flow.capillary" = [0.9]
+"adhesion.energy" = [15.1, 220.91]
+)");
+  const double bound = 0.326 * spring_ratio(stiff_case(1.0));
+  const auto profile = [&](const std::string& extra) {
+    return f.write("p.toml", "[flow]\nreynolds = 1.0\n[stability]\nmax_spring_ratio = " + std::to_string(bound) + "\n" + extra);
+  };
+  const Study soft = expand(study, profile(""));
+  const Study stiff = expand(study, profile("adhesion_stiffness_ratio = 20.0\n"));
+  ASSERT_EQ(stiff.cases.size(), 2u);
+  EXPECT_EQ(stiff.cases[0].name, soft.cases[0].name);  // 15.1 / 20 < 1
+  EXPECT_EQ(stiff.cases[0].scene_text, soft.cases[0].scene_text);
+  EXPECT_EQ(soft.cases[1].name, "ca0.9_lam1_eps220.91_phi0.2_reynolds0.32");
+  EXPECT_EQ(stiff.cases[1].name, "ca0.9_lam1_eps220.91_phi0.2_reynolds0.16_area200000_stretching200");
+  EXPECT_LE(spring_ratio(stiff.cases[1].scene), bound);
+  // A study that sets the springs, in its sweep or its base, even to the profile's own, keeps them.
+  for (const char* springs : {"\"numerics.stretching\" = [100.0]\n", "\"numerics.area\" = [1e5]\n"}) {
+    const auto own = f.write("own.toml", std::string(R"([study]
+name = "fig"
+[base.cells]
+hematocrit = 0.2
+[[sweep]]
+"flow.capillary" = [0.9]
+"adhesion.energy" = [220.91]
+)") + springs);
+    EXPECT_EQ(expand(own, profile("adhesion_stiffness_ratio = 20.0\n")).cases[0].name, soft.cases[1].name) << springs;
+  }
+  const auto own_base = f.write("base.toml", R"([study]
+name = "fig"
+[base.cells]
+hematocrit = 0.2
+[base.numerics]
+stretching = 100.0
+[[sweep]]
+"flow.capillary" = [0.9]
+"adhesion.energy" = [220.91]
+)");
+  EXPECT_EQ(expand(own_base, profile("adhesion_stiffness_ratio = 20.0\n")).cases[0].name, soft.cases[1].name);
+  for (const char* bad : {"adhesion_stiffness_ratio = 0.0\n", "adhesion_stiffness_ratio = 40.0\n",
+                          "adhesion_stiffness_ratio = \"20\"\n"})
+    EXPECT_THROW(expand(study, profile(bad)), std::invalid_argument) << bad;
 }
 
 }  // namespace
