@@ -29,15 +29,21 @@ RunKeys run_keys(units::Scene scene) {
   scene.flow.capillary = 1;
   scene.adhesion.energy = 0;
   keys.numerics = units::to_toml(scene);
+  keys.reynolds = scene.flow.reynolds;
+  scene.flow.reynolds = 1;
+  scene.numerics.stretching = units::Scene{}.numerics.stretching;
+  scene.numerics.area = units::Scene{}.numerics.area;
+  keys.numerics_at_re1 = units::to_toml(scene);
   return keys;
 }
 
 CostTally tally(const std::vector<CaseCost>& cases, const std::vector<CaseCost>& known) {
-  std::map<std::string, std::vector<double>> of_point, of_numerics;
+  std::map<std::string, std::vector<double>> of_point, of_numerics, at_re1;
   for (const CaseCost& c : known) {
     if (!c.finished || !c.cost) continue;
     if (!c.point.empty()) of_point[c.point].push_back(c.cost->cpu_seconds);
     if (!c.numerics.empty()) of_numerics[c.numerics].push_back(c.cost->cpu_seconds);
+    if (!c.numerics_at_re1.empty() && c.reynolds > 0) at_re1[c.numerics_at_re1].push_back(c.cost->cpu_seconds * c.reynolds);
   }
   CostTally t;
   std::set<std::string> seen;
@@ -69,12 +75,15 @@ CostTally tally(const std::vector<CaseCost>& cases, const std::vector<CaseCost>&
   for (const CaseCost* c : unfinished) {
     const auto seeds = of_point.find(c->point);
     const auto alike = of_numerics.find(c->numerics);
+    const auto scaled = at_re1.find(c->numerics_at_re1);
     if (seeds != of_point.end()) {
       double sum = 0;
       for (const double v : seeds->second) sum += v;
       t.cpu_seconds_to_go += sum / static_cast<double>(seeds->second.size());
     } else if (alike != of_numerics.end()) {
       t.cpu_seconds_to_go += median(alike->second);
+    } else if (scaled != at_re1.end() && c->reynolds > 0) {
+      t.cpu_seconds_to_go += median(scaled->second) / c->reynolds;
     } else if (!finished_cpu.empty()) {
       t.cpu_seconds_to_go += median(finished_cpu);
       ++t.estimated_from_the_median;
@@ -118,7 +127,7 @@ std::string cost_table(const std::string& profile, const std::vector<StudyRuns>&
       "|---|---|---|---|---|---|---|---|\n{}{}\n"
       "A run stopped on a guard says where and why in its raw.h5.failed, and is not in what is to run: rerun as it is, it would stop again. An unfinished run is estimated "
       "at the mean CPU time of its point's finished seeds, else at the median of the finished runs with its numerics "
-      "(resolution, Reynolds number, run length), else at the median of its study's finished runs. Run time is summed over the runs: divide by the runs made side by side (JOBS) for the time "
+      "(resolution, Reynolds number, run length), else at that of those at any Re scaled as 1/Re, else at the median of its study's finished runs. Run time is summed over the runs: divide by the runs made side by side (JOBS) for the time "
       "to wait. A run shared by several studies counts in each study's row and once in the last; "
       "{:.3g} million lattice updates per CPU second overall.\n",
       profile, rows, row("every run once", all), all.cpu_seconds > 0 ? all.lattice_updates / all.cpu_seconds / 1e6 : 0.0);

@@ -20,14 +20,19 @@ struct CaseCost {
   bool stopped = false;               ///< it stopped on a guard (its raw.h5.failed says where and why)
   std::string point;                  ///< its scene but for the placement seed (empty: unknown)
   std::string numerics;               ///< its scene but for the physics it sweeps (empty: unknown)
+  std::string numerics_at_re1;        ///< those numerics at Re = 1 with the default springs (empty: unknown)
+  double reynolds = 0;                ///< its Re (0: unknown)
 };
 
 /// A run's keys for the estimate of what it will cost: `point`, its scene but for the placement
 /// seed (its seeds are one another's estimates); `numerics`, that point without the physics the
 /// studies sweep (hematocrit and cell count, viscosity contrast, capillary number, adhesion
-/// energy), leaving what sets a run's steps: resolution, Reynolds number, run length.
+/// energy), leaving what sets a run's steps: resolution, Reynolds number, run length;
+/// `numerics_at_re1`, those numerics at Re = 1 and the default springs (which a profile may
+/// stiffen, lowering Re with them): at a fixed resolution a strain unit takes steps as 1/Re.
 struct RunKeys {
-  std::string point, numerics;
+  std::string point, numerics, numerics_at_re1;
+  double reynolds = 0;
 };
 RunKeys run_keys(units::Scene scene);
 
@@ -44,7 +49,8 @@ struct CostTally {
   /// CPU seconds the unfinished runs will take (a run stopped on a guard is left out: rerun as
   /// it is, it would stop again): each the mean of its point's finished seeds in
   /// `known`, else the median of the finished runs there with its numerics (resolution,
-  /// Reynolds number, run length: what sets a run's steps), else the median of the cases'
+  /// Reynolds number, run length: what sets a run's steps), else the median over those at any
+  /// Re of their CPU seconds times their Re, over its Re, else the median of the cases'
   /// finished runs; `unestimated` where none exists.
   double cpu_seconds_to_go = 0;
   std::size_t estimated_from_the_median = 0, unestimated = 0;

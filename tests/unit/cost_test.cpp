@@ -13,16 +13,16 @@ CaseCost done(const std::string& name, double cpu, double wall, const std::strin
   c.cpu_seconds = cpu;
   c.wall_seconds = wall;
   c.lattice_updates = 1e6 * cpu;
-  return {name, true, c, false, point, numerics};
+  return {name, true, c, false, point, numerics, "", 0};
 }
 
 CaseCost to_run(const std::string& name, const std::string& point, const std::string& numerics = "") {
-  return {name, false, std::nullopt, false, point, numerics};
+  return {name, false, std::nullopt, false, point, numerics, "", 0};
 }
 
 TEST(CostTally, SumsTheFinishedRunsAndCountsTheRest) {
-  const std::vector<CaseCost> cases{done("a", 3600, 7200), {"b", false, std::nullopt, true, "", ""}, done("c", 1800, 600),
-                                    {"d", true, std::nullopt, false, "", ""}};
+  const std::vector<CaseCost> cases{done("a", 3600, 7200), {"b", false, std::nullopt, true, "", "", "", 0}, done("c", 1800, 600),
+                                    {"d", true, std::nullopt, false, "", "", "", 0}};
   const CostTally t = tally(cases, cases);
   EXPECT_EQ(t.runs, 4u);
   EXPECT_EQ(t.finished, 3u);
@@ -57,6 +57,37 @@ TEST(CostTally, EstimatesAnUnfinishedRunFromItsPointsSeedsElseItsNumericsElseThe
   const CostTally none = tally({to_run("x", "x")}, {});
   EXPECT_EQ(none.unestimated, 1u);
   EXPECT_DOUBLE_EQ(none.cpu_seconds_to_go, 0);
+}
+
+// A run at an Re no finished run has (its springs stiffened, its Re lowered with them) costs
+// what the runs of its numerics at other Re cost, scaled as 1/Re: a strain unit takes steps as 1/Re.
+TEST(CostTally, ScalesTheRunsAtAnotherReAsOneOverRe) {
+  auto keyed = [](CaseCost c, double re) {
+    c.numerics_at_re1 = "r15";
+    c.reynolds = re;
+    return c;
+  };
+  const std::vector<CaseCost> known{keyed(done("soft", 100, 1, "a", "r15 re2"), 2.0),
+                                    keyed(done("stiff", 500, 1, "b", "r15 re0.32"), 0.32),
+                                    keyed(done("mid", 200, 1, "c", "r15 re1"), 1.0)};
+  // cpu x Re: 200, 160, 200; their median 200, over Re 0.16.
+  const CostTally t = tally({keyed(to_run("stiffer", "d", "r15 re0.16"), 0.16)}, known);
+  EXPECT_DOUBLE_EQ(t.cpu_seconds_to_go, 200 / 0.16);
+  EXPECT_EQ(t.estimated_from_the_median, 0u);
+}
+
+TEST(RunKeys, TheNumericsAtRe1DropReAndTheSpringsAndKeepTheResolution) {
+  units::Scene a;
+  a.flow.reynolds = 0.32;
+  units::Scene b = a;
+  b.flow.reynolds = 0.16;
+  b.numerics.stretching = 200;
+  b.numerics.area = 2e5;
+  EXPECT_NE(run_keys(a).numerics, run_keys(b).numerics);
+  EXPECT_EQ(run_keys(a).numerics_at_re1, run_keys(b).numerics_at_re1);
+  EXPECT_DOUBLE_EQ(run_keys(b).reynolds, 0.16);
+  b.numerics.radius_lattice = 20;
+  EXPECT_NE(run_keys(a).numerics_at_re1, run_keys(b).numerics_at_re1);
 }
 
 // A run that stopped on a guard would stop again if rerun as it is: it is counted, not estimated.
@@ -109,7 +140,7 @@ TEST(CostTable, ARowAStudyAndTheSharedRunsOnceInTheLast) {
 }
 
 TEST(CostTable, SaysWhenFinishedRunsDidNotRecordTheirCostAndWhichStopped) {
-  const std::string md = cost_table("quick", {{"s", {{"a", true, std::nullopt, false, "", ""}, {"b", false, std::nullopt, true, "", ""}}}});
+  const std::string md = cost_table("quick", {{"s", {{"a", true, std::nullopt, false, "", "", "", 0}, {"b", false, std::nullopt, true, "", "", "", 0}}}});
   EXPECT_NE(md.find("| s | 2 | 1 (0 recorded their cost) | 1 | 0 | 0 |  | 0 |\n"), std::string::npos) << md;
 }
 
