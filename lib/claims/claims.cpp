@@ -2,6 +2,7 @@
 
 #include <fmt/format.h>
 
+#include <algorithm>
 #include <cmath>
 
 #include "claims/checks.hpp"
@@ -55,6 +56,20 @@ std::vector<Verdict> check_claims(const Evidence& runs) {
   const std::vector<results::Average>* sets[] = {&runs.flux_runs, &runs.flux_runs, &runs.flux_runs, &runs.flux_runs, &runs.flux_runs,
                                                &runs.flux_runs, &runs.capillary_runs, &runs.lambda10_runs, &runs.dense_runs, &runs.dense_runs};
   for (std::size_t k = 0; k < v.size(); ++k) {
+    // A membrane stretched past its shape targets biases what the run measures: say how many
+    // runs a verdict rests on that did, and how far the worst went.
+    std::size_t past = 0;
+    results::Quality worst;
+    for (const results::Average& a : *sets[k]) {
+      worst.perimeter_drift = std::max(worst.perimeter_drift, a.quality.perimeter_drift);
+      worst.area_drift = std::max(worst.area_drift, a.quality.area_drift);
+      if (a.quality.perimeter_drift > c.max_perimeter_drift || a.quality.area_drift > c.max_area_drift) ++past;
+    }
+    if (past > 0)
+      v[k].measured += fmt::format("; {} of {} runs past the membrane's shape targets ({:.3g} % in perimeter, {:.3g} % in area; "
+                                   "the largest {:.3g} % and {:.3g} %)",
+                                   past, sets[k]->size(), 100 * c.max_perimeter_drift, 100 * c.max_area_drift,
+                                   100 * worst.perimeter_drift, 100 * worst.area_drift);
     const double shortest = shortest_span(*sets[k]);
     if (std::isfinite(shortest) && shortest < c.min_steady_strain) {
       v[k].outcome = Outcome::no_verdict;

@@ -23,7 +23,10 @@ struct Key {
 
 const std::map<std::string, std::map<std::string, Key>>& keys() {
   static const std::map<std::string, std::map<std::string, Key>> k{
-      {"judge", {{"min_steady_strain", {&Criteria::min_steady_strain}}}},
+      {"judge",
+       {{"min_steady_strain", {&Criteria::min_steady_strain}},
+        {"max_perimeter_drift", {&Criteria::max_perimeter_drift}},
+        {"max_area_drift", {&Criteria::max_area_drift}}}},
       {"claim2", {{"capillary", {&Criteria::claim2_capillary}}}},
       {"claim4",
        {{"smallest_max_flux", {&Criteria::smallest_max_flux}},

@@ -10,6 +10,8 @@ namespace rbc::claims {
 
 struct Criteria {
   double min_steady_strain = 0;  ///< steady strain units a run must average over
+  double max_perimeter_drift = 0;  ///< the membrane's shape targets: a run past them is named
+  double max_area_drift = 0;
 
   double claim2_capillary = 0;
 

@@ -772,6 +772,22 @@ TEST(ClaimsTable, RowsCarryTheSeedsNumbersTheLevelAndWhatWouldChangeThem) {
   EXPECT_EQ(markdown({}, "quick", {}, shipped(), "Claims on a wider ladder").rfind("# Claims on a wider ladder\n", 0), 0u);
 }
 
+// A run whose membrane drifted past the shape targets is named beside each verdict resting on
+// it; with none past them nothing is added.
+TEST(ClaimsTable, RunsPastTheMembranesShapeTargetsAreNamed) {
+  Evidence e = of_flux(lifted(0.39));
+  for (const Verdict& v : check_claims(e)) EXPECT_EQ(v.measured.find("shape targets"), std::string::npos) << v.claim;
+  e.flux_runs[0].quality.perimeter_drift = 0.017;
+  e.flux_runs[1].quality.area_drift = 0.0016;
+  e.flux_runs[2].quality.perimeter_drift = shipped().max_perimeter_drift;  // on the target: within it
+  const std::vector<Verdict> v = check_claims(e);
+  const std::string named = fmt::format("2 of {} runs past the membrane's shape targets (1 % in perimeter, 0.1 % in area; "
+                                        "the largest 1.7 % and 0.16 %)",
+                                        e.flux_runs.size());
+  for (const int k : {1, 2, 3, 4, 5, 6}) EXPECT_NE(claim(v, k).measured.find(named), std::string::npos) << claim(v, k).measured;
+  EXPECT_EQ(claim(v, 9).measured.find("shape targets"), std::string::npos);  // the dense runs held them
+}
+
 TEST(ClaimsTable, CriteriaAreWrittenFromTheConstantsTheyUse) {
   const std::vector<Verdict> v = check_claims(dense(30, 0));
   const std::string c10 = claim(v, 10).criterion;
