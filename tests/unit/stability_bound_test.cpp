@@ -24,6 +24,13 @@ units::Scene stiff_case(double reynolds) {
   return s;
 }
 
+// A study of Ca = 0.9 at the given adhesion energies (a TOML list), phi = 0.2; `base` and
+// `sweep` add keys to its [base] and its sweep.
+std::string ca09_study(const std::string& energies, const std::string& base = "", const std::string& sweep = "") {
+  return "[study]\nname = \"fig\"\n[base.cells]\nhematocrit = 0.2\n" + base +
+         "[[sweep]]\n\"flow.capillary\" = [0.9]\n\"adhesion.energy\" = " + energies + "\n" + sweep;
+}
+
 TEST(StabilityBound, SpringRatioGrowsAsReTimesNu0) {
   units::Scene a = stiff_case(1.0);
   const double r1 = spring_ratio(a);
@@ -66,14 +73,7 @@ TEST(StabilityBound, ASofterCaseOrNoBoundKeepsItsRe) {
 
 TEST(StabilityBound, TheProfilesBoundLowersEveryStudysStiffCasesAndNamesTheirRe) {
   rbc::testing::TempFiles f;
-  const auto study = f.write("s.toml", R"([study]
-name = "fig"
-[base.cells]
-hematocrit = 0.2
-[[sweep]]
-"flow.capillary" = [0.9]
-"adhesion.energy" = [0.0, 220.91]
-)");
+  const auto study = f.write("s.toml", ca09_study("[0.0, 220.91]"));
   // A bound of 0.326 times the stiff case's k_l / nu0 at Re = 1: above the soft case's (its force
   // scale is 1/0.9 against 220.91/40/0.9, a 5.52th), so only the stiff one is lowered, to 0.32.
   const double bound = 0.326 * spring_ratio(stiff_case(1.0));
@@ -128,14 +128,7 @@ TEST(AdhesionSprings, StiffenWhereEpsBarOver20ExceedsOneAndCa) {
 // with k_l doubled; a soft case keeps the profile's springs and Re.
 TEST(AdhesionSprings, TheProfilesRatioStiffensAStudysStrongAdhesionAndLowersItsRe) {
   rbc::testing::TempFiles f;
-  const auto study = f.write("s.toml", R"([study]
-name = "fig"
-[base.cells]
-hematocrit = 0.2
-[[sweep]]
-"flow.capillary" = [0.9]
-"adhesion.energy" = [15.1, 220.91]
-)");
+  const auto study = f.write("s.toml", ca09_study("[15.1, 220.91]"));
   const double bound = 0.326 * spring_ratio(stiff_case(1.0));
   const auto profile = [&](const std::string& extra) {
     return f.write("p.toml", "[flow]\nreynolds = 1.0\n[stability]\nmax_spring_ratio = " + std::to_string(bound) + "\n" + extra);
@@ -150,26 +143,10 @@ hematocrit = 0.2
   EXPECT_LE(spring_ratio(stiff.cases[1].scene), bound);
   // A study that sets the springs, in its sweep or its base, even to the profile's own, keeps them.
   for (const char* springs : {"\"numerics.stretching\" = [100.0]\n", "\"numerics.area\" = [1e5]\n"}) {
-    const auto own = f.write("own.toml", std::string(R"([study]
-name = "fig"
-[base.cells]
-hematocrit = 0.2
-[[sweep]]
-"flow.capillary" = [0.9]
-"adhesion.energy" = [220.91]
-)") + springs);
+    const auto own = f.write("own.toml", ca09_study("[220.91]", "", springs));
     EXPECT_EQ(expand(own, profile("adhesion_stiffness_ratio = 20.0\n")).cases[0].name, soft.cases[1].name) << springs;
   }
-  const auto own_base = f.write("base.toml", R"([study]
-name = "fig"
-[base.cells]
-hematocrit = 0.2
-[base.numerics]
-stretching = 100.0
-[[sweep]]
-"flow.capillary" = [0.9]
-"adhesion.energy" = [220.91]
-)");
+  const auto own_base = f.write("base.toml", ca09_study("[220.91]", "[base.numerics]\nstretching = 100.0\n"));
   EXPECT_EQ(expand(own_base, profile("adhesion_stiffness_ratio = 20.0\n")).cases[0].name, soft.cases[1].name);
   for (const char* bad : {"adhesion_stiffness_ratio = 0.0\n", "adhesion_stiffness_ratio = 40.0\n",
                           "adhesion_stiffness_ratio = \"20\"\n"})
