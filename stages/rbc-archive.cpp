@@ -72,7 +72,7 @@ rbc::study::StudyRuns study_runs(const std::string& arg, const fs::path& runs, c
   std::stringstream names(arg.substr(eq + 1));
   for (std::string name; std::getline(names, name, ',');) {
     if (name.empty()) continue;
-    rbc::study::CaseCost c{name, false, std::nullopt, fs::exists(runs / name / "raw.h5.failed"), "", "", "", 0};
+    rbc::study::CaseCost c{name, false, std::nullopt, fs::exists(runs / name / "raw.h5.failed"), "", "", "", 0, std::nullopt};
     for (const fs::path& where : {runs / name / "scene.toml", archive / name / "scene.toml"}) {
       if (!fs::exists(where)) continue;
       const rbc::study::RunKeys keys = rbc::study::run_keys(rbc::units::read_scene_file(where.string()));
@@ -80,6 +80,7 @@ rbc::study::StudyRuns study_runs(const std::string& arg, const fs::path& runs, c
       c.numerics = keys.numerics;
       c.numerics_at_re1 = keys.numerics_at_re1;
       c.reynolds = keys.reynolds;
+      c.panel = keys.panel;
       break;
     }
     for (const fs::path& where : {runs / name / "avg.json", archive / name / "avg.json"}) {

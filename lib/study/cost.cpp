@@ -21,6 +21,7 @@ double median(std::vector<double> v) {
 
 RunKeys run_keys(units::Scene scene) {
   RunKeys keys;
+  keys.panel = {scene.flow.kind, scene.flow.capillary, scene.cells.viscosity_contrast};
   scene.cells.seed = 1;
   keys.point = units::to_toml(scene);
   scene.cells.hematocrit = 0;
@@ -121,6 +122,19 @@ std::string cost_table(const std::string& profile, const std::vector<StudyRuns>&
   }
   for (const StudyRuns& s : studies) rows += row(s.study, tally(s.cases, every));
   const CostTally all = tally(every, every);
+  // By panel: each run once (the first listing of a name carries its panel).
+  std::map<std::optional<Panel>, std::vector<CaseCost>> by_panel;
+  std::set<std::string> placed;
+  for (const CaseCost& c : every)
+    if (placed.insert(c.name).second) by_panel[c.panel].push_back(c);
+  std::string panels;
+  for (const auto& [panel, cases] : by_panel) {
+    const std::string what =
+        !panel ? std::string("scene unknown")
+               : fmt::format("Ca = {:g}, λ = {:g}{}", panel->capillary, panel->viscosity_contrast,
+                             panel->flow == "channel" ? "" : " (" + panel->flow + ")");
+    panels += row(what, tally(cases, every));
+  }
   return fmt::format(
       "# Cost of profile {}\n\n"
       "| study | runs | finished | stopped on a guard | CPU hours | run time, hours | the longest run, min | to run, CPU hours |\n"
@@ -129,8 +143,12 @@ std::string cost_table(const std::string& profile, const std::vector<StudyRuns>&
       "at the mean CPU time of its point's finished seeds, else at the median of the finished runs with its numerics "
       "(resolution, Reynolds number, run length), else at that of those at any Re scaled as 1/Re, else at the median of its study's finished runs. Run time is summed over the runs: divide by the runs made side by side (JOBS) for the time "
       "to wait. A run shared by several studies counts in each study's row and once in the last; "
-      "{:.3g} million lattice updates per CPU second overall.\n",
-      profile, rows, row("every run once", all), all.cpu_seconds > 0 ? all.lattice_updates / all.cpu_seconds / 1e6 : 0.0);
+      "{:.3g} million lattice updates per CPU second overall.\n\n"
+      "## Every run once, by panel\n\n"
+      "| panel | runs | finished | stopped on a guard | CPU hours | run time, hours | the longest run, min | to run, CPU hours |\n"
+      "|---|---|---|---|---|---|---|---|\n{}",
+      profile, rows, row("every run once", all), all.cpu_seconds > 0 ? all.lattice_updates / all.cpu_seconds / 1e6 : 0.0,
+      panels);
 }
 
 }  // namespace rbc::study

@@ -13,6 +13,14 @@
 
 namespace rbc::study {
 
+/// A figure's panel: the flow, the capillary number and the viscosity contrast of a run.
+struct Panel {
+  std::string flow;
+  double capillary = 0;
+  double viscosity_contrast = 0;
+  auto operator<=>(const Panel&) const = default;
+};
+
 struct CaseCost {
   std::string name;                   ///< the case's folder name: shared runs carry the same one
   bool finished = false;              ///< its avg.json exists (in runs/ or the archive)
@@ -22,6 +30,7 @@ struct CaseCost {
   std::string numerics;               ///< its scene but for the physics it sweeps (empty: unknown)
   std::string numerics_at_re1;        ///< those numerics at Re = 1 with the default springs (empty: unknown)
   double reynolds = 0;                ///< its Re (0: unknown)
+  std::optional<Panel> panel;         ///< nullopt: unknown
 };
 
 /// A run's keys for the estimate of what it will cost: `point`, its scene but for the placement
@@ -33,6 +42,7 @@ struct CaseCost {
 struct RunKeys {
   std::string point, numerics, numerics_at_re1;
   double reynolds = 0;
+  Panel panel;
 };
 RunKeys run_keys(units::Scene scene);
 
@@ -61,7 +71,7 @@ struct CostTally {
 CostTally tally(const std::vector<CaseCost>& cases, const std::vector<CaseCost>& known);
 
 /// "# Cost of profile P", one row a study, the row of every run once, and a line on what the
-/// numbers mean. Throws std::invalid_argument for a study without runs or named twice.
+/// numbers mean; then every run once by panel (flow, Ca, lambda), whose rows add up to it. Throws std::invalid_argument for a study without runs or named twice.
 std::string cost_table(const std::string& profile, const std::vector<StudyRuns>& studies);
 
 }  // namespace rbc::study

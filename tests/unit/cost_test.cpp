@@ -13,16 +13,16 @@ CaseCost done(const std::string& name, double cpu, double wall, const std::strin
   c.cpu_seconds = cpu;
   c.wall_seconds = wall;
   c.lattice_updates = 1e6 * cpu;
-  return {name, true, c, false, point, numerics, "", 0};
+  return {name, true, c, false, point, numerics, "", 0, std::nullopt};
 }
 
 CaseCost to_run(const std::string& name, const std::string& point, const std::string& numerics = "") {
-  return {name, false, std::nullopt, false, point, numerics, "", 0};
+  return {name, false, std::nullopt, false, point, numerics, "", 0, std::nullopt};
 }
 
 TEST(CostTally, SumsTheFinishedRunsAndCountsTheRest) {
-  const std::vector<CaseCost> cases{done("a", 3600, 7200), {"b", false, std::nullopt, true, "", "", "", 0}, done("c", 1800, 600),
-                                    {"d", true, std::nullopt, false, "", "", "", 0}};
+  const std::vector<CaseCost> cases{done("a", 3600, 7200), {"b", false, std::nullopt, true, "", "", "", 0, std::nullopt}, done("c", 1800, 600),
+                                    {"d", true, std::nullopt, false, "", "", "", 0, std::nullopt}};
   const CostTally t = tally(cases, cases);
   EXPECT_EQ(t.runs, 4u);
   EXPECT_EQ(t.finished, 3u);
@@ -139,8 +139,33 @@ TEST(CostTable, ARowAStudyAndTheSharedRunsOnceInTheLast) {
   EXPECT_NE(md.find("1 million lattice updates per CPU second"), std::string::npos) << md;
 }
 
+// Every run once by panel: a run shared by two studies counts once, the panels sort by flow, Ca
+// and lambda, and their rows add up to the row of every run once.
+TEST(CostTable, EveryRunOnceByPanelAddsUpToTheTotal) {
+  auto in = [](CaseCost c, double ca, double lambda, const char* flow = "channel") {
+    c.panel = Panel{flow, ca, lambda};
+    return c;
+  };
+  const std::string md =
+      cost_table("paper", {{"flux", {in(done("a", 3600, 7200), 0.9, 1), in(done("b", 1800, 1800), 25, 1)}},
+                           {"lambda10", {in(done("a", 3600, 7200), 0.9, 1), in(done("c", 7200, 3600), 25, 10)}},
+                           {"cell", {in(done("d", 360, 360), 1, 10, "shear"), done("e", 36, 36)}}});
+  const auto at = md.find("## Every run once, by panel");
+  ASSERT_NE(at, std::string::npos) << md;
+  const std::string panels = md.substr(at);
+  const auto row_at = [&](const std::string& row) { return panels.find(row); };
+  EXPECT_NE(row_at("| Ca = 0.9, λ = 1 | 1 | 1 | 0 | 1 | 2 | 120 (a) | 0 |\n"), std::string::npos) << panels;
+  EXPECT_NE(row_at("| Ca = 25, λ = 1 | 1 | 1 | 0 | 0.5 |"), std::string::npos) << panels;
+  EXPECT_NE(row_at("| Ca = 25, λ = 10 | 1 | 1 | 0 | 2 |"), std::string::npos) << panels;
+  EXPECT_NE(row_at("| Ca = 1, λ = 10 (shear) | 1 | 1 | 0 | 0.1 |"), std::string::npos) << panels;
+  EXPECT_NE(row_at("| scene unknown | 1 | 1 | 0 | 0.01 |"), std::string::npos) << panels;
+  EXPECT_LT(row_at("| Ca = 0.9, λ = 1 |"), row_at("| Ca = 25, λ = 1 |"));
+  EXPECT_LT(row_at("| Ca = 25, λ = 1 |"), row_at("| Ca = 25, λ = 10 |"));
+  EXPECT_NE(md.find("| every run once | 5 | 5 | 0 | 3.61 |"), std::string::npos) << md;  // 1 + 0.5 + 2 + 0.1 + 0.01
+}
+
 TEST(CostTable, SaysWhenFinishedRunsDidNotRecordTheirCostAndWhichStopped) {
-  const std::string md = cost_table("quick", {{"s", {{"a", true, std::nullopt, false, "", "", "", 0}, {"b", false, std::nullopt, true, "", "", "", 0}}}});
+  const std::string md = cost_table("quick", {{"s", {{"a", true, std::nullopt, false, "", "", "", 0, std::nullopt}, {"b", false, std::nullopt, true, "", "", "", 0, std::nullopt}}}});
   EXPECT_NE(md.find("| s | 2 | 1 (0 recorded their cost) | 1 | 0 | 0 |  | 0 |\n"), std::string::npos) << md;
 }
 
