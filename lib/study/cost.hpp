@@ -71,7 +71,8 @@ struct CostTally {
 CostTally tally(const std::vector<CaseCost>& cases, const std::vector<CaseCost>& known);
 
 /// "# Cost of profile P", one row a study, the row of every run once, and a line on what the
-/// numbers mean; then every run once by panel (flow, Ca, lambda), whose rows add up to it. Throws std::invalid_argument for a study without runs or named twice.
+/// numbers mean; then every run once by panel (flow, Ca, lambda), whose rows add up to it.
+/// Throws std::invalid_argument for a study without runs or named twice.
 std::string cost_table(const std::string& profile, const std::vector<StudyRuns>& studies);
 
 }  // namespace rbc::study
