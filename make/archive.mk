@@ -11,7 +11,7 @@ archive: | build
 	echo "$(ARCHIVE): $$(ls -d $(ARCHIVE)/*/ 2>/dev/null | wc -l) cases"; \
 	unnamed=$$(for d in $(ARCHIVE)/*/; do [ -d "$$d" ] || continue; n=$$(basename $$d); \
 	  case " $(notdir $(ALL_CASES)) " in *" $$n "*) ;; *) echo $$n;; esac; done); \
-	[ -z "$$unnamed" ] || echo "$(ARCHIVE): $$(echo $$unnamed | wc -w) cases no study of $(PROFILE) names (git rm them):" $$unnamed; \
+	[ -z "$$unnamed" ] || echo "$(ARCHIVE): no study of $(PROFILE) names $$(echo $$unnamed | wc -w) of its cases (git rm them):" $$unnamed; \
 	exit $$fail
 
 # make verify CASES=N: N archived cases, at random (VERIFY=cheapest: the N cheapest with cells), rerun from

@@ -257,6 +257,16 @@ TEST(MakeFigures, TheSmokeProfileMakesEveryFigureAndTheClaimsTable) {
   EXPECT_TRUE(fs::exists(whole / "scene.toml"));
   ASSERT_EQ(rewritten.simulations.size(), 1u) << rewritten.log;
   EXPECT_NE(rewritten.simulations[0].find((whole / "init.h5").string()), std::string::npos) << rewritten.simulations[0];
+  // `make archive` stores every finished run, and names an entry that no study names (a case
+  // whose scene the profile has since changed) rather than keep it silently.
+  const fs::path archive = work / "archive";
+  fs::create_directories(archive / "ca25_lam1_eps99_phi0.3");
+  ASSERT_EQ(std::system((make + "ARCHIVE='" + archive.string() + "' archive > '" + (work / "archive.log").string() + "' 2>&1").c_str()), 0)
+      << read(work / "archive.log");
+  EXPECT_TRUE(fs::exists(archive / "ca25_lam1_eps0_phi0.3_seed2_reynolds1" / "avg.json"));
+  EXPECT_NE(read(work / "archive.log").find("no study of smoke names 1 of its cases (git rm them): ca25_lam1_eps99_phi0.3"),
+            std::string::npos)
+      << read(work / "archive.log");
   fs::remove_all(work);
 }
 
