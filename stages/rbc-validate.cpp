@@ -43,7 +43,7 @@ int main(int argc, char** argv) {
     // must be the rbc-fit output its option names.
     using rbc::results::OptimumKind;
     const auto fit = [](const std::string& path, OptimumKind kind) {
-      return path.empty() ? rbc::results::OptimumFit{kind, {}, {}, {}, {}} : rbc::results::read_optimum_fit(path, kind);
+      return path.empty() ? rbc::results::OptimumFit{kind, {}, {}, {}, {}, {}} : rbc::results::read_optimum_fit(path, kind);
     };
     rbc::claims::Evidence e{fit(flux_fit, OptimumKind::optimal_hematocrit),
                             fit(adhesion_fit, OptimumKind::optimal_adhesion),

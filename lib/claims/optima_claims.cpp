@@ -59,8 +59,17 @@ Verdict optimal_hematocrit_exists(const Judged& j) {
                         "not reproduced if some group's end point lies significantly above every other point by more than the bias",
                         100 * confidence),
             Outcome::not_resolved, {}, {}};
-  if (beyond == total) v.outcome = Outcome::reproduced;
+  // A group whose runs do not span the fit's phi range is not judged (fit/optima.hpp); while
+  // one is missing, "every group" cannot be shown.
+  const std::vector<std::string>& cut = j.runs.flux_fit.incomplete;
+  if (!cut.empty()) {
+    std::string named;
+    for (const std::string& c : cut) named += (named.empty() ? "" : "; ") + c;
+    v.measured += fmt::format("; {} groups left out, their phi range cut short: {}", cut.size(), named);
+  }
+  if (beyond == total && cut.empty()) v.outcome = Outcome::reproduced;
   else if (monotonic > 0) v.outcome = Outcome::not_reproduced;
+  else if (!cut.empty()) v.would_change = fmt::format("the runs that complete the {} groups left out", cut.size());
   else if (shown == total) {
     v.qualifier = "at this resolution";
     v.would_change = "a finer R0: " + bias_text("Qc/Q0", bias);

@@ -133,8 +133,21 @@ OptimumFit optimal_hematocrit(const std::vector<results::Average>& runs) {
   }
   OptimumFit out{OptimumKind::optimal_hematocrit,
                  "Qc/Q0 = phi (a0 + a1 phi [+ a2 phi^2 with 5 points or more]), weighted by the flux errors",
-                 {}, {}, {}};
+                 {}, {}, {}, {}};
+  // The phi range the fit covers: a group whose data stop short of either end is left out.
+  double lo = std::numeric_limits<double>::infinity(), hi = -lo;
+  for (const auto& [name, group] : groups)
+    for (const FitPoint& p : group.second) lo = std::min(lo, p.x), hi = std::max(hi, p.x);
+  const double slack = 1e-6 * hi;
   for (auto& [name, group] : groups) {
+    const auto [first, last] = std::minmax_element(group.second.begin(), group.second.end(),
+                                                   [](const FitPoint& a, const FitPoint& b) { return a.x < b.x; });
+    if (first->x > lo + slack || last->x < hi - slack) {
+      const results::Case& c = group.first.case_;
+      out.incomplete.push_back(fmt::format("Ca {:g}, lambda {:g}, eps_bar {:g}: phi {:.3g}-{:.3g} of {:.3g}-{:.3g}", c.capillary,
+                                           c.viscosity_contrast, c.adhesion_energy, first->x, last->x, lo, hi));
+      continue;
+    }
     const std::vector<int> powers = group.second.size() >= 5 ? std::vector<int>{1, 2, 3} : std::vector<int>{1, 2};
     out.groups.push_back(fit_group(group.first, group.second, powers, +1, false));
   }
@@ -155,7 +168,7 @@ OptimumFit optimal_adhesion(const OptimumFit& hematocrit_fit) {
   }
   OptimumFit out{OptimumKind::optimal_adhesion,
                  "max Qc/Q0 = b0 + b1 x + b2 x^2, x = ln eps_bar (eps_bar > 0; max Qc/Q0 where the data peak in phi, groups whose highest point is inside the phi range)",
-                 {}, {}, {}};
+                 {}, {}, {}, {}};
   for (auto& [name, group] : groups) out.groups.push_back(fit_group(group.first, group.second, {0, 1, 2}, +1, true));
   return out;
 }
@@ -172,7 +185,7 @@ OptimumFit minimal_viscosity(const std::vector<results::Average>& runs) {
     add(groups, key, pooled_point(eps, a, measured(a.normalized_viscosity, "normalized_viscosity", i + 1)));
   }
   OptimumFit out{OptimumKind::minimal_viscosity,
-                 "[eta] = c0 + c1 x + c2 x^2, x = ln eps_bar (eps_bar > 0); weighted by the errors", {}, {}, {}};
+                 "[eta] = c0 + c1 x + c2 x^2, x = ln eps_bar (eps_bar > 0); weighted by the errors", {}, {}, {}, {}};
   for (auto& [name, group] : groups) out.groups.push_back(fit_group(group.first, group.second, {0, 1, 2}, -1, true));
   return out;
 }

@@ -72,6 +72,10 @@ struct OptimumFit {
   OptimumKind kind = OptimumKind::optimal_hematocrit;
   std::string model;
   std::vector<FitGroup> groups;
+  /// Groups left out because their data span less of the fitted variable than the fit's widest
+  /// (runs not finished yet, or stopped on a guard): an optimum inside a cut range is not the
+  /// one asked about. One line each, naming the group and the range it has.
+  std::vector<std::string> incomplete;
   std::vector<std::string> inputs;
   FitProvenance provenance;
 };

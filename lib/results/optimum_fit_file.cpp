@@ -103,6 +103,7 @@ json to_json(const OptimumFit& fit) {
     groups.push_back(j);
   }
   json j{{"schema", fit_schema}, {"fit", kind_name(fit.kind)}, {"model", fit.model}, {"groups", groups}};
+  if (!fit.incomplete.empty()) j["incomplete"] = fit.incomplete;
   if (!fit.inputs.empty()) j["inputs"] = fit.inputs;
   if (!fit.provenance.version.empty())
     j["provenance"] = {{"version", fit.provenance.version}, {"command", fit.provenance.command},
@@ -160,9 +161,14 @@ OptimumFit optimum_fit_from_json(const json& j, const std::string& origin) {
     out.data_extreme_dof = dof_of(g, (value + "_data_extreme_dof").c_str());
     fit.groups.push_back(std::move(out));
   }
-  if (j.contains("inputs") && j["inputs"].is_array())
-    for (const json& in : j["inputs"])
-      if (in.is_string()) fit.inputs.push_back(in.get<std::string>());
+  for (const char* key : {"incomplete", "inputs"}) {
+    if (!j.contains(key)) continue;
+    if (!j[key].is_array()) throw std::invalid_argument(origin + ": \"" + key + "\" is not a list");
+    for (const json& in : j[key]) {
+      if (!in.is_string()) throw std::invalid_argument(origin + ": \"" + key + "\" holds a non-string");
+      (std::string(key) == "incomplete" ? fit.incomplete : fit.inputs).push_back(in.get<std::string>());
+    }
+  }
   if (r.has("provenance")) {
     const Reader p = r.at("provenance");
     fit.provenance = {p.text("version"), p.text("command"), p.text("date")};

@@ -772,6 +772,18 @@ TEST(ClaimsTable, RowsCarryTheSeedsNumbersTheLevelAndWhatWouldChangeThem) {
   EXPECT_EQ(markdown({}, "quick", {}, shipped(), "Claims on a wider ladder").rfind("# Claims on a wider ladder\n", 0), 0u);
 }
 
+// Claim 1 needs every group: while one is left out of the fit (its runs cut short of the phi
+// range), data that show every other group's maximum read "not resolved" and name it.
+TEST(ClaimOne, AGroupLeftOutOfTheFitKeepsItNotResolved) {
+  Evidence e = of_flux(lifted(0.39));
+  ASSERT_EQ(judged(e, 1).outcome, Outcome::reproduced);
+  e.flux_fit.incomplete = {"Ca 9, lambda 1, eps_bar 158: phi 0.1-0.3 of 0.1-0.46"};
+  const Verdict v = judged(e, 1);
+  EXPECT_EQ(v.outcome, Outcome::not_resolved) << v.measured;
+  EXPECT_NE(v.measured.find("1 groups left out, their phi range cut short: Ca 9, lambda 1, eps_bar 158"), std::string::npos) << v.measured;
+  EXPECT_NE(v.would_change.find("complete the 1 groups"), std::string::npos) << v.would_change;
+}
+
 // A run whose membrane drifted past the shape targets is named beside each verdict resting on
 // it; with none past them nothing is added.
 TEST(ClaimsTable, RunsPastTheMembranesShapeTargetsAreNamed) {

@@ -13,6 +13,7 @@
 #include "fit/optima.hpp"
 #include "fit/polynomial_fit.hpp"
 #include "fit/table_one.hpp"
+#include "results/optimum_fit_file.hpp"
 #include "results/table_one_file.hpp"
 
 namespace rbc::fit {
@@ -122,8 +123,29 @@ TEST(OptimalHematocrit, MonotonicCurvesAreReportedWithoutAnOptimum) {
   EXPECT_EQ(g.data.size(), 4u);
   // Groups are kept apart by their case.
   std::vector<results::Average> two = rising;
-  two.push_back(average(25, 0, 0.1, 0.07, 0.002));
+  for (const double phi : {0.05, 0.1, 0.2, 0.3}) two.push_back(average(25, 0, phi, 0.6 * phi * (1 - 0.3 * phi), 0.002));
   EXPECT_EQ(optimal_hematocrit(two).groups.size(), 2u);
+  EXPECT_TRUE(optimal_hematocrit(two).incomplete.empty());
+}
+
+// A group whose data stop short of the fit's phi range (its last runs not finished, or stopped
+// on a guard) is left out and named: its "maximum" inside a cut range is not the one asked about.
+TEST(OptimalHematocrit, AGroupCutShortOfTheRangeIsLeftOutAndNamed) {
+  std::vector<results::Average> runs;
+  for (const double phi : {0.1, 0.2, 0.3, 0.4, 0.46}) runs.push_back(average(25, 0, phi, phi * (1 - 1.2 * phi), 0.002));
+  for (const double phi : {0.1, 0.2, 0.3}) runs.push_back(average(9, 158, phi, phi * (1 - 1.2 * phi), 0.002));
+  for (const double phi : {0.2, 0.3, 0.4, 0.46}) runs.push_back(average(90, 0, phi, phi * (1 - 1.2 * phi), 0.002));
+  const results::OptimumFit fit = optimal_hematocrit(runs);
+  ASSERT_EQ(fit.groups.size(), 1u);
+  EXPECT_EQ(fit.groups[0].key.case_.capillary, 25.0);
+  ASSERT_EQ(fit.incomplete.size(), 2u);
+  // (in the groups' order: that of their keys' text)
+  EXPECT_EQ(fit.incomplete[0], "Ca 90, lambda 1, eps_bar 0: phi 0.2-0.46 of 0.1-0.46");
+  EXPECT_EQ(fit.incomplete[1], "Ca 9, lambda 1, eps_bar 158: phi 0.1-0.3 of 0.1-0.46");
+  // It travels with the fit file.
+  const results::OptimumFit back =
+      results::optimum_fit_from_json(results::to_json(fit), "fit.json");
+  EXPECT_EQ(back.incomplete, fit.incomplete);
 }
 
 // max Qc/Q0 = 0.3 + 0.05 x - 0.01 x^2, x = ln eps_bar: eps_bar* = e^2.5; and [eta] with a
