@@ -59,14 +59,10 @@ Verdict optimal_hematocrit_exists(const Judged& j) {
                         "not reproduced if some group's end point lies significantly above every other point by more than the bias",
                         100 * confidence),
             Outcome::not_resolved, {}, {}};
-  // A group whose runs do not span the fit's phi range is not judged (fit/optima.hpp); while
+  // A group whose runs do not cover the fit's phi values is not judged (fit/optima.hpp); while
   // one is missing, "every group" cannot be shown.
-  const std::vector<std::string>& cut = j.runs.flux_fit.incomplete;
-  if (!cut.empty()) {
-    std::string named;
-    for (const std::string& c : cut) named += (named.empty() ? "" : "; ") + c;
-    v.measured += fmt::format("; {} groups left out, their phi range cut short: {}", cut.size(), named);
-  }
+  const auto cut = left_out(j.runs.flux_fit, [](const results::GroupCase&) { return true; });
+  v.measured += left_out_text(cut, "phi");
   if (beyond == total && cut.empty()) v.outcome = Outcome::reproduced;
   else if (monotonic > 0) v.outcome = Outcome::not_reproduced;
   else if (!cut.empty()) v.would_change = fmt::format("the runs that complete the {} groups left out", cut.size());
@@ -107,6 +103,15 @@ Verdict optimal_hematocrit_moves(const Judged& j) {
             Outcome::not_resolved, {}, {}};
   if (!e0.shown || !p0.ok()) {
     v.would_change = "a maximum shown at eps_bar = 0 (claim 1)";
+    return v;
+  }
+  // A Ca group above the largest eps_bar judged, left out, would be the claim's largest.
+  const auto above = left_out(j.runs.flux_fit, [&](const results::GroupCase& k) {
+    return k.case_.capillary == c.claim2_capillary && k.case_.adhesion_energy > eps1;
+  });
+  v.measured += left_out_text(above, "phi");
+  if (!above.empty()) {
+    v.would_change = fmt::format("the runs that complete the {} groups at larger eps_bar", above.size());
     return v;
   }
   int sign = 0;
@@ -162,6 +167,10 @@ Verdict optimal_adhesion_exists(const Judged& j) {
   }
   grows = grows && rejected == 0 && compare(stars.back().second, stars.front().second) > 0;
   const auto n = static_cast<int>(g->size());
+  // A (Ca, lambda) some of whose eps_bar maxima are still to come is not judged (fit/optima.hpp):
+  // "every Ca" and the rise of eps_bar* over all of them cannot be shown while one is left out.
+  const auto cut = left_out(j.runs.adhesion_fit, [](const results::GroupCase&) { return true; });
+  measured += left_out_text(cut, "eps_bar");
   Verdict v{3, s, "eps_bar*: " + measured,
             fmt::format("at {:.0f} %: reproduced if every Ca's data show a maximum inside the eps_bar range (an inner point above both ends) exceeding the nearer end by more than the bias of Qc/Q0, "
                         "and eps_bar* rises significantly from the lowest to the highest Ca without a significant fall; "
@@ -169,8 +178,9 @@ Verdict optimal_adhesion_exists(const Judged& j) {
                         "an eps_bar* whose fit misses its data (chi^2 beyond its {:.0f} % quantile) is the model's and not compared",
                         100 * confidence, 100 * confidence),
             Outcome::not_resolved, {}, {}};
-  if (beyond == n && grows) v.outcome = Outcome::reproduced;
+  if (beyond == n && grows && cut.empty()) v.outcome = Outcome::reproduced;
   else if (monotonic > 0 || falls) v.outcome = Outcome::not_reproduced;
+  else if (!cut.empty()) v.would_change = fmt::format("the runs that complete the {} Ca left out", cut.size());
   else if (shown == n && grows) {
     v.qualifier = "at this resolution";
     v.would_change = "a finer R0: " + bias_text("Qc/Q0", bias);
@@ -252,7 +262,11 @@ Verdict adhesion_lifts_flux(const Judged& j) {
                         c.gain_capillary, c.gain_adhesion, 100 * (c.best_adhesive_max_flux / c.smallest_max_flux - 1),
                         100 * c.gain_tolerance, 100 * c.gain_tolerance),
             Outcome::not_resolved, {}, {}};
-  if (level_excluded || all_excluded) v.outcome = Outcome::not_reproduced;
+  // The smallest maximum and the best adhesive one range over every group: none may be missing.
+  const auto cut = left_out(j.runs.flux_fit, [](const results::GroupCase&) { return true; });
+  v.measured += left_out_text(cut, "phi");
+  if (!cut.empty()) v.would_change = fmt::format("the runs that complete the {} groups left out", cut.size());
+  else if (level_excluded || all_excluded) v.outcome = Outcome::not_reproduced;
   else if (level_consistent && consistent) v.outcome = Outcome::reproduced;
   else if (level_excluded_raw || all_excluded_raw || (level_consistent && consistent_but_bias)) {
     v.qualifier = "at this resolution";

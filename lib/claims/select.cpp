@@ -6,6 +6,7 @@
 #include <algorithm>
 #include <limits>
 
+#include "results/optimum_fit_file.hpp"
 #include "results/pool.hpp"
 
 namespace rbc::claims {
@@ -44,6 +45,14 @@ std::map<double, std::map<double, const results::FitGroup*>> by_ca_eps(const res
   std::map<double, std::map<double, const results::FitGroup*>> m;
   for (const results::FitGroup& g : fit.groups) m[capillary(g)][adhesion(g)] = &g;
   return m;
+}
+
+std::string left_out_text(const std::vector<const results::IncompleteGroup*>& groups, const char* variable) {
+  if (groups.empty()) return "";
+  std::string named;
+  for (const results::IncompleteGroup* g : groups)
+    named += fmt::format("{}{} ({})", named.empty() ? "" : "; ", results::group_name(g->key), g->why);
+  return fmt::format("; {} groups left out, their {} range incomplete: {}", groups.size(), variable, named);
 }
 
 double shortest_span(const std::vector<results::Average>& runs) {

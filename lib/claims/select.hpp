@@ -38,6 +38,18 @@ Measured of_data_star(const results::FitGroup& group);
 /// A fit's groups by (Ca, eps_bar).
 std::map<double, std::map<double, const results::FitGroup*>> by_ca_eps(const results::OptimumFit& fit);
 
+/// The groups a fit left out (results::IncompleteGroup) that `bears` on a claim, and their
+/// text for the verdict: "; 2 groups left out, their <variable> range incomplete: Ca 9, lambda 1,
+/// eps_bar 158 (pending at phi 0.35); ..." (empty for none).
+template <class Bears>
+std::vector<const results::IncompleteGroup*> left_out(const results::OptimumFit& fit, Bears bears) {
+  std::vector<const results::IncompleteGroup*> out;
+  for (const results::IncompleteGroup& g : fit.incomplete)
+    if (bears(g.key)) out.push_back(&g);
+  return out;
+}
+std::string left_out_text(const std::vector<const results::IncompleteGroup*>& groups, const char* variable);
+
 /// The shortest steady span of the runs' (infinity for none).
 double shortest_span(const std::vector<results::Average>& runs);
 

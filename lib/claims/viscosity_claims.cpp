@@ -25,11 +25,20 @@ Verdict adhesion_lowers_then_raises_viscosity(const Judged& j) {
   for (const results::Average& a : j.pooled.flux_runs)
     eta[{capillary(a), std::round(a.hematocrit * 100) / 100}][adhesion(a)] = of_average(a, a.normalized_viscosity);
   const analysis::BiasRange& bias = j.runs.bias.viscosity;
+  // A point some of whose eps_bar are still to come (the viscosity fit left its group out) is
+  // not judged: its dip or its monotonic rise may be a cut range's.
+  const auto to_come = [](double ca, double phi) {
+    return [=](const results::GroupCase& k) {
+      return k.case_.capillary == ca && k.hematocrit && std::abs(std::round(*k.hematocrit * 100) / 100 - phi) < 1e-9;
+    };
+  };
+  const auto cut = left_out(j.runs.viscosity_fit, [](const results::GroupCase& k) { return k.case_.viscosity_contrast == 1; });
   int judged = 0, pattern = 0, pattern_beyond = 0, monotonic = 0;
   Measured gap;  // the largest (eta(0) - eta_min) / eta(0) of the points that dip and rise
   std::string gap_at;
   for (const auto& [key, by_eps] : eta) {
     if (!by_eps.count(0.0) || by_eps.size() < 3) continue;
+    if (!left_out(j.runs.viscosity_fit, to_come(key.first, key.second)).empty()) continue;
     ++judged;
     const Measured zero = by_eps.at(0.0), last = by_eps.rbegin()->second;
     Measured low = last;
@@ -58,10 +67,13 @@ Verdict adhesion_lowers_then_raises_viscosity(const Judged& j) {
   }
   if (judged == 0) return missing(5, s, "flux-hematocrit averages with eps_bar = 0 and two adhesive eps_bar");
   const double w = bias.measured() ? bias.width() : 0;
+  // The points left out count against either reading: the share is of every point.
+  const auto points = static_cast<double>(judged + static_cast<int>(cut.size()));
   Verdict v{5, s,
             fmt::format("{} of {} (Ca, phi) points dip below eps_bar = 0 and rise after (significantly; {} by more than the bias), {} monotonic; "
-                        "largest dip {} at {}",
-                        pattern, judged, pattern_beyond, monotonic, gap.ok() ? show_percent(gap) : "none", gap_at.empty() ? "-" : gap_at),
+                        "largest dip {} at {}{}",
+                        pattern, judged, pattern_beyond, monotonic, gap.ok() ? show_percent(gap) : "none", gap_at.empty() ? "-" : gap_at,
+                        left_out_text(cut, "eps_bar")),
             fmt::format("per (Ca, phi) at {:.0f} %: a dip is the smallest adhesive [eta] significantly below eps_bar = 0 with the largest eps_bar significantly above it; "
                         "reproduced if at least {:.0f} % of the points dip by more than the bias of [eta] and the largest dip is within {:.0f} points of {:.0f} %; "
                         "not reproduced if at least {:.0f} % of the points are monotonic in eps_bar (no significant step against the trend, the ends significantly and beyond the bias apart), "
@@ -69,8 +81,10 @@ Verdict adhesion_lowers_then_raises_viscosity(const Judged& j) {
                         100 * confidence, 100 * c.wide_share, 100 * c.gap_tolerance, 100 * c.viscosity_gap, 100 * c.wide_share,
                         100 * c.gap_tolerance, 100 * c.viscosity_gap),
             Outcome::not_resolved, {}, {}};
-  const bool gap_short = gap.ok() && interval(gap).hi + w < c.viscosity_gap - c.gap_tolerance;
-  if (monotonic >= c.wide_share * judged || gap_short) v.outcome = Outcome::not_reproduced;
+  // The largest dip is every point's largest: a point left out may hold a deeper one.
+  const bool gap_short = cut.empty() && gap.ok() && interval(gap).hi + w < c.viscosity_gap - c.gap_tolerance;
+  if (monotonic >= c.wide_share * points || gap_short) v.outcome = Outcome::not_reproduced;
+  else if (!cut.empty()) v.would_change = fmt::format("the runs that complete the {} points left out", cut.size());
   else if (pattern_beyond >= c.wide_share * judged && std::abs(gap.mean - c.viscosity_gap) <= c.gap_tolerance)
     v.outcome = Outcome::reproduced;
   else if (pattern >= c.wide_share * judged) {
@@ -106,7 +120,13 @@ Verdict dense_viscosity_minimum(const Judged& j) {
                               : e.monotonic ? "monotonic" : "no minimum shown by the data",
                               fit_misses_its_data(x) ? fmt::format("; the fit misses its data: chi2/dof = {:.3g}", *x.chi2_per_dof) : "");
     }
-  if (count == 0) return missing(6, s, fmt::format("a minimal-viscosity fit at phi = {}", c.dense_hematocrit));
+  // A Ca at phi = 0.46 some of whose eps_bar are still to come is not judged; "every Ca" then
+  // cannot be shown.
+  const auto cut = left_out(fit, [&](const results::GroupCase& k) {
+    return k.hematocrit && std::abs(*k.hematocrit - c.dense_hematocrit) <= 0.01;
+  });
+  measured += left_out_text(cut, "eps_bar");
+  if (count == 0) return missing(6, s, fmt::format("a minimal-viscosity fit at phi = {}{}", c.dense_hematocrit, left_out_text(cut, "eps_bar")));
   bool differs = false;
   for (std::size_t a = 0; a < minima.size(); ++a)
     for (std::size_t b = a + 1; b < minima.size(); ++b) differs = differs || compare(minima[a].second, minima[b].second) != 0;
@@ -116,8 +136,9 @@ Verdict dense_viscosity_minimum(const Judged& j) {
                         "not reproduced if some Ca's [eta] is significantly monotonic in eps_bar (an end below every other point) by more than the bias",
                         100 * confidence),
             Outcome::not_resolved, {}, {}};
-  if (beyond == count && differs) v.outcome = Outcome::reproduced;
+  if (beyond == count && differs && cut.empty()) v.outcome = Outcome::reproduced;
   else if (monotonic > 0) v.outcome = Outcome::not_reproduced;
+  else if (!cut.empty()) v.would_change = fmt::format("the runs that complete the {} Ca left out", cut.size());
   else if (shown == count && differs) {
     v.qualifier = "at this resolution";
     v.would_change = "a finer R0: " + bias_text("[eta]", bias);

@@ -6,6 +6,7 @@
 #include <cmath>
 #include <limits>
 #include <map>
+#include <set>
 #include <stdexcept>
 
 #include "fit/data_extreme.hpp"
@@ -121,9 +122,34 @@ FitGroup fit_group(const GroupCase& key, std::vector<FitPoint> points, const std
   return g;
 }
 
+// The values of the fitted variable that runs still to finish will add to each group (by its
+// key's text), where no finished run of the group has them: while they are missing the group's
+// curve is cut, and it is left out.
+using Waiting = std::map<std::string, std::pair<GroupCase, std::set<double>>>;
+
+void wait_for(Waiting& waiting, const Groups& groups, const GroupCase& key, double x) {
+  const std::string name = results::to_json(key).dump();
+  if (const auto g = groups.find(name); g != groups.end())
+    for (const FitPoint& p : g->second.second)
+      if (std::abs(p.x - x) <= 1e-9 * std::abs(x)) return;  // finished at x (seeds may still run)
+  auto& [k, xs] = waiting[name];
+  k = key;
+  xs.insert(x);
+}
+
+// Moves the waiting groups out of `groups` into the fit's incomplete list.
+void leave_out_waiting(Groups& groups, const Waiting& waiting, const char* variable, int digits, OptimumFit& out) {
+  for (const auto& [name, w] : waiting) {
+    std::string at;
+    for (const double x : w.second) at += fmt::format("{}{:.{}g}", at.empty() ? "" : ", ", x, digits);
+    const bool started = groups.erase(name) > 0;
+    out.incomplete.push_back({w.first, started ? fmt::format("pending at {} {}", variable, at) : "no run finished"});
+  }
+}
+
 }  // namespace
 
-OptimumFit optimal_hematocrit(const std::vector<results::Average>& runs) {
+OptimumFit optimal_hematocrit(const std::vector<results::Average>& runs, const std::vector<results::Average>& pending) {
   const std::vector<results::Average> averages = results::pool_replicas(runs);
   Groups groups;
   for (std::size_t i = 0; i < averages.size(); ++i) {
@@ -134,18 +160,26 @@ OptimumFit optimal_hematocrit(const std::vector<results::Average>& runs) {
   OptimumFit out{OptimumKind::optimal_hematocrit,
                  "Qc/Q0 = phi (a0 + a1 phi [+ a2 phi^2 with 5 points or more]), weighted by the flux errors",
                  {}, {}, {}, {}};
-  // The phi range the fit covers: a group whose data stop short of either end is left out.
+  // The phi range the fit covers, the runs to come included.
   double lo = std::numeric_limits<double>::infinity(), hi = -lo;
   for (const auto& [name, group] : groups)
     for (const FitPoint& p : group.second) lo = std::min(lo, p.x), hi = std::max(hi, p.x);
+  Waiting waiting;
+  for (const results::Average& p : pending) {
+    if (p.hematocrit <= 0) continue;
+    results::Case c = p.case_;
+    c.seed = 0;  // as pooled
+    wait_for(waiting, groups, {c, false, std::nullopt}, p.hematocrit);
+    lo = std::min(lo, p.hematocrit), hi = std::max(hi, p.hematocrit);
+  }
+  leave_out_waiting(groups, waiting, "phi", 3, out);  // the achieved phi, as the data show it
+  // A group whose data stop short of either end of the range (a run stopped on a guard) too.
   const double slack = 1e-6 * hi;
   for (auto& [name, group] : groups) {
     const auto [first, last] = std::minmax_element(group.second.begin(), group.second.end(),
                                                    [](const FitPoint& a, const FitPoint& b) { return a.x < b.x; });
     if (first->x > lo + slack || last->x < hi - slack) {
-      const results::Case& c = group.first.case_;
-      out.incomplete.push_back(fmt::format("Ca {:g}, lambda {:g}, eps_bar {:g}: phi {:.3g}-{:.3g} of {:.3g}-{:.3g}", c.capillary,
-                                           c.viscosity_contrast, c.adhesion_energy, first->x, last->x, lo, hi));
+      out.incomplete.push_back({group.first, fmt::format("phi {:.3g}-{:.3g} of {:.3g}-{:.3g}", first->x, last->x, lo, hi)});
       continue;
     }
     const std::vector<int> powers = group.second.size() >= 5 ? std::vector<int>{1, 2, 3} : std::vector<int>{1, 2};
@@ -157,35 +191,58 @@ OptimumFit optimal_hematocrit(const std::vector<results::Average>& runs) {
 OptimumFit optimal_adhesion(const OptimumFit& hematocrit_fit) {
   if (hematocrit_fit.kind != OptimumKind::optimal_hematocrit)
     throw std::invalid_argument("optimal adhesion needs an optimal_hematocrit fit");
+  const auto spanning = [](GroupCase key) {
+    key.spans_adhesion = true;
+    key.case_.adhesion_energy = key.case_.reynolds = 0;
+    return key;
+  };
   Groups groups;
   for (const FitGroup& g : hematocrit_fit.groups) {
     const double eps = g.key.case_.adhesion_energy;
     if (eps <= 0 || !g.data_extreme) continue;
-    GroupCase key = g.key;
-    key.spans_adhesion = true;
-    key.case_.adhesion_energy = key.case_.reynolds = 0;
-    add(groups, key, {eps, g.data_extreme->mean, g.data_extreme->stderr_, {}, std::nullopt, g.data_extreme_dof});
+    add(groups, spanning(g.key), {eps, g.data_extreme->mean, g.data_extreme->stderr_, {}, std::nullopt, g.data_extreme_dof});
   }
   OptimumFit out{OptimumKind::optimal_adhesion,
                  "max Qc/Q0 = b0 + b1 x + b2 x^2, x = ln eps_bar (eps_bar > 0; max Qc/Q0 where the data peak in phi, groups whose highest point is inside the phi range)",
                  {}, {}, {}, {}};
+  // A (Ca, lambda) whose hematocrit fit left an adhesive group out misses that eps_bar's maximum.
+  std::map<std::string, std::pair<GroupCase, std::string>> cut;
+  for (const results::IncompleteGroup& g : hematocrit_fit.incomplete) {
+    const double eps = g.key.case_.adhesion_energy;
+    if (eps <= 0) continue;
+    auto& [key, why] = cut[results::to_json(spanning(g.key)).dump()];
+    key = spanning(g.key);
+    why += fmt::format("{}eps_bar {:g} left out of the hematocrit fit ({})", why.empty() ? "" : "; ", eps, g.why);
+  }
+  for (const auto& [name, c] : cut) {
+    groups.erase(name);
+    out.incomplete.push_back({c.first, c.second});
+  }
   for (auto& [name, group] : groups) out.groups.push_back(fit_group(group.first, group.second, {0, 1, 2}, +1, true));
   return out;
 }
 
-OptimumFit minimal_viscosity(const std::vector<results::Average>& runs) {
+OptimumFit minimal_viscosity(const std::vector<results::Average>& runs, const std::vector<results::Average>& pending) {
   const std::vector<results::Average> averages = results::pool_replicas(runs);
+  const auto key_of = [](const results::Average& a) {
+    GroupCase key{a.case_, true, std::round(a.hematocrit * 1e3) / 1e3};
+    key.case_.adhesion_energy = key.case_.reynolds = 0;
+    key.case_.seed = 0;
+    return key;
+  };
   Groups groups;
   for (std::size_t i = 0; i < averages.size(); ++i) {
     const results::Average& a = averages[i];
     const double eps = a.case_.adhesion_energy;
     if (eps <= 0) continue;
-    GroupCase key{a.case_, true, std::round(a.hematocrit * 1e3) / 1e3};
-    key.case_.adhesion_energy = key.case_.reynolds = 0;
-    add(groups, key, pooled_point(eps, a, measured(a.normalized_viscosity, "normalized_viscosity", i + 1)));
+    add(groups, key_of(a), pooled_point(eps, a, measured(a.normalized_viscosity, "normalized_viscosity", i + 1)));
   }
   OptimumFit out{OptimumKind::minimal_viscosity,
                  "[eta] = c0 + c1 x + c2 x^2, x = ln eps_bar (eps_bar > 0); weighted by the errors", {}, {}, {}, {}};
+  Waiting waiting;
+  for (const results::Average& p : pending)
+    if (p.case_.adhesion_energy > 0 && p.hematocrit > 0) wait_for(waiting, groups, key_of(p), p.case_.adhesion_energy);
+  leave_out_waiting(groups, waiting, "eps_bar", 6, out);
   for (auto& [name, group] : groups) out.groups.push_back(fit_group(group.first, group.second, {0, 1, 2}, -1, true));
   return out;
 }

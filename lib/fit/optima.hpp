@@ -29,8 +29,15 @@
 
 namespace rbc::fit {
 
-results::OptimumFit optimal_hematocrit(const std::vector<results::Average>& averages);
+// `pending`: the runs a study declares that have not finished (make verdicts), as their case and
+// achieved hematocrit (run::case_of). A group some of whose values of the fitted variable only
+// they would give is left out and listed in `incomplete`, as is a group of the hematocrit fit
+// whose data stop short of the fit's phi range (a run stopped on a guard); the adhesion fit
+// leaves out a (Ca, lambda) one of whose adhesive hematocrit groups was left out.
+results::OptimumFit optimal_hematocrit(const std::vector<results::Average>& averages,
+                                       const std::vector<results::Average>& pending = {});
 results::OptimumFit optimal_adhesion(const results::OptimumFit& hematocrit_fit);
-results::OptimumFit minimal_viscosity(const std::vector<results::Average>& averages);
+results::OptimumFit minimal_viscosity(const std::vector<results::Average>& averages,
+                                      const std::vector<results::Average>& pending = {});
 
 }  // namespace rbc::fit

@@ -68,14 +68,20 @@ struct FitProvenance {
   std::string date;
 };
 
+/// A group left out of a fit because its data do not cover the fitted variable yet: runs still
+/// to finish at some of its values (make verdicts), or data stopping short of the fit's widest
+/// range (a run stopped on a guard). An optimum or a monotonic run inside a cut range is not
+/// the one asked about.
+struct IncompleteGroup {
+  GroupCase key;
+  std::string why;  ///< e.g. "phi 0.1-0.3 of 0.1-0.46", "pending at phi 0.35, 0.4"
+};
+
 struct OptimumFit {
   OptimumKind kind = OptimumKind::optimal_hematocrit;
   std::string model;
   std::vector<FitGroup> groups;
-  /// Groups left out because their data span less of the fitted variable than the fit's widest
-  /// (runs not finished yet, or stopped on a guard): an optimum inside a cut range is not the
-  /// one asked about. One line each, naming the group and the range it has.
-  std::vector<std::string> incomplete;
+  std::vector<IncompleteGroup> incomplete;
   std::vector<std::string> inputs;
   FitProvenance provenance;
 };

@@ -74,6 +74,14 @@ json to_json(const GroupCase& key) {
   return c;
 }
 
+std::string group_name(const GroupCase& key) {
+  const Case& c = key.case_;
+  std::string name = fmt::format("Ca {:g}, lambda {:g}", c.capillary, c.viscosity_contrast);
+  if (!key.spans_adhesion) name += fmt::format(", eps_bar {:g}", c.adhesion_energy);
+  if (key.hematocrit) name += fmt::format(", phi {:.3g}", *key.hematocrit);
+  return name;
+}
+
 json to_json(const OptimumFit& fit) {
   const auto [variable, value] = variable_and_value(fit.kind);
   json groups = json::array();
@@ -103,7 +111,11 @@ json to_json(const OptimumFit& fit) {
     groups.push_back(j);
   }
   json j{{"schema", fit_schema}, {"fit", kind_name(fit.kind)}, {"model", fit.model}, {"groups", groups}};
-  if (!fit.incomplete.empty()) j["incomplete"] = fit.incomplete;
+  if (!fit.incomplete.empty()) {
+    json cut = json::array();
+    for (const IncompleteGroup& g : fit.incomplete) cut.push_back({{"case", to_json(g.key)}, {"why", g.why}});
+    j["incomplete"] = cut;
+  }
   if (!fit.inputs.empty()) j["inputs"] = fit.inputs;
   if (!fit.provenance.version.empty())
     j["provenance"] = {{"version", fit.provenance.version}, {"command", fit.provenance.command},
@@ -161,12 +173,18 @@ OptimumFit optimum_fit_from_json(const json& j, const std::string& origin) {
     out.data_extreme_dof = dof_of(g, (value + "_data_extreme_dof").c_str());
     fit.groups.push_back(std::move(out));
   }
-  for (const char* key : {"incomplete", "inputs"}) {
-    if (!j.contains(key)) continue;
-    if (!j[key].is_array()) throw std::invalid_argument(origin + ": \"" + key + "\" is not a list");
-    for (const json& in : j[key]) {
-      if (!in.is_string()) throw std::invalid_argument(origin + ": \"" + key + "\" holds a non-string");
-      (std::string(key) == "incomplete" ? fit.incomplete : fit.inputs).push_back(in.get<std::string>());
+  if (j.contains("incomplete")) {
+    if (!j["incomplete"].is_array()) throw std::invalid_argument(origin + ": \"incomplete\" is not a list");
+    for (std::size_t i = 0; i < j["incomplete"].size(); ++i) {
+      const Reader g(j["incomplete"][i], origin, "fit file", fmt::format("incomplete.{}.", i));
+      fit.incomplete.push_back({group_case(g.at("case"), spans_adhesion), g.text("why")});
+    }
+  }
+  if (j.contains("inputs")) {
+    if (!j["inputs"].is_array()) throw std::invalid_argument(origin + ": \"inputs\" is not a list");
+    for (const json& in : j["inputs"]) {
+      if (!in.is_string()) throw std::invalid_argument(origin + ": \"inputs\" holds a non-string");
+      fit.inputs.push_back(in.get<std::string>());
     }
   }
   if (r.has("provenance")) {

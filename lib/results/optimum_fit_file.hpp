@@ -10,7 +10,7 @@
 namespace rbc::results {
 
 /// The layout version of the optima's fit files (a file without the key has version 1's).
-inline constexpr int fit_schema = 3;
+inline constexpr int fit_schema = 4;
 
 /// "optimal_hematocrit", ... as the files name the kind.
 std::string kind_name(OptimumKind kind);
@@ -21,6 +21,9 @@ std::pair<std::string, std::string> variable_and_value(OptimumKind kind);
 nlohmann::json to_json(const OptimumFit& fit);
 /// The group's case as the files write it (the key groups are formed by).
 nlohmann::json to_json(const GroupCase& key);
+/// The group's name as verdicts write it: "Ca 9, lambda 1, eps_bar 158"; a group spanning
+/// eps_bar leaves it out and names phi where it fixes it ("Ca 25, lambda 1, phi 0.46").
+std::string group_name(const GroupCase& key);
 OptimumFit optimum_fit_from_json(const nlohmann::json& j, const std::string& origin);
 /// Reads a fit file; refuses one of another kind than `kind`.
 OptimumFit read_optimum_fit(const std::string& path, OptimumKind kind);

@@ -49,6 +49,12 @@ double slope(std::span<const double> x, std::span<const double> y) {
 
 }  // namespace
 
+results::Case case_of(const units::Scene& scene, const units::LatticeParameters& p) {
+  return {scene.flow.capillary, scene.cells.viscosity_contrast, scene.adhesion.energy,
+          scene.flow.reynolds,  p.radius,  p.ny,  p.nx,  scene.numerics.collision,
+          scene.numerics.kernel, p.tau_out, scene.cells.seed, scene.run.strain};
+}
+
 results::Average average(const io::RawSeries& raw, const AverageOptions& options) {
   const units::Scene& scene = raw.header.scene;
   const units::LatticeParameters& p = raw.header.parameters;
@@ -110,9 +116,7 @@ results::Average average(const io::RawSeries& raw, const AverageOptions& options
   for (const double m : raw.mass) mass_drift = std::max(mass_drift, std::abs(m - mass0) / mass0);
 
   results::Average avg;
-  avg.case_ = {scene.flow.capillary, scene.cells.viscosity_contrast, scene.adhesion.energy,
-               scene.flow.reynolds,  p.radius,  p.ny,  p.nx,  scene.numerics.collision,
-               scene.numerics.kernel, p.tau_out, scene.cells.seed, scene.run.strain};
+  avg.case_ = case_of(scene, p);
   avg.hematocrit = p.hematocrit;
   avg.cells = p.cells;
   avg.flow = scene.flow.kind;

@@ -17,6 +17,10 @@ struct AverageOptions {
 
 results::Average average(const io::RawSeries& raw, const AverageOptions& options);
 
+/// The case a scene's runs are averaged as (its seed included), from its lattice parameters:
+/// what a run not yet made will be named by (rbc-fit --pending).
+results::Case case_of(const units::Scene& scene, const units::LatticeParameters& p);
+
 /// Blocks of the blocking plateau needed before a run may stop on its error: fewer mean the
 /// steady part is not yet many correlation times long and the error is underestimated.
 inline constexpr long min_stopping_blocks = 16;

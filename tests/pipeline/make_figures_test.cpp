@@ -392,8 +392,9 @@ TEST(MakeFigures, UnknownProfilesFiguresAndStudiesAreRefusedBeforeAnyBuild) {
 
 // make verdicts judges the claims on the runs finished so far and runs nothing: where two of
 // flux-hematocrit's cases and one of each study its claims table reads have finished, its fit
-// reads its finished ones alone, and the tables go to figures/smoke/so-far, apart from the
-// complete study's. With none finished it says so in one line and fails.
+// reads its finished ones alone (the others' scenes as still to come), and the tables go to
+// figures/smoke/so-far, apart from the complete study's. With none finished it says so in one
+// line and fails.
 TEST(MakeFigures, VerdictsReadTheRunsFinishedSoFarAndRunNothing) {
   const fs::path work = fresh_work("rbc_make_verdicts");
   const std::string make = smoke_make(work);
@@ -447,6 +448,11 @@ TEST(MakeFigures, VerdictsReadTheRunsFinishedSoFarAndRunNothing) {
     EXPECT_NE(line.find(flux[0] + "/avg.json"), std::string::npos) << line;
     EXPECT_NE(line.find(flux[1] + "/avg.json"), std::string::npos) << line;
     EXPECT_NE(line.find("so-far"), std::string::npos) << line;
+    // The others are named as still to come, so that the fit leaves out the groups they complete.
+    std::size_t pending = 0;
+    for (std::size_t at = line.find("--pending "); at != std::string::npos; at = line.find("--pending ", at + 1)) ++pending;
+    EXPECT_EQ(pending, flux.size() - in_flux) << line;
+    EXPECT_NE(line.find(flux[2] + "/scene.toml"), std::string::npos) << line;
   }
   EXPECT_TRUE(fitted) << plan.substr(0, 2000);
   fs::remove_all(work);

@@ -85,11 +85,13 @@ struct Sweep {
   }
 };
 
-// The evidence of a flux-hematocrit study: its runs and the three fits made of them.
-Evidence of_flux(const Sweep& s) {
+// The evidence of a flux-hematocrit study as make verdicts sees it: the runs `pending` picks are
+// still to finish (the fits know their cases only), the others finished; the three fits.
+Evidence so_far(const Sweep& s, const std::function<bool(const results::Average&)>& pending) {
   Evidence e = evidence();
-  e.flux_runs = s.runs();
-  e.flux_fit = fit::optimal_hematocrit(e.flux_runs);
+  std::vector<results::Average> to_come;
+  for (const results::Average& a : s.runs()) (pending(a) ? to_come : e.flux_runs).push_back(a);
+  e.flux_fit = fit::optimal_hematocrit(e.flux_runs, to_come);
   // (A curve exactly flat in eps_bar, as plain() makes the maxima and the default [eta], has no
   // defined vertex, and the fit's delta method throws: such a study has no such fit.)
   try {
@@ -97,10 +99,20 @@ Evidence of_flux(const Sweep& s) {
   } catch (const std::runtime_error&) {
   }
   try {
-    e.viscosity_fit = fit::minimal_viscosity(e.flux_runs);
+    e.viscosity_fit = fit::minimal_viscosity(e.flux_runs, to_come);
   } catch (const std::runtime_error&) {
   }
   return e;
+}
+// Every run finished.
+Evidence of_flux(const Sweep& s) {
+  return so_far(s, [](const results::Average&) { return false; });
+}
+// Runs at (Ca, eps_bar), and at phi if given, still to finish.
+std::function<bool(const results::Average&)> waiting(double ca, double eps, double phi = -1) {
+  return [=](const results::Average& a) {
+    return a.case_.capillary == ca && a.case_.adhesion_energy == eps && (phi < 0 || std::abs(a.hematocrit - phi) < 1e-9);
+  };
 }
 
 const Verdict& claim(const std::vector<Verdict>& v, int k) { return v.at(static_cast<std::size_t>(k - 1)); }
@@ -256,6 +268,23 @@ TEST(ClaimTwo, ItsCriterionSaysWhatItComparesWith) {
 
 // The maximum over phi peaks in ln eps_bar at eps_star(Ca) by `height`: a parabola in ln eps_bar,
 // the adhesion fit's own model (`bump`: a Gaussian in ln eps_bar instead, which that fit misses).
+// Claim 2 compares eps_bar = 0 with the largest eps_bar: while a larger one's runs are still to
+// come, the largest finished is not it. Here phi* falls from eps_bar = 15.1 on.
+TEST(ClaimTwo, NotJudgedWhileALargerEpsBarIsStillToCome) {
+  Sweep s = plain();
+  s.optimum = [](double ca, double eps) { return std::pair{ca == 0.9 && eps >= 15.1 ? 0.22 : 0.3, 0.30}; };
+  s.flux_spread = 0.002;
+  s.eps_by_ca[0.9].pop_back();  // eps_bar = 15.1 the largest
+  ASSERT_EQ(judged(of_flux(s), 2).outcome, Outcome::not_reproduced);
+  s.eps_by_ca[0.9].push_back(220.91);
+  const Verdict v = judged(so_far(s, waiting(0.9, 220.91, 0.46)), 2);
+  EXPECT_EQ(v.outcome, Outcome::not_resolved) << v.measured;
+  EXPECT_NE(v.measured.find("Ca 0.9, lambda 1, eps_bar 220.91 (pending at phi 0.46)"), std::string::npos) << v.measured;
+  EXPECT_NE(v.would_change.find("complete the 1 groups at larger eps_bar"), std::string::npos) << v.would_change;
+  // With them finished it is judged.
+  EXPECT_EQ(judged(of_flux(s), 2).outcome, Outcome::not_reproduced);
+}
+
 Sweep adhesive(std::map<double, double> eps_star, double height = 0.06, bool bump = false) {
   Sweep s;
   s.eps_by_ca = {{9.0, {0.0, 27.5, 53.0, 105.0, 158.0}}, {25.0, {0.0, 36.81, 73.63, 147.27, 220.91}}};
@@ -327,6 +356,21 @@ TEST(ClaimThree, NotReproducedWhenTheMaximumFallsSteadilyWithAdhesion) {
   EXPECT_EQ(v.outcome, Outcome::not_reproduced) << v.measured;
 }
 
+// A Ca whose eps_bar maxima are still to come (its eps_bar = 158 runs at phi 0.3 not finished)
+// is left out: "every Ca" cannot be shown, while another Ca's steady fall still refutes.
+TEST(ClaimThree, ACaStillToComeIsLeftOut) {
+  const Sweep peaked = adhesive({{9.0, 53.0}, {25.0, 120.0}});
+  const Verdict v = judged(so_far(peaked, waiting(9, 158, 0.3)), 3);
+  EXPECT_EQ(v.outcome, Outcome::not_resolved) << v.measured;
+  EXPECT_NE(v.measured.find("1 groups left out, their eps_bar range incomplete: Ca 9, lambda 1 (eps_bar 158 left out of the hematocrit fit (pending at phi 0.3))"),
+            std::string::npos) << v.measured;
+  Sweep falling = peaked;
+  falling.optimum = [peaked](double ca, double eps) {
+    return ca == 25 && eps > 0 ? std::pair{0.3, 0.36 - 0.05 * std::log(eps / 36.81)} : peaked.optimum(ca, eps);
+  };
+  EXPECT_EQ(judged(so_far(falling, waiting(9, 158, 0.3)), 3).outcome, Outcome::not_reproduced);
+}
+
 TEST(ClaimThree, NotResolvedWhenThePeakIsInTheNoise) {
   Sweep s = adhesive({{9.0, 53.0}, {25.0, 120.0}}, 0.01);
   s.flux_spread = 0.02;
@@ -351,6 +395,16 @@ TEST(ClaimFour, ReproducedAtThirtyPerCent) {
 
 TEST(ClaimFour, ReproducedUnderTheIntroductionsTwentyPerCent) {
   EXPECT_EQ(judged(of_flux(lifted(0.36)), 4).outcome, Outcome::reproduced);
+}
+
+// The smallest maximum without adhesion and the best with it range over every group: with one
+// still to come neither reading stands.
+TEST(ClaimFour, NotJudgedWhileAGroupIsStillToCome) {
+  for (const double with : {0.39, 0.315}) {
+    const Verdict v = judged(so_far(lifted(with), waiting(0.9, 0, 0.46)), 4);
+    EXPECT_EQ(v.outcome, Outcome::not_resolved) << with << ": " << v.measured;
+    EXPECT_NE(v.measured.find("Ca 0.9, lambda 1, eps_bar 0 (pending at phi 0.46)"), std::string::npos) << v.measured;
+  }
 }
 
 TEST(ClaimFour, AFivePerCentGainExcludesEveryReading) {
@@ -425,6 +479,17 @@ TEST(ClaimFive, ADipWithinTheResolutionBiasIsNotResolvedAtThisResolution) {
   EXPECT_EQ(judged(e, 5).verdict(), "not resolved at this resolution");
 }
 
+// A (Ca, phi) point still waiting for an eps_bar is not judged; it counts against either share.
+TEST(ClaimFive, APointStillToComeCountsAgainstEitherReading) {
+  const Verdict dips = judged(so_far(viscous([](double e) { return e == 0 ? 4.0 : e < 100 ? 2.0 : 5.0; }), waiting(25, 220.91, 0.46)), 5);
+  EXPECT_EQ(dips.outcome, Outcome::not_resolved) << dips.measured;
+  EXPECT_NE(dips.measured.find("4 of 4 (Ca, phi) points dip"), std::string::npos) << dips.measured;
+  EXPECT_NE(dips.measured.find("Ca 25, lambda 1, phi 0.46 (pending at eps_bar 220.91)"), std::string::npos) << dips.measured;
+  // Four of five monotonic points are at least half of them, whatever the fifth does.
+  const Verdict rises = judged(so_far(viscous([](double e) { return 3.0 + e / 50; }), waiting(25, 220.91, 0.46)), 5);
+  EXPECT_EQ(rises.outcome, Outcome::not_reproduced) << rises.measured;
+}
+
 TEST(ClaimFive, NotResolvedWhenTheSeedsScatter) {
   const Verdict v = judged(of_flux(viscous([](double e) { return e == 0 ? 4.0 : e < 100 ? 2.0 : 5.0; }, 1.5)), 5);
   EXPECT_EQ(v.outcome, Outcome::not_resolved) << v.measured;
@@ -444,6 +509,16 @@ Sweep dense_minimum(std::map<double, double> eps_star, double depth = 1.0, doubl
 TEST(ClaimSix, ReproducedWhenEachCaHasAMinimumAndTheyDiffer) {
   const Verdict v = judged(of_flux(dense_minimum({{9.0, 53.0}, {25.0, 147.0}})), 6);
   EXPECT_EQ(v.outcome, Outcome::reproduced) << v.measured;
+}
+
+// A Ca at phi = 0.46 still waiting for an eps_bar is left out: "every Ca" cannot be shown, while
+// another Ca's monotonic [eta] still refutes.
+TEST(ClaimSix, ACaStillToComeIsLeftOut) {
+  const Verdict v = judged(so_far(dense_minimum({{9.0, 53.0}, {25.0, 147.0}}), waiting(9, 158, 0.46)), 6);
+  EXPECT_EQ(v.outcome, Outcome::not_resolved) << v.measured;
+  EXPECT_NE(v.measured.find("Ca 9, lambda 1, phi 0.46 (pending at eps_bar 158)"), std::string::npos) << v.measured;
+  EXPECT_EQ(judged(so_far(dense_minimum({{9.0, 53.0}, {25.0, 5000.0}}), waiting(9, 158, 0.46)), 6).outcome,
+            Outcome::not_reproduced);
 }
 
 TEST(ClaimSix, NotReproducedWhenViscosityIsMonotonicAtSomeCa) {
@@ -777,10 +852,12 @@ TEST(ClaimsTable, RowsCarryTheSeedsNumbersTheLevelAndWhatWouldChangeThem) {
 TEST(ClaimOne, AGroupLeftOutOfTheFitKeepsItNotResolved) {
   Evidence e = of_flux(lifted(0.39));
   ASSERT_EQ(judged(e, 1).outcome, Outcome::reproduced);
-  e.flux_fit.incomplete = {"Ca 9, lambda 1, eps_bar 158: phi 0.1-0.3 of 0.1-0.46"};
+  results::GroupCase cut = e.flux_fit.groups.front().key;
+  cut.case_.capillary = 9, cut.case_.adhesion_energy = 158;
+  e.flux_fit.incomplete = {{cut, "phi 0.1-0.3 of 0.1-0.46"}};
   const Verdict v = judged(e, 1);
   EXPECT_EQ(v.outcome, Outcome::not_resolved) << v.measured;
-  EXPECT_NE(v.measured.find("1 groups left out, their phi range cut short: Ca 9, lambda 1, eps_bar 158"), std::string::npos) << v.measured;
+  EXPECT_NE(v.measured.find("1 groups left out, their phi range incomplete: Ca 9, lambda 1, eps_bar 158 (phi 0.1-0.3 of 0.1-0.46)"), std::string::npos) << v.measured;
   EXPECT_NE(v.would_change.find("complete the 1 groups"), std::string::npos) << v.would_change;
 }
 

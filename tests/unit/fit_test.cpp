@@ -140,12 +140,84 @@ TEST(OptimalHematocrit, AGroupCutShortOfTheRangeIsLeftOutAndNamed) {
   EXPECT_EQ(fit.groups[0].key.case_.capillary, 25.0);
   ASSERT_EQ(fit.incomplete.size(), 2u);
   // (in the groups' order: that of their keys' text)
-  EXPECT_EQ(fit.incomplete[0], "Ca 90, lambda 1, eps_bar 0: phi 0.2-0.46 of 0.1-0.46");
-  EXPECT_EQ(fit.incomplete[1], "Ca 9, lambda 1, eps_bar 158: phi 0.1-0.3 of 0.1-0.46");
+  EXPECT_EQ(results::group_name(fit.incomplete[0].key), "Ca 90, lambda 1, eps_bar 0");
+  EXPECT_EQ(fit.incomplete[0].why, "phi 0.2-0.46 of 0.1-0.46");
+  EXPECT_EQ(results::group_name(fit.incomplete[1].key), "Ca 9, lambda 1, eps_bar 158");
+  EXPECT_EQ(fit.incomplete[1].why, "phi 0.1-0.3 of 0.1-0.46");
   // It travels with the fit file.
   const results::OptimumFit back =
       results::optimum_fit_from_json(results::to_json(fit), "fit.json");
-  EXPECT_EQ(back.incomplete, fit.incomplete);
+  ASSERT_EQ(back.incomplete.size(), 2u);
+  EXPECT_EQ(results::to_json(back.incomplete[1].key), results::to_json(fit.incomplete[1].key));
+  EXPECT_EQ(back.incomplete[1].why, fit.incomplete[1].why);
+}
+
+// A run still to finish (make verdicts) at a hematocrit its group has no finished run at cuts
+// the group's curve, inner values too: the group is left out and named with what it waits for.
+// One at a finished point (a seed more) leaves it standing; a group with nothing finished is
+// named too, and so the fit can tell a group not run yet from one not declared.
+TEST(OptimalHematocrit, AGroupWaitingForRunsIsLeftOutAndNamed) {
+  const auto at = [](double ca, double eps, double phi, long seed) {
+    results::Average a = average(ca, eps, phi, phi * (1 - 1.2 * phi), 0.002);
+    a.case_.seed = seed;
+    return a;
+  };
+  std::vector<results::Average> runs, pending;
+  for (const double phi : {0.1, 0.2, 0.3, 0.4, 0.46}) runs.push_back(at(25, 0, phi, 1));
+  for (const double phi : {0.1, 0.2, 0.4, 0.46}) runs.push_back(at(9, 0, phi, 1));
+  pending.push_back(at(25, 0, 0.3, 2));  // a second seed of a finished point
+  pending.push_back(at(9, 0, 0.3, 1));   // Ca 9's phi 0.3: its maximum may lie there
+  pending.push_back(at(9, 0, 0.3, 2));
+  pending.push_back(at(90, 0, 0.2, 1));  // nothing of Ca 90 finished
+  EXPECT_TRUE(optimal_hematocrit(runs).incomplete.empty());  // without them, Ca 9 would be fitted
+  EXPECT_EQ(optimal_hematocrit(runs).groups.size(), 2u);
+  const results::OptimumFit fit = optimal_hematocrit(runs, pending);
+  ASSERT_EQ(fit.groups.size(), 1u);
+  EXPECT_EQ(fit.groups[0].key.case_.capillary, 25.0);
+  ASSERT_EQ(fit.incomplete.size(), 2u);
+  EXPECT_EQ(results::group_name(fit.incomplete[0].key), "Ca 9, lambda 1, eps_bar 0");
+  EXPECT_EQ(fit.incomplete[0].why, "pending at phi 0.3");
+  EXPECT_EQ(results::group_name(fit.incomplete[1].key), "Ca 90, lambda 1, eps_bar 0");
+  EXPECT_EQ(fit.incomplete[1].why, "no run finished");
+}
+
+// The eps_bar fits: a viscosity point waiting for an eps_bar is left out; the adhesion fit
+// leaves out a (Ca, lambda) whose hematocrit fit left out an adhesive group, not one whose
+// eps_bar = 0 group is left out (eps_bar = 0 is no point of it).
+TEST(EpsBarFits, AGroupWaitingForAnEpsBarIsLeftOut) {
+  std::vector<results::Average> runs, pending;
+  for (const double e : {5.0, 15.0, 40.0}) {
+    runs.push_back(average(25, e, 0.46, 0.2, 0.01, 2.0 - 0.1 * std::log(e), 0.01));
+    runs.push_back(average(9, e, 0.46, 0.2, 0.01, 2.0 - 0.1 * std::log(e), 0.01));
+  }
+  pending.push_back(average(9, 100, 0.46, 0, 0));
+  const results::OptimumFit eta = minimal_viscosity(runs, pending);
+  ASSERT_EQ(eta.groups.size(), 1u);
+  EXPECT_EQ(eta.groups[0].key.case_.capillary, 25.0);
+  ASSERT_EQ(eta.incomplete.size(), 1u);
+  EXPECT_EQ(results::group_name(eta.incomplete[0].key), "Ca 9, lambda 1, phi 0.46");
+  EXPECT_EQ(eta.incomplete[0].why, "pending at eps_bar 100");
+
+  results::OptimumFit flux;
+  const auto maximum = [&](double ca, double e) {
+    results::FitGroup g;
+    g.key.case_ = average(ca, e, 0.3, 0, 0).case_;
+    g.key.case_.seed = 0;
+    g.data_extreme = results::Estimate{0.3 + 0.01 * std::log(e + 1), 0.002, std::nullopt};
+    return g;
+  };
+  for (const double ca : {9.0, 25.0})
+    for (const double e : {5.0, 15.0, 40.0}) flux.groups.push_back(maximum(ca, e));
+  flux.incomplete.push_back({maximum(25, 0).key, "pending at phi 0.3"});
+  EXPECT_EQ(optimal_adhesion(flux).groups.size(), 2u);
+  EXPECT_TRUE(optimal_adhesion(flux).incomplete.empty());
+  flux.incomplete.push_back({maximum(9, 100).key, "no run finished"});
+  const results::OptimumFit adhesion = optimal_adhesion(flux);
+  ASSERT_EQ(adhesion.groups.size(), 1u);
+  EXPECT_EQ(adhesion.groups[0].key.case_.capillary, 25.0);
+  ASSERT_EQ(adhesion.incomplete.size(), 1u);
+  EXPECT_EQ(results::group_name(adhesion.incomplete[0].key), "Ca 9, lambda 1");
+  EXPECT_EQ(adhesion.incomplete[0].why, "eps_bar 100 left out of the hematocrit fit (no run finished)");
 }
 
 // max Qc/Q0 = 0.3 + 0.05 x - 0.01 x^2, x = ln eps_bar: eps_bar* = e^2.5; and [eta] with a
