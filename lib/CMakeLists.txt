@@ -9,7 +9,7 @@
 #   observe    -> contact, fluid, ibm, membrane, suspension
 #   io         -> membrane, observe, suspension, units
 #   results    -> analysis, io           (avg.json as types: the one place its keys are named)
-#   run        -> analysis, fluid, io, observe, results, suspension
+#   run        -> analysis, fluid, io, observe, results, suspension, units
 #   study      -> analysis, results, units
 #   fit        -> analysis, results      claims -> analysis, results
 #   plot       -> analysis, io, membrane, observe, results, run
@@ -66,7 +66,7 @@ rbc_layer(suspension DEPS contact fluid ibm membrane parallel units)
 rbc_layer(observe DEPS contact fluid ibm membrane suspension)
 rbc_layer(io DEPS membrane observe suspension units)
 rbc_layer(results DEPS analysis io)
-rbc_layer(run DEPS analysis fluid io observe results suspension)
+rbc_layer(run DEPS analysis fluid io observe results suspension units)
 rbc_layer(study DEPS analysis results units)
 rbc_layer(fit DEPS analysis results)
 rbc_layer(claims DEPS analysis results)

@@ -16,10 +16,10 @@ $(WORK)/fits/table1.json: study/seed/table1.toml $(BIN)/rbc-fit | build
 	$(Q)$(BIN)/rbc-fit table1 $< -o $@ --overwrite
 $(FITS_DIR)/%-hematocrit.json: $$(call case_files,avg.json,$$*) $(BIN)/rbc-fit | build
 	@mkdir -p $(FITS_DIR)
-	$(Q)$(BIN)/rbc-fit hematocrit $(filter %.json,$^) $(addprefix --pending ,$(call pending_scenes,$*)) -o $@ --overwrite
+	$(Q)$(BIN)/rbc-fit hematocrit $(filter %.json,$^) $(call pending_scenes,$*) -o $@ --overwrite
 $(FITS_DIR)/%-viscosity.json: $$(call case_files,avg.json,$$*) $(BIN)/rbc-fit | build
 	@mkdir -p $(FITS_DIR)
-	$(Q)$(BIN)/rbc-fit viscosity $(filter %.json,$^) $(addprefix --pending ,$(call pending_scenes,$*)) -o $@ --overwrite
+	$(Q)$(BIN)/rbc-fit viscosity $(filter %.json,$^) $(call pending_scenes,$*) -o $@ --overwrite
 $(FITS_DIR)/%-adhesion.json: $(FITS_DIR)/%-hematocrit.json $(BIN)/rbc-fit | build
 	$(Q)$(BIN)/rbc-fit adhesion $< -o $@ --overwrite
 

@@ -19,7 +19,7 @@ endif
 study_cases = $(if $(SO_FAR),$(strip $(foreach c,$($(1)_CASES),$(if $(wildcard $(c)/avg.json $(ARCHIVE)/$(notdir $(c))/avg.json),$(c)))),$($(1)_CASES))
 case_files = $(addsuffix /$(1),$(call study_cases,$(2)))
 # With SO_FAR=1, the scene files of a study's runs still to finish (not those stopped on a
-# guard): rbc-fit --pending leaves out the groups they would complete.
+# guard): given beside the averages, rbc-fit and rbc-validate leave out what they would complete.
 pending_scenes = $(if $(SO_FAR),$(addsuffix /scene.toml,$(filter-out $(call study_cases,$(1)) $(patsubst %/raw.h5.failed,%,$(call failed_runs,$(1))),$($(1)_CASES))))
 # A study's runs that stopped on a guard (their raw.h5.failed), and the avg.json of the others:
 # for products that read both ({failed}, {finished}).

@@ -1,6 +1,7 @@
 // rbc-fit KIND INPUTS... -o fits/NAME.json : the seed's fitted optima with standard errors
 // (lib/fit/optima.hpp, lib/fit/table_one.hpp).
 //   hematocrit  avg.json files           -> optimal hematocrit phi* and max Qc/Q0 per group
+//               (and scene.toml files: runs still to finish, whose groups are left out)
 //   adhesion    one hematocrit fit       -> optimal adhesion eps_bar* per (Ca, lambda)
 //   viscosity   avg.json files           -> eps_bar of minimal [eta] per (Ca, lambda, phi)
 //   table1      the seed's Table 1 (TOML) -> eps_bar against the measured adhesion energy
@@ -29,9 +30,8 @@
 #include "results/optimum_fit_file.hpp"
 #include "results/table_one_file.hpp"
 #include "results/tradeoff_file.hpp"
-#include "run/average.hpp"
+#include "run/pending_runs.hpp"
 #include "run/stage.hpp"
-#include "units/lattice_parameters.hpp"
 #include "units/scene.hpp"
 
 namespace {
@@ -103,28 +103,6 @@ std::string profile_choice(const std::vector<std::string>& averages, const std::
   return rbc::fit::profile_choice_markdown(rbc::fit::compare_candidates(runs, tolerances, baseline));
 }
 
-// The runs still to finish, as the averages they will give are keyed: case and achieved phi.
-std::vector<rbc::results::Average> pending_runs(const std::vector<std::string>& scenes) {
-  std::vector<rbc::results::Average> out;
-  for (const std::string& path : scenes) {
-    const rbc::units::Scene s = rbc::units::read_scene_file(path);
-    rbc::units::LatticeParameters p;
-    try {
-      rbc::units::validate(s);
-      p = rbc::units::derive(s);
-    } catch (const std::invalid_argument& e) {
-      throw std::invalid_argument(path + ": " + e.what());
-    }
-    rbc::results::Average a;
-    a.case_ = rbc::run::case_of(s, p);
-    a.hematocrit = p.hematocrit;
-    a.cells = p.cells;
-    a.flow = s.flow.kind;
-    out.push_back(std::move(a));
-  }
-  return out;
-}
-
 }  // namespace
 
 int main(int argc, char** argv) {
@@ -136,15 +114,12 @@ int main(int argc, char** argv) {
   app.add_option("kind", kind, "hematocrit | adhesion | viscosity | table1 | tradeoff | profile-choice")
       ->required()
       ->check(CLI::IsMember({"hematocrit", "adhesion", "viscosity", "table1", "tradeoff", "profile-choice"}));
-  app.add_option("inputs", inputs, "avg.json files (hematocrit, viscosity), one hematocrit fit "
-                                   "(adhesion) or the table's TOML file (table1)")
+  app.add_option("inputs", inputs, "avg.json files (hematocrit, viscosity; with the scene.toml of runs still to "
+                                   "finish, make verdicts: the groups they would complete are left out), one "
+                                   "hematocrit fit (adhesion) or the table's TOML file (table1)")
       ->required()
       ->check(CLI::ExistingFile);
   app.add_option("-o,--output", out, "fit JSON to write (profile-choice: its Markdown table)")->required();
-  std::vector<std::string> pending;
-  app.add_option("--pending", pending, "hematocrit, viscosity: scene.toml of the runs still to finish (make verdicts); "
-                 "a group they would complete is left out and listed as incomplete")
-      ->check(CLI::ExistingFile);
   std::vector<std::string> failed;
   app.add_option("--failed", failed, "profile-choice: raw.h5.failed files of the runs that stopped")
       ->check(CLI::ExistingFile);
@@ -175,8 +150,6 @@ int main(int argc, char** argv) {
       output.commit();
       return;
     }
-    if (!pending.empty() && kind != "hematocrit" && kind != "viscosity")
-      throw std::invalid_argument("--pending is for rbc-fit hematocrit and viscosity (adhesion reads the groups its hematocrit fit left out)");
     if ((kind == "adhesion" || kind == "table1") && inputs.size() != 1)
       throw std::invalid_argument("rbc-fit " + kind + " takes exactly one input");
     if (!table.empty() && kind != "tradeoff") throw std::invalid_argument("--table is for rbc-fit tradeoff");
@@ -184,11 +157,11 @@ int main(int argc, char** argv) {
     nlohmann::json fit;
     if (kind == "hematocrit" || kind == "viscosity" || kind == "adhesion") {
       using rbc::results::OptimumKind;
-      const std::vector<rbc::results::Average> to_come = pending_runs(pending);
+      const rbc::run::RunInputs runs = kind == "adhesion" ? rbc::run::RunInputs{} : rbc::run::read_run_inputs(inputs);
       rbc::results::OptimumFit optimum =
-          kind == "hematocrit" ? rbc::fit::optimal_hematocrit(rbc::results::read_averages(inputs), to_come)
+          kind == "hematocrit" ? rbc::fit::optimal_hematocrit(runs.finished, runs.pending)
           : kind == "viscosity"
-              ? rbc::fit::minimal_viscosity(rbc::results::read_averages(inputs), to_come)
+              ? rbc::fit::minimal_viscosity(runs.finished, runs.pending)
               : rbc::fit::optimal_adhesion(rbc::results::read_optimum_fit(inputs.front(), OptimumKind::optimal_hematocrit));
       optimum.inputs = inputs;
       optimum.provenance = {p.version, p.command, p.date};

@@ -10,6 +10,7 @@
 #include "io/output_file.hpp"
 #include "results/average_file.hpp"
 #include "results/optimum_fit_file.hpp"
+#include "run/pending_runs.hpp"
 #include "run/stage.hpp"
 #include "study/profile_accuracy.hpp"
 
@@ -23,10 +24,12 @@ int main(int argc, char** argv) {
   app.add_option("--adhesion-fit", adhesion_fit, "rbc-fit adhesion of that fit")->check(CLI::ExistingFile);
   app.add_option("--viscosity-fit", viscosity_fit, "rbc-fit viscosity of flux-hematocrit")->check(CLI::ExistingFile);
   app.add_option("--lambda10-fit", lambda10_fit, "rbc-fit hematocrit of flux-hematocrit-lambda10")->check(CLI::ExistingFile);
-  app.add_option("--flux-runs", flux_runs, "avg.json of flux-hematocrit")->check(CLI::ExistingFile);
-  app.add_option("--lambda10-runs", lambda10_runs, "avg.json of flux-hematocrit-lambda10")->check(CLI::ExistingFile);
-  app.add_option("--dense-runs", dense_runs, "avg.json of concentration-dense (its replicas pooled)")->check(CLI::ExistingFile);
-  app.add_option("--capillary-runs", capillary_runs, "avg.json of viscosity-capillary")->check(CLI::ExistingFile);
+  // Each run option takes avg.json files and, under make verdicts, the scene.toml of the runs
+  // still to finish (run/pending_runs.hpp).
+  app.add_option("--flux-runs", flux_runs, "avg.json of flux-hematocrit (and scene.toml of its runs still to finish)")->check(CLI::ExistingFile);
+  app.add_option("--lambda10-runs", lambda10_runs, "avg.json of flux-hematocrit-lambda10 (and scenes still to finish)")->check(CLI::ExistingFile);
+  app.add_option("--dense-runs", dense_runs, "avg.json of concentration-dense, its replicas pooled (and scenes still to finish)")->check(CLI::ExistingFile);
+  app.add_option("--capillary-runs", capillary_runs, "avg.json of viscosity-capillary (and scenes still to finish)")->check(CLI::ExistingFile);
   app.add_option("--profile", profile, "profile name, for the report");
   app.add_option("--criteria", criteria, "the criteria file: the seed's numbers and the constants the claims are judged by (study/seed/claims.toml)")
       ->required()
@@ -45,16 +48,23 @@ int main(int argc, char** argv) {
     const auto fit = [](const std::string& path, OptimumKind kind) {
       return path.empty() ? rbc::results::OptimumFit{kind, {}, {}, {}, {}, {}} : rbc::results::read_optimum_fit(path, kind);
     };
-    rbc::claims::Evidence e{fit(flux_fit, OptimumKind::optimal_hematocrit),
-                            fit(adhesion_fit, OptimumKind::optimal_adhesion),
-                            fit(viscosity_fit, OptimumKind::minimal_viscosity),
-                            fit(lambda10_fit, OptimumKind::optimal_hematocrit),
-                            rbc::results::read_averages(flux_runs),
-                            rbc::results::read_averages(lambda10_runs),
-                            rbc::results::read_averages(dense_runs),
-                            rbc::results::read_averages(capillary_runs),
-                            accuracy.empty() ? rbc::analysis::ResolutionBias{} : rbc::study::read_resolution_bias(accuracy),
-                            rbc::claims::read_criteria(criteria)};
+    rbc::claims::Evidence e;
+    e.flux_fit = fit(flux_fit, OptimumKind::optimal_hematocrit);
+    e.adhesion_fit = fit(adhesion_fit, OptimumKind::optimal_adhesion);
+    e.viscosity_fit = fit(viscosity_fit, OptimumKind::minimal_viscosity);
+    e.lambda10_fit = fit(lambda10_fit, OptimumKind::optimal_hematocrit);
+    const auto runs = [](const std::vector<std::string>& paths, std::vector<rbc::results::Average>& finished,
+                         std::vector<rbc::results::Average>& pending) {
+      rbc::run::RunInputs in = rbc::run::read_run_inputs(paths);
+      finished = std::move(in.finished);
+      pending = std::move(in.pending);
+    };
+    runs(flux_runs, e.flux_runs, e.flux_pending);
+    runs(lambda10_runs, e.lambda10_runs, e.lambda10_pending);
+    runs(dense_runs, e.dense_runs, e.dense_pending);
+    runs(capillary_runs, e.capillary_runs, e.capillary_pending);
+    e.bias = accuracy.empty() ? rbc::analysis::ResolutionBias{} : rbc::study::read_resolution_bias(accuracy);
+    e.criteria = rbc::claims::read_criteria(criteria);
     std::vector<rbc::claims::Verdict> verdicts = rbc::claims::check_claims(e);
     if (!only.empty())
       std::erase_if(verdicts, [&](const auto& v) { return std::find(only.begin(), only.end(), v.claim) == only.end(); });

@@ -153,11 +153,18 @@ Verdict lambda_ten_aggregates_persist(const Judged& j) {
             threshold_criterion(c) + "; reproduced if every adhesive lambda = 10 point is irreversible and max Qc/Q0 is significantly lower at lambda = 10 for most eps_bar; "
                                     "not reproduced if a point is reversible or max Qc/Q0 is significantly higher at lambda = 10 for some eps_bar",
             Outcome::not_resolved, {}, {}};
+  // Adhesive points still to come, or lambda = 10 groups left out of its fit: "every point" and
+  // "most eps_bar" are not shown yet; a reversible point or a higher flux refutes regardless.
+  std::vector<const results::Average*> to_come = points_to_come(j.runs.lambda10_runs, j.runs.lambda10_pending);
+  std::erase_if(to_come, [](const results::Average* p) { return adhesion(*p) <= 0; });
+  v.measured += to_come_text(to_come) + left_out_text(left_out(j.runs.lambda10_fit, [](const results::GroupCase&) { return true; }), "phi");
+  const bool waits = !to_come.empty() || !j.runs.lambda10_fit.incomplete.empty();
   if (shortest < c.min_steady_strain) {
     v.outcome = Outcome::no_verdict;
     v.would_change = fmt::format("runs with at least {} steady strain units (the shortest has {:.3g})", c.min_steady_strain, shortest);
-  } else if (irreversible == n && 2 * lower > pairs) v.outcome = Outcome::reproduced;
+  } else if (irreversible == n && 2 * lower > pairs && !waits) v.outcome = Outcome::reproduced;
   else if (reversible > 0 || higher > 0) v.outcome = Outcome::not_reproduced;
+  else if (waits) v.would_change = "the lambda = 10 runs still to come";
   else
     v.would_change = fmt::format("{} points neither side of the threshold's range ({} above its central value: the verdict flips within the constant's plausible range); "
                                  "longer runs or more seeds narrow their intervals",
@@ -213,11 +220,26 @@ Verdict reversible_aggregation(const Judged& j) {
                                                 "reproduced if every case present is what the seed says; not reproduced if one is significantly the other",
                                                 c.dense_hematocrit),
             Outcome::not_resolved, {}, {}};
+  // A case still to come (no run finished: the seed's cases, or a dense energy above the largest
+  // judged): "every case" is not shown yet; a contradicted case refutes regardless.
+  std::vector<const results::Average*> to_come = points_to_come(j.runs.dense_runs, j.runs.dense_pending);
+  std::erase_if(to_come, [&](const results::Average* p) {
+    return contrast(*p) != 1.0 || capillary(*p) != ca || std::abs(p->hematocrit - c.dense_hematocrit) > 0.01 ||
+           (adhesion(*p) <= largest && adhesion(*p) != c.physiological_adhesion);
+  });
+  for (const results::Average* p : points_to_come(j.runs.flux_runs, j.runs.flux_pending)) {
+    const bool seed_case = std::find(c.seed_reversible.begin(), c.seed_reversible.end(), adhesion(*p)) != c.seed_reversible.end() ||
+                           std::find(c.seed_irreversible.begin(), c.seed_irreversible.end(), adhesion(*p)) != c.seed_irreversible.end();
+    if (seed_case && contrast(*p) == 1.0 && capillary(*p) == ca && std::abs(p->hematocrit - c.seed_reversibility_hematocrit) <= 0.01)
+      to_come.push_back(p);
+  }
+  v.measured += to_come_text(to_come);
   if (shortest < c.min_steady_strain) {
     v.outcome = Outcome::no_verdict;
     v.would_change = fmt::format("runs with at least {} steady strain units (the shortest has {:.3g})", c.min_steady_strain, shortest);
   } else if (contradict > 0) v.outcome = Outcome::not_reproduced;
-  else if (agree == judged) v.outcome = Outcome::reproduced;
+  else if (agree == judged && to_come.empty()) v.outcome = Outcome::reproduced;
+  else if (!to_come.empty()) v.would_change = fmt::format("the {} cases still to come", to_come.size());
   else
     v.would_change = fmt::format("{} of {} cases open ({} on the seed's side of the central threshold: the verdict flips within the constant's plausible range); "
                                  "longer runs or more seeds narrow their intervals",

@@ -26,6 +26,10 @@ struct Evidence {
   std::vector<results::Average> lambda10_runs;  ///< averages of flux-hematocrit-lambda10
   std::vector<results::Average> dense_runs;     ///< averages of concentration-dense (phi = 0.46, Ca = 25)
   std::vector<results::Average> capillary_runs; ///< averages of viscosity-capillary (phi = 0.4)
+  // The runs of those studies still to finish (make verdicts): case and achieved phi alone
+  // (run/pending_runs.hpp). A point only they would give is "still to come": a verdict does not
+  // read "reproduced" while one it needs is, nor anything its choice of extremes would change.
+  std::vector<results::Average> flux_pending, lambda10_pending, dense_pending, capillary_pending;
   analysis::ResolutionBias bias;              ///< the profile's (study/profile_accuracy.hpp)
   Criteria criteria;                          ///< the numbers the claims are judged by (study/seed/claims.toml)
 };

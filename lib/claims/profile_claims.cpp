@@ -152,11 +152,19 @@ Verdict concentration_peaks(const Judged& j) {
                         c.smoothing_half_width, 100 * confidence, c.profile_peaks, c.profile_peaks, c.profile_peaks, c.profile_peaks,
                         c.profile_peaks),
             Outcome::not_resolved, {}, {}};
+  // A larger energy still to come is the claim's "large eps_bar": the end judged is not it yet,
+  // and only eps_bar = 0's own peaks can refute.
+  std::vector<const results::Average*> larger = points_to_come(j.runs.dense_runs, j.runs.dense_pending);
+  std::erase_if(larger, [&](const results::Average* p) { return contrast(*p) != 1.0 || adhesion(*p) <= large; });
+  v.measured += to_come_text(larger);
   const int centre = compare(p1.central, p0.central);
-  if (k0.significant == c.profile_peaks && k1.significant < c.profile_peaks && centre > 0)
+  const bool zero_refutes = k0.significant > c.profile_peaks || k0.all < c.profile_peaks;
+  if (k0.significant == c.profile_peaks && k1.significant < c.profile_peaks && centre > 0 && larger.empty())
     v.outcome = Outcome::reproduced;
-  else if (k0.significant > c.profile_peaks || k0.all < c.profile_peaks || k1.significant >= c.profile_peaks || centre < 0)
+  else if (zero_refutes || (larger.empty() && (k1.significant >= c.profile_peaks || centre < 0)))
     v.outcome = Outcome::not_reproduced;
+  else if (!larger.empty())
+    v.would_change = fmt::format("the runs at the larger eps_bar still to come ({})", adhesion(*larger.front()));
   else
     v.would_change = "more seeds at eps_bar = 0 and the largest eps_bar (their peaks' and central shares' intervals)";
   return v;

@@ -5,6 +5,7 @@
 
 #include <algorithm>
 #include <limits>
+#include <set>
 
 #include "results/optimum_fit_file.hpp"
 #include "results/pool.hpp"
@@ -53,6 +54,28 @@ std::string left_out_text(const std::vector<const results::IncompleteGroup*>& gr
   for (const results::IncompleteGroup* g : groups)
     named += fmt::format("{}{} ({})", named.empty() ? "" : "; ", results::group_name(g->key), g->why);
   return fmt::format("; {} groups left out, their {} range incomplete: {}", groups.size(), variable, named);
+}
+
+std::vector<const results::Average*> points_to_come(const std::vector<results::Average>& finished,
+                                                    const std::vector<results::Average>& pending) {
+  std::set<std::string> done, named;
+  for (const results::Average& a : finished) done.insert(results::point_key(a));
+  std::vector<const results::Average*> out;
+  for (const results::Average& a : pending) {
+    const std::string key = results::point_key(a);
+    if (!done.contains(key) && named.insert(key).second) out.push_back(&a);
+  }
+  return out;
+}
+
+std::string to_come_text(const std::vector<const results::Average*>& points, std::size_t named) {
+  if (points.empty()) return "";
+  std::string list;
+  for (std::size_t k = 0; k < std::min(named, points.size()); ++k) {
+    const results::Average& a = *points[k];
+    list += fmt::format("{}Ca {}, lambda {}, eps_bar {}, phi {:.2f}", k ? "; " : "", capillary(a), contrast(a), adhesion(a), a.hematocrit);
+  }
+  return fmt::format("; {} points still to come: {}{}", points.size(), list, points.size() > named ? "; ..." : "");
 }
 
 double shortest_span(const std::vector<results::Average>& runs) {

@@ -50,6 +50,14 @@ std::vector<const results::IncompleteGroup*> left_out(const results::OptimumFit&
 }
 std::string left_out_text(const std::vector<const results::IncompleteGroup*>& groups, const char* variable);
 
+/// The points of `pending` (runs still to finish) that no run of `finished` shares
+/// (results::point_key: the case without the seed): the points still to come, one run each.
+std::vector<const results::Average*> points_to_come(const std::vector<results::Average>& finished,
+                                                    const std::vector<results::Average>& pending);
+/// "; 3 points still to come: Ca 90, lambda 1, eps_bar 36.81, phi 0.40; ..." (empty for none;
+/// the first `named` are named).
+std::string to_come_text(const std::vector<const results::Average*>& points, std::size_t named = 3);
+
 /// The shortest steady span of the runs' (infinity for none).
 double shortest_span(const std::vector<results::Average>& runs);
 

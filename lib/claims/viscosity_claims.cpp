@@ -238,9 +238,21 @@ Verdict shear_thinning(const Judged& j) {
                         "not reproduced if a curve rises significantly by more than the bias, or a lambda = 1 adhesive curve lies apart at the largest Ca by more than the bias",
                         100 * confidence, 100 * c.merge_tolerance),
             Outcome::not_resolved, {}, {}};
+  // Points still to come: every curve is not shown yet, and where a lambda's largest Ca is among
+  // them, the curves are compared at a Ca that is not the largest.
+  const auto to_come = points_to_come(j.runs.capillary_runs, j.runs.capillary_pending);
+  bool top_to_come = false;
+  for (const results::Average* p : to_come) {
+    double top = 0;
+    if (m.count(contrast(*p)))
+      for (const auto& [eps, by_ca] : m.at(contrast(*p))) top = std::max(top, by_ca.rbegin()->first);
+    top_to_come = top_to_come || capillary(*p) > top;
+  }
+  v.measured += to_come_text(to_come);
   const bool merge1 = adhesive1 > 0 && merged == adhesive1;
-  if (thinning_beyond == curves && merge1 && apart10 > 0) v.outcome = Outcome::reproduced;
-  else if (thickening > 0 || apart1 > 0) v.outcome = Outcome::not_reproduced;
+  if (thinning_beyond == curves && merge1 && apart10 > 0 && to_come.empty()) v.outcome = Outcome::reproduced;
+  else if (thickening > 0 || (apart1 > 0 && !top_to_come)) v.outcome = Outcome::not_reproduced;
+  else if (!to_come.empty()) v.would_change = fmt::format("the {} points still to come", to_come.size());
   else if (thinning == curves && merge1 && apart10_any > 0) {
     v.qualifier = "at this resolution";
     v.would_change = "a finer R0: " + bias_text("eta_eff (bounded by [eta]'s)", bias);

@@ -55,6 +55,11 @@ void placeholder(const std::string& study, const std::string& inner, const std::
     const char* file = name == "averages" ? "avg.json" : name == "extracts" ? "extract.h5" : "field.h5";
     both(fmt::format("call case_files,{},{}", file, other(1)));
     e.studies.insert(other(1));
+  } else if (name == "pending" && part.size() <= 2) {
+    // (pending_scenes, make/runs.mk: the scenes of the runs still to finish, under make verdicts
+    // alone; no prerequisite, as a scene is not the run's product)
+    e.recipe += fmt::format("$(call pending_scenes,{})", other(1));
+    e.studies.insert(other(1));
   } else if (name == "finished" && part.size() == 1) {
     both("call finished_runs," + study);
     e.studies.insert(study);
@@ -161,7 +166,7 @@ std::vector<Product> read_products(const std::string& study_path) {
   for (const Product& p : out)
     for (std::size_t at = p.command.find('{'); at != std::string::npos; at = p.command.find('{', at + 1)) {
       const std::vector<std::string> part = split(p.command.substr(at + 1, p.command.find('}', at) - at - 1));
-      const bool names_study = ((part[0] == "averages" || part[0] == "extracts" || part[0] == "fields") && part.size() == 2) ||
+      const bool names_study = ((part[0] == "averages" || part[0] == "extracts" || part[0] == "fields" || part[0] == "pending") && part.size() == 2) ||
                                (part[0] == "fit" && part.size() == 3);
       if (names_study && !std::filesystem::exists(dir / (part[1] + ".toml")))
         fail(study_path + ": product " + p.output + " reads study " + part[1] + ", but " +

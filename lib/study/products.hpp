@@ -13,6 +13,8 @@
 //     {averages}, {averages:STUDY}   the avg.json of every case of this study (or STUDY)
 //     {extracts}, {extracts:STUDY}   their extract.h5 (what the membrane figures read)
 //     {fields}, {fields:STUDY}       their field.h5 (the last field and the membranes beside it)
+//     {pending}, {pending:STUDY}     under make verdicts, the scene.toml of this study's (or
+//                                    STUDY's) runs still to finish; elsewhere nothing
 //     {finished}                     the avg.json of this study's cases that did not stop on a
 //                                    guard (with {failed}: the raw.h5.failed of those that did,
 //                                    as "--failed FILES", nothing when none did)

@@ -450,7 +450,7 @@ TEST(MakeFigures, VerdictsReadTheRunsFinishedSoFarAndRunNothing) {
     EXPECT_NE(line.find("so-far"), std::string::npos) << line;
     // The others are named as still to come, so that the fit leaves out the groups they complete.
     std::size_t pending = 0;
-    for (std::size_t at = line.find("--pending "); at != std::string::npos; at = line.find("--pending ", at + 1)) ++pending;
+    for (std::size_t at = line.find("/scene.toml"); at != std::string::npos; at = line.find("/scene.toml", at + 1)) ++pending;
     EXPECT_EQ(pending, flux.size() - in_flux) << line;
     EXPECT_NE(line.find(flux[2] + "/scene.toml"), std::string::npos) << line;
   }

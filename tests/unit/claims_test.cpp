@@ -104,6 +104,15 @@ Evidence so_far(const Sweep& s, const std::function<bool(const results::Average&
   }
   return e;
 }
+// The runs of `from` that `pick` picks moved to `to`: runs still to finish (the judge reads
+// their cases alone).
+void still_to_come(std::vector<results::Average>& from, std::vector<results::Average>& to,
+                   const std::function<bool(const results::Average&)>& pick) {
+  for (const results::Average& a : from)
+    if (pick(a)) to.push_back(a);
+  std::erase_if(from, pick);
+}
+
 // Every run finished.
 Evidence of_flux(const Sweep& s) {
   return so_far(s, [](const results::Average&) { return false; });
@@ -596,6 +605,44 @@ TEST(ClaimSeven, AMergingNotShownWithinItsMarginIsNotResolved) {
   EXPECT_EQ(v.outcome, Outcome::not_resolved) << v.measured;
 }
 
+// Points still to come: every curve is not shown, so it cannot read reproduced; a curve that
+// thickens still refutes; curves apart at Ca = 25 do not while Ca = 90 is to come.
+TEST(ClaimSeven, PointsStillToComeBlockWhatTheyCouldChange) {
+  Evidence e = evidence();
+  auto merging = thinning();
+  merging[{1.0, 220.91}] = {2.3, 1.50};  // merged at Ca = 90 and not apart
+  e.capillary_runs = capillary_sweep(merging);
+  ASSERT_EQ(judged(e, 7).outcome, Outcome::reproduced);
+  still_to_come(e.capillary_runs, e.capillary_pending, [](const results::Average& a) {
+    return a.case_.viscosity_contrast == 10 && a.case_.adhesion_energy == 220.91 && a.case_.capillary == 90;
+  });
+  Verdict v = judged(e, 7);
+  EXPECT_EQ(v.outcome, Outcome::not_resolved) << v.measured;
+  EXPECT_NE(v.measured.find("1 points still to come: Ca 90, lambda 10, eps_bar 220.91, phi 0.40"), std::string::npos) << v.measured;
+  auto ends = thinning();
+  ends[{1.0, 0.0}] = {1.5, 1.9};
+  Evidence thick = evidence();
+  thick.capillary_runs = capillary_sweep(ends);
+  still_to_come(thick.capillary_runs, thick.capillary_pending, [](const results::Average& a) { return a.case_.viscosity_contrast == 10; });
+  EXPECT_EQ(judged(thick, 7).outcome, Outcome::not_reproduced);
+  // lambda = 1 apart at Ca = 25, the largest finished, with Ca = 90 to come.
+  Evidence apart = evidence();
+  apart.capillary_runs = capillary_sweep(thinning());
+  for (int k = 1; k <= 4; ++k)
+    for (const auto& [eps, eta] : {std::pair{0.0, 1.6}, std::pair{220.91, 2.0}}) {
+      json a = run(25, eps, 0.4, k, 1.0);
+      a["relative_viscosity"] = estimate(eta + jitter(k) * 0.005, 0.002);
+      apart.capillary_runs.push_back(testing::average(a));
+    }
+  const auto ninety = [](const results::Average& a) { return a.case_.viscosity_contrast == 1 && a.case_.capillary == 90; };
+  Evidence finished = apart;
+  std::erase_if(finished.capillary_runs, ninety);
+  EXPECT_EQ(judged(finished, 7).outcome, Outcome::not_reproduced);  // Ca = 25 the largest: apart there
+  still_to_come(apart.capillary_runs, apart.capillary_pending, ninety);
+  v = judged(apart, 7);
+  EXPECT_EQ(v.outcome, Outcome::not_resolved) << v.measured;
+}
+
 // ---- Claims 8 and 10: break-ups against a threshold made from the bonds-free rate.
 
 // Four seeds of one point, each with `events` break-ups over 100 steady strain units.
@@ -674,6 +721,25 @@ TEST(ClaimTen, TheSeedsOwnCasesAreJudgedToo) {
   EXPECT_NE(v.measured.find("phi 0.2, eps_bar 147.27 (the seed: irreversible)"), std::string::npos);
 }
 
+// A case still to come: a larger dense energy, or one of the seed's own cases. "Every case" is
+// not shown; a contradicted case still refutes.
+TEST(ClaimTen, ACaseStillToComeBlocksReproducedOnly) {
+  Evidence e = dense(30, 0);
+  ASSERT_EQ(judged(e, 10).outcome, Outcome::reproduced);
+  add(e.dense_pending, counted(25, 2120.74, 0.46, 1.0, {0}));
+  Verdict v = judged(e, 10);
+  EXPECT_EQ(v.outcome, Outcome::not_resolved) << v.measured;
+  EXPECT_NE(v.measured.find("1 points still to come: Ca 25, lambda 1, eps_bar 2120.74, phi 0.46"), std::string::npos) << v.measured;
+  Evidence seeds = dense(30, 0);
+  add(seeds.flux_pending, counted(25, 147.27, 0.2, 1.0, {0}));
+  EXPECT_EQ(judged(seeds, 10).outcome, Outcome::not_resolved);
+  add(seeds.flux_pending, counted(25, 5.2, 0.2, 1.0, {0}));  // not one of the seed's cases
+  EXPECT_NE(judged(seeds, 10).measured.find("1 points still to come"), std::string::npos);
+  Evidence never = dense(0, 0);
+  add(never.dense_pending, counted(25, 2120.74, 0.46, 1.0, {0}));
+  EXPECT_EQ(judged(never, 10).outcome, Outcome::not_reproduced);
+}
+
 TEST(ClaimTen, ShortRunsGiveNoVerdict) {
   const Verdict v = judged(dense(30, 0, 100, 25), 10);
   EXPECT_EQ(v.outcome, Outcome::no_verdict);
@@ -719,6 +785,20 @@ TEST(ClaimEight, NotReproducedWhenTheFluxRisesAtLambdaTen) {
   EXPECT_EQ(judged(lambda_ten(0, 0.40), 8).outcome, Outcome::not_reproduced);
 }
 
+// An adhesive lambda = 10 point still to come: "every point" is not shown; a point that breaks
+// up still refutes.
+TEST(ClaimEight, APointStillToComeBlocksReproducedOnly) {
+  const auto dense_strong = [](const results::Average& a) { return a.case_.adhesion_energy == 147.27 && a.hematocrit == 0.46; };
+  Evidence e = lambda_ten(0);
+  still_to_come(e.lambda10_runs, e.lambda10_pending, dense_strong);
+  const Verdict v = judged(e, 8);
+  EXPECT_EQ(v.outcome, Outcome::not_resolved) << v.measured;
+  EXPECT_NE(v.measured.find("1 points still to come: Ca 25, lambda 10, eps_bar 147.27, phi 0.46"), std::string::npos) << v.measured;
+  Evidence breaks = lambda_ten(30);
+  still_to_come(breaks.lambda10_runs, breaks.lambda10_pending, dense_strong);
+  EXPECT_EQ(judged(breaks, 8).outcome, Outcome::not_reproduced);
+}
+
 TEST(ClaimEight, ShortRunsGiveNoVerdict) {
   EXPECT_EQ(judged(lambda_ten(0, 0.22, 25), 8).outcome, Outcome::no_verdict);
 }
@@ -757,6 +837,25 @@ Evidence peaked(std::vector<double> without, std::vector<double> with, double no
 TEST(ClaimNine, ReproducedWithThreePeaksThenACentralCrowd) {
   const Verdict v = judged(peaked({0.2, 0.5, 0.8}, {0.5}), 9);
   EXPECT_EQ(v.outcome, Outcome::reproduced) << v.measured;
+}
+
+// A larger energy still to come is the claim's large end: the one judged is not it, so neither
+// its peaks nor its central share decide; eps_bar = 0's own peaks still refute.
+TEST(ClaimNine, ALargerEnergyStillToComeLeavesOnlyTheBondsFreeEndToRefute) {
+  const auto larger = [](Evidence e) {
+    e.dense_pending.push_back(testing::average(run(25, 2120.74, 0.46, 1)));
+    return e;
+  };
+  const Verdict v = judged(larger(peaked({0.2, 0.5, 0.8}, {0.5})), 9);
+  EXPECT_EQ(v.outcome, Outcome::not_resolved) << v.measured;
+  EXPECT_NE(v.would_change.find("larger eps_bar still to come (2120.74)"), std::string::npos) << v.would_change;
+  EXPECT_EQ(judged(peaked({0.2, 0.5, 0.8}, {0.2, 0.5, 0.8}), 9).outcome, Outcome::not_reproduced);
+  EXPECT_EQ(judged(larger(peaked({0.2, 0.5, 0.8}, {0.2, 0.5, 0.8})), 9).outcome, Outcome::not_resolved);
+  EXPECT_EQ(judged(larger(peaked({0.14, 0.32, 0.5, 0.68, 0.86}, {0.5})), 9).outcome, Outcome::not_reproduced);
+  // A seed still to come at the energy judged changes nothing of which end is judged.
+  Evidence seed = peaked({0.2, 0.5, 0.8}, {0.5});
+  seed.dense_pending.push_back(testing::average(run(25, 1060.37, 0.46, 5)));
+  EXPECT_EQ(judged(seed, 9).outcome, Outcome::reproduced);
 }
 
 TEST(ClaimNine, NotReproducedWhenTheProfileWithoutAdhesionHasOnePeak) {

@@ -52,6 +52,15 @@ TEST(Products, FinishedAndFailedRunsAreReadApart) {
   EXPECT_NE(r.find("$(call finished_runs,s) $(if $(call failed_runs,s),--failed $(call failed_runs,s)) -o $@"), std::string::npos) << r;
 }
 
+// The runs still to come (make verdicts) go into the recipe alone: a scene is no run's product.
+TEST(Products, RunsStillToComeAreNamedInTheRecipeNotAsPrerequisites) {
+  const std::string r = rules_of("[[product]]\noutput = \"v.md\"\ncommand = \"rbc-validate --dense-runs {averages:other} {pending:other} --flux-runs {averages} {pending} -o {output}\"\n");
+  EXPECT_NE(r.find("$(FIG_DIR)/v.md: $$(call case_files,avg.json,other) $$(call case_files,avg.json,s) $(BIN)/rbc-validate | build\n"),
+            std::string::npos) << r;
+  EXPECT_NE(r.find("--dense-runs $(call case_files,avg.json,other) $(call pending_scenes,other) --flux-runs $(call case_files,avg.json,s) $(call pending_scenes,s) -o $@"),
+            std::string::npos) << r;
+}
+
 TEST(Products, AJsonProductGoesToTheFits) {
   EXPECT_EQ(product_path("x.json"), "$(FITS_DIR)/x.json");
   EXPECT_EQ(product_path("x.pdf"), "$(FIG_DIR)/x.pdf");
@@ -72,6 +81,7 @@ TEST(Products, MalformedDeclarationsAreRefusedWithTheirReason) {
        "a second product a.md"},
       {"[product]\noutput = \"a.md\"\n", "[[product]] entries"},
       {"[[product]]\noutput = \"a.md\"\ncommand = \"rbc-fit x {averages:nosuch} -o {output}\"\n", "reads study nosuch"},
+      {"[[product]]\noutput = \"a.md\"\ncommand = \"rbc-fit x {pending:nosuch} -o {output}\"\n", "reads study nosuch"},
       {"[[product]]\noutput = \"a.md\"\ncommand = \"rbc-fit x {fit:nosuch:hematocrit} -o {output}\"\n", "reads study nosuch"},
   };
   for (const auto& [text, why] : bad) {
