@@ -14,10 +14,10 @@ fits: $(WORK)/fits/table1.json
 $(WORK)/fits/table1.json: study/seed/table1.toml $(BIN)/rbc-fit | build
 	@mkdir -p $(WORK)/fits
 	$(Q)$(BIN)/rbc-fit table1 $< -o $@ --overwrite
-$(FITS_DIR)/%-hematocrit.json: $$(call case_files,avg.json,$$*) $(BIN)/rbc-fit | build
+$(FITS_DIR)/%-hematocrit.json: $$(call case_files,avg.json,$$*) $(RUNS)/%.cases $(BIN)/rbc-fit | build
 	@mkdir -p $(FITS_DIR)
 	$(Q)$(BIN)/rbc-fit hematocrit $(filter %.json,$^) $(call pending_scenes,$*) -o $@ --overwrite
-$(FITS_DIR)/%-viscosity.json: $$(call case_files,avg.json,$$*) $(BIN)/rbc-fit | build
+$(FITS_DIR)/%-viscosity.json: $$(call case_files,avg.json,$$*) $(RUNS)/%.cases $(BIN)/rbc-fit | build
 	@mkdir -p $(FITS_DIR)
 	$(Q)$(BIN)/rbc-fit viscosity $(filter %.json,$^) $(call pending_scenes,$*) -o $@ --overwrite
 $(FITS_DIR)/%-adhesion.json: $(FITS_DIR)/%-hematocrit.json $(BIN)/rbc-fit | build

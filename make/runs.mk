@@ -12,6 +12,7 @@ include $(STUDIES:%=$(RUNS)/%.mk)
 # writes the scene again (rbc-study writes only what differs), and Make rereads it.
 $(foreach s,$(STUDIES),$(if $(filter-out $(wildcard $($(s)_CASES:%=%/scene.toml)),$($(s)_CASES:%=%/scene.toml)),\
   $(eval $(RUNS)/$(s).mk: rescene)))
+$(foreach s,$(STUDIES),$(if $(wildcard $(RUNS)/$(s).cases),,$(eval $(RUNS)/$(s).mk: rescene)))
 endif
 .PHONY: rescene
 # A study's cases, or with SO_FAR=1 (make verdicts) those finished so far, in runs/ or the
@@ -39,7 +40,13 @@ finished_runs = $(addsuffix /avg.json,$(filter-out $(patsubst %/raw.h5.failed,%,
 
 $(RUNS)/%.mk: study/%.toml $(PROFILE_FILE) $(SEEDS_READ) $(wildcard $(BIN)/rbc-study) | build
 	@mkdir -p $(RUNS)
-	$(Q)$(BIN)/rbc-study $< --profile $(PROFILE_FILE) --runs $(RUNS) --seeds $(or $(SEEDS_READ),$(SEEDS_FILE)) --make $@ > /dev/null
+	$(Q)$(BIN)/rbc-study $< --profile $(PROFILE_FILE) --runs $(RUNS) --seeds $(or $(SEEDS_READ),$(SEEDS_FILE)) --make $@ --cases $(RUNS)/$*.cases > /dev/null
+# A study's case list, rewritten by the rule above only when it changes: the products of a study
+# depend on it, so that a case added (a top-up's seed) or dropped remakes them even where the
+# case's files are older than the product (a run restored from the archive, a seed of another
+# study). No prerequisite (a list older than its fragment is current); a missing one remakes the
+# fragment (above).
+$(RUNS)/%.cases: ;
 
 # Points whose finished seeds disagree beyond the profile's target get more seeds
 # (study/top_up.hpp); the next `make figures` or `make validate` runs only those. Studies in

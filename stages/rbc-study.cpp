@@ -51,7 +51,7 @@ void write_if_changed(const fs::path& p, const std::string& text) {
 
 int main(int argc, char** argv) {
   CLI::App app{"Expands a study under a profile into one scene.toml per case."};
-  std::string study_path, profile, runs, make_fragment, seeds_file;
+  std::string study_path, profile, runs, make_fragment, cases_file, seeds_file;
   bool top_up = false;
   app.add_option("study", study_path, "study file (study/<figure>.toml)")
       ->required()->check(CLI::ExistingFile);
@@ -60,13 +60,16 @@ int main(int argc, char** argv) {
   app.add_option("--runs", runs, "directory of the profile's cases (runs/<profile>)")->required();
   app.add_option("--make", make_fragment,
                  "also write a Make fragment: <study>_CASES and the rules of the study's products (always rewritten)");
+  app.add_option("--cases", cases_file,
+                 "also write the case directories, one a line, only when they change: what the products "
+                 "depend on, so that a case added or dropped remakes them even where its files are older");
   app.add_option("--seeds", seeds_file,
                  "seeds per point beyond the profile's (runs/<profile>/seeds.json; may be absent)");
   app.add_flag("--top-up", top_up,
                "write no scenes: add to --seeds the points whose finished seeds need more");
   return rbc::run::stage_main("rbc-study", argc, argv, app, [&] {
-    if (top_up && (seeds_file.empty() || !make_fragment.empty()))
-      throw std::invalid_argument("--top-up needs --seeds and takes no --make");
+    if (top_up && (seeds_file.empty() || !make_fragment.empty() || !cases_file.empty()))
+      throw std::invalid_argument("--top-up needs --seeds and takes no --make or --cases");
     rbc::study::ExtraSeeds extra;
     if (!seeds_file.empty() && fs::exists(seeds_file))
       extra = rbc::study::parse_extra_seeds(rbc::io::read_text_file(seeds_file), seeds_file);
@@ -78,7 +81,7 @@ int main(int argc, char** argv) {
       write_if_changed(seeds_file, rbc::study::extra_seeds_text(extra));
       return;
     }
-    std::string list;
+    std::string list, lines;
     for (const auto& c : study.cases) {
       const fs::path dir = fs::path(runs) / c.name;
       fs::create_directories(dir);
@@ -86,8 +89,10 @@ int main(int argc, char** argv) {
                        "# written by rbc-study: edit the study or profile, not this file\n" +
                            c.scene_text);
       list += " " + dir.string();
+      lines += dir.string() + "\n";
       std::cout << dir.string() << "\n";
     }
+    if (!cases_file.empty()) write_if_changed(cases_file, lines);
     if (!make_fragment.empty()) {
       write_atomically(make_fragment, "# written by rbc-study from " + study_path + "\n" +
                                           study.name + "_CASES :=" + list + "\n" +

@@ -193,6 +193,8 @@ std::string product_rules(const std::string& study, const std::vector<Product>& 
     reads.insert(e.studies.begin(), e.studies.end());
     std::string prerequisites;
     for (const std::string& q : e.prerequisites) prerequisites += " " + q;
+    // (each study read: its case list, which changes when a case is added or dropped; make/runs.mk)
+    for (const std::string& r : e.studies) prerequisites += " $$(RUNS)/" + r + ".cases";
     for (const std::string& n : p.needs) prerequisites += " " + product_path(n);
     for (const std::string& f : p.reads) prerequisites += " " + f;
     text += fmt::format("{}:{} | build\n\t@mkdir -p $(FIG_DIR) $(FITS_DIR)\n\t$(Q){} --overwrite\n", product_path(p.output),

@@ -510,6 +510,41 @@ TEST(MakeFigures, OnFinishedRunsNoProductPlansASimulation) {
     ASSERT_EQ(std::system((make + "-n " + what_if + "study-hematocrit-peak > '" + log + "' 2>&1").c_str()), 0) << read(log);
     EXPECT_EQ(read(log).find("bin/rbc-validate ") != std::string::npos, newer_judge) << read(log);
   }
+  // A seed added to one of its points (seeds.json, as make top-up writes it) whose run is there
+  // already, older than the table (restored from the archive, or run for another study): the
+  // table's case list changed, so the table and its fit are remade, and nothing is simulated.
+  // (smoke allows no top-up: the same profile with max_seeds = 3, older than every product.)
+  std::string first;
+  {
+    std::istringstream fragment(read(work / "runs" / "smoke" / "hematocrit-peak.mk"));
+    for (std::string line; std::getline(fragment, line);)
+      if (line.starts_with("hematocrit-peak_CASES := ")) first = fs::path(line.substr(25, line.find(' ', 25) - 25)).filename().string();
+  }
+  ASSERT_FALSE(first.empty());
+  const fs::path profile = work / "smoke.toml";
+  std::ofstream(profile) << read(fs::path(RBC_SOURCE_DIR) / "study" / "profiles" / "smoke.toml") << "max_seeds = 3\ntarget_error = 0.04\n";
+  fs::last_write_time(profile, fs::last_write_time(work / "runs" / "smoke" / first / "scene.toml") - std::chrono::hours(1));
+  const std::string topped = make + "PROFILE_FILE='" + profile.string() + "' ";
+  ASSERT_EQ(std::system((topped + "-n study-hematocrit-peak > '" + log + "' 2>&1").c_str()), 0) << read(log);
+  EXPECT_EQ(read(log).find("bin/rbc-validate "), std::string::npos) << read(log);  // the same cases: nothing stale
+  std::ofstream(work / "runs" / "smoke" / "seeds.json") << "{\"seeds\": {\"" << first << "\": 3}}\n";
+  ASSERT_EQ(std::system((topped + "-n study-poiseuille > '" + log + "' 2>&1").c_str()), 0) << read(log);  // expands it
+  std::size_t added = 0;
+  for (const auto& e : fs::directory_iterator(work / "runs" / "smoke"))
+    if (e.is_directory() && !fs::exists(e.path() / "avg.json")) {  // its run, made long before the table
+      ++added;
+      fs::last_write_time(e.path() / "scene.toml", fs::last_write_time(profile));
+      int k = 0;
+      for (const char* f : {"init.h5", "raw.h5", "avg.json", "extract.h5"}) {
+        std::ofstream(e.path() / f) << "x";
+        fs::last_write_time(e.path() / f, fs::last_write_time(profile) + std::chrono::seconds(++k));
+      }
+    }
+  EXPECT_EQ(added, 1u);
+  ASSERT_EQ(std::system((topped + "-n study-hematocrit-peak > '" + log + "' 2>&1").c_str()), 0) << read(log);
+  EXPECT_NE(read(log).find("bin/rbc-validate "), std::string::npos) << read(log);
+  EXPECT_NE(read(log).find("bin/rbc-fit hematocrit "), std::string::npos) << read(log);
+  EXPECT_EQ(read(log).find("bin/rbc-simulate "), std::string::npos) << read(log);
   fs::remove_all(work);
 }
 

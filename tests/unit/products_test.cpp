@@ -33,29 +33,33 @@ reads = ["figures/shared.gp"]
 command = "rbc-plot t {fit:hematocrit} {fit:other:adhesion} {extracts} {fields:other} --script {file:figures/t.gp} --profile {profile} --accuracy {profile_file} -o {output}"
 )");
   EXPECT_NE(r.find("s_PRODUCTS := $(FIG_DIR)/t.md $(FIG_DIR)/t.pdf\nstudy-s: $(s_PRODUCTS)\n"), std::string::npos) << r;
-  EXPECT_NE(r.find("$(FIG_DIR)/t.md: $$(call case_files,avg.json,s) $$(call case_files,avg.json,other) $(BIN)/rbc-fit | build\n"),
+  EXPECT_NE(r.find("$(FIG_DIR)/t.md: $$(call case_files,avg.json,s) $$(call case_files,avg.json,other) $(BIN)/rbc-fit "
+                   "$$(RUNS)/other.cases $$(RUNS)/s.cases | build\n"),
             std::string::npos) << r;
   EXPECT_NE(r.find("\t$(Q)$(BIN)/rbc-fit tradeoff $(call case_files,avg.json,s) $(call case_files,avg.json,other) "
                    "-o $(FITS_DIR)/t.json --table $@ --overwrite\n"),
             std::string::npos) << r;
   EXPECT_NE(r.find("$(FIG_DIR)/t.pdf: $$(FITS_DIR)/s-hematocrit.json $$(FITS_DIR)/other-adhesion.json "
-                   "$$(call case_files,extract.h5,s) $$(call case_files,field.h5,other) figures/t.gp $$(PROFILE_FILE) $(BIN)/rbc-plot $(FIG_DIR)/t.md figures/shared.gp | build\n"),
+                   "$$(call case_files,extract.h5,s) $$(call case_files,field.h5,other) figures/t.gp $$(PROFILE_FILE) $(BIN)/rbc-plot "
+                   "$$(RUNS)/other.cases $$(RUNS)/s.cases $(FIG_DIR)/t.md figures/shared.gp | build\n"),
             std::string::npos) << r;
   EXPECT_NE(r.find("--script figures/t.gp --profile $(PROFILE) --accuracy $(PROFILE_FILE) -o $@ --overwrite"), std::string::npos) << r;
+  // Each study read: its case list (make/runs.mk), which a case added or dropped changes.
   // The studies its products read: its own (averages, extracts, a fit) and the ones named.
   EXPECT_NE(r.find("s_READS := other s\n"), std::string::npos) << r;
 }
 
 TEST(Products, FinishedAndFailedRunsAreReadApart) {
   const std::string r = rules_of("[[product]]\noutput = \"c.md\"\ncommand = \"rbc-fit profile-choice {finished} {failed} -o {output}\"\n");
-  EXPECT_NE(r.find("$(FIG_DIR)/c.md: $$(call finished_runs,s) $(BIN)/rbc-fit | build"), std::string::npos) << r;
+  EXPECT_NE(r.find("$(FIG_DIR)/c.md: $$(call finished_runs,s) $(BIN)/rbc-fit $$(RUNS)/s.cases | build"), std::string::npos) << r;
   EXPECT_NE(r.find("$(call finished_runs,s) $(if $(call failed_runs,s),--failed $(call failed_runs,s)) -o $@"), std::string::npos) << r;
 }
 
 // The runs still to come (make verdicts) go into the recipe alone: a scene is no run's product.
 TEST(Products, RunsStillToComeAreNamedInTheRecipeNotAsPrerequisites) {
   const std::string r = rules_of("[[product]]\noutput = \"v.md\"\ncommand = \"rbc-validate --dense-runs {averages:other} {pending:other} --flux-runs {averages} {pending} -o {output}\"\n");
-  EXPECT_NE(r.find("$(FIG_DIR)/v.md: $$(call case_files,avg.json,other) $$(call case_files,avg.json,s) $(BIN)/rbc-validate | build\n"),
+  EXPECT_NE(r.find("$(FIG_DIR)/v.md: $$(call case_files,avg.json,other) $$(call case_files,avg.json,s) $(BIN)/rbc-validate "
+                   "$$(RUNS)/other.cases $$(RUNS)/s.cases | build\n"),
             std::string::npos) << r;
   EXPECT_NE(r.find("--dense-runs $(call case_files,avg.json,other) $(call pending_scenes,other) --flux-runs $(call case_files,avg.json,s) $(call pending_scenes,s) -o $@"),
             std::string::npos) << r;
