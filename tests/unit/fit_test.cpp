@@ -128,6 +128,13 @@ TEST(OptimalHematocrit, MonotonicCurvesAreReportedWithoutAnOptimum) {
   EXPECT_TRUE(optimal_hematocrit(two).incomplete.empty());
 }
 
+// The fit's groups left out, as "name: why" in the fit's order (that of their keys' text).
+std::vector<std::string> left_out(const results::OptimumFit& fit) {
+  std::vector<std::string> out;
+  for (const results::IncompleteGroup& g : fit.incomplete) out.push_back(results::group_name(g.key) + ": " + g.why);
+  return out;
+}
+
 // A group whose data stop short of the fit's phi range (its last runs not finished, or stopped
 // on a guard) is left out and named: its "maximum" inside a cut range is not the one asked about.
 TEST(OptimalHematocrit, AGroupCutShortOfTheRangeIsLeftOutAndNamed) {
@@ -138,18 +145,12 @@ TEST(OptimalHematocrit, AGroupCutShortOfTheRangeIsLeftOutAndNamed) {
   const results::OptimumFit fit = optimal_hematocrit(runs);
   ASSERT_EQ(fit.groups.size(), 1u);
   EXPECT_EQ(fit.groups[0].key.case_.capillary, 25.0);
-  ASSERT_EQ(fit.incomplete.size(), 2u);
-  // (in the groups' order: that of their keys' text)
-  EXPECT_EQ(results::group_name(fit.incomplete[0].key), "Ca 90, lambda 1, eps_bar 0");
-  EXPECT_EQ(fit.incomplete[0].why, "phi 0.2-0.46 of 0.1-0.46");
-  EXPECT_EQ(results::group_name(fit.incomplete[1].key), "Ca 9, lambda 1, eps_bar 158");
-  EXPECT_EQ(fit.incomplete[1].why, "phi 0.1-0.3 of 0.1-0.46");
+  EXPECT_EQ(left_out(fit), (std::vector<std::string>{"Ca 90, lambda 1, eps_bar 0: phi 0.2-0.46 of 0.1-0.46",
+                                                      "Ca 9, lambda 1, eps_bar 158: phi 0.1-0.3 of 0.1-0.46"}));
   // It travels with the fit file.
-  const results::OptimumFit back =
-      results::optimum_fit_from_json(results::to_json(fit), "fit.json");
-  ASSERT_EQ(back.incomplete.size(), 2u);
+  const results::OptimumFit back = results::optimum_fit_from_json(results::to_json(fit), "fit.json");
+  EXPECT_EQ(left_out(back), left_out(fit));
   EXPECT_EQ(results::to_json(back.incomplete[1].key), results::to_json(fit.incomplete[1].key));
-  EXPECT_EQ(back.incomplete[1].why, fit.incomplete[1].why);
 }
 
 // A run still to finish (make verdicts) at a hematocrit its group has no finished run at cuts
@@ -174,11 +175,8 @@ TEST(OptimalHematocrit, AGroupWaitingForRunsIsLeftOutAndNamed) {
   const results::OptimumFit fit = optimal_hematocrit(runs, pending);
   ASSERT_EQ(fit.groups.size(), 1u);
   EXPECT_EQ(fit.groups[0].key.case_.capillary, 25.0);
-  ASSERT_EQ(fit.incomplete.size(), 2u);
-  EXPECT_EQ(results::group_name(fit.incomplete[0].key), "Ca 9, lambda 1, eps_bar 0");
-  EXPECT_EQ(fit.incomplete[0].why, "pending at phi 0.3");
-  EXPECT_EQ(results::group_name(fit.incomplete[1].key), "Ca 90, lambda 1, eps_bar 0");
-  EXPECT_EQ(fit.incomplete[1].why, "no run finished");
+  EXPECT_EQ(left_out(fit), (std::vector<std::string>{"Ca 9, lambda 1, eps_bar 0: pending at phi 0.3",
+                                                      "Ca 90, lambda 1, eps_bar 0: no run finished"}));
 }
 
 // The eps_bar fits: a viscosity point waiting for an eps_bar is left out; the adhesion fit
@@ -194,9 +192,7 @@ TEST(EpsBarFits, AGroupWaitingForAnEpsBarIsLeftOut) {
   const results::OptimumFit eta = minimal_viscosity(runs, pending);
   ASSERT_EQ(eta.groups.size(), 1u);
   EXPECT_EQ(eta.groups[0].key.case_.capillary, 25.0);
-  ASSERT_EQ(eta.incomplete.size(), 1u);
-  EXPECT_EQ(results::group_name(eta.incomplete[0].key), "Ca 9, lambda 1, phi 0.46");
-  EXPECT_EQ(eta.incomplete[0].why, "pending at eps_bar 100");
+  EXPECT_EQ(left_out(eta), std::vector<std::string>{"Ca 9, lambda 1, phi 0.46: pending at eps_bar 100"});
 
   results::OptimumFit flux;
   const auto maximum = [&](double ca, double e) {
@@ -215,9 +211,7 @@ TEST(EpsBarFits, AGroupWaitingForAnEpsBarIsLeftOut) {
   const results::OptimumFit adhesion = optimal_adhesion(flux);
   ASSERT_EQ(adhesion.groups.size(), 1u);
   EXPECT_EQ(adhesion.groups[0].key.case_.capillary, 25.0);
-  ASSERT_EQ(adhesion.incomplete.size(), 1u);
-  EXPECT_EQ(results::group_name(adhesion.incomplete[0].key), "Ca 9, lambda 1");
-  EXPECT_EQ(adhesion.incomplete[0].why, "eps_bar 100 left out of the hematocrit fit (no run finished)");
+  EXPECT_EQ(left_out(adhesion), std::vector<std::string>{"Ca 9, lambda 1: eps_bar 100 left out of the hematocrit fit (no run finished)"});
 }
 
 // max Qc/Q0 = 0.3 + 0.05 x - 0.01 x^2, x = ln eps_bar: eps_bar* = e^2.5; and [eta] with a
