@@ -224,13 +224,13 @@ Verdict reversible_aggregation(const Judged& j) {
   // judged): "every case" is not shown yet; a contradicted case refutes regardless.
   std::vector<const results::Average*> to_come = points_to_come(j.runs.dense_runs, j.runs.dense_pending);
   std::erase_if(to_come, [&](const results::Average* p) {
-    return contrast(*p) != 1.0 || capillary(*p) != ca || std::abs(p->hematocrit - c.dense_hematocrit) > 0.01 ||
+    return contrast(*p) != 1.0 || capillary(*p) != ca || std::abs(phi_of(*p) - c.dense_hematocrit) >= 0.005 ||
            (adhesion(*p) <= largest && adhesion(*p) != c.physiological_adhesion);
   });
   for (const results::Average* p : points_to_come(j.runs.flux_runs, j.runs.flux_pending)) {
     const bool seed_case = std::find(c.seed_reversible.begin(), c.seed_reversible.end(), adhesion(*p)) != c.seed_reversible.end() ||
                            std::find(c.seed_irreversible.begin(), c.seed_irreversible.end(), adhesion(*p)) != c.seed_irreversible.end();
-    if (seed_case && contrast(*p) == 1.0 && capillary(*p) == ca && std::abs(p->hematocrit - c.seed_reversibility_hematocrit) <= 0.01)
+    if (seed_case && contrast(*p) == 1.0 && capillary(*p) == ca && std::abs(phi_of(*p) - c.seed_reversibility_hematocrit) < 0.005)
       to_come.push_back(p);
   }
   v.measured += to_come_text(to_come);
