@@ -18,7 +18,7 @@ struct AverageOptions {
 results::Average average(const io::RawSeries& raw, const AverageOptions& options);
 
 /// The case a scene's runs are averaged as (its seed included), from its lattice parameters:
-/// what a run not yet made will be named by (rbc-fit --pending).
+/// what a run not yet made will be keyed as (run/pending_runs.hpp).
 results::Case case_of(const units::Scene& scene, const units::LatticeParameters& p);
 
 /// Blocks of the blocking plateau needed before a run may stop on its error: fewer mean the

@@ -65,6 +65,28 @@ TEST_F(Pipeline, RbcFitFitsTheTableAndRefusesWrongInputs) {
   EXPECT_FALSE(fs::exists(dir / "a.json"));
 }
 
+// make verdicts hands rbc-fit the scenes of runs still to finish: such a scene is keyed as the
+// average its run gives (case, achieved phi), so a further seed of a finished point leaves the
+// group standing, and a hematocrit no run has finished leaves it out, named.
+TEST_F(Pipeline, RbcFitTellsARunStillToComeFromAFinishedOne) {
+  const std::string scene = "[run]\nstrain = 0.5\noutput_every = 0.01\nsnapshot_every = 0.1\n[numerics]\nradius_lattice = 4.0\n";
+  write("ok.toml", "[cells]\nhematocrit = 0.1\n" + scene);
+  ASSERT_EQ(run("rbc-init", "ok.toml -o init.h5").status, 0);
+  ASSERT_EQ(run("rbc-simulate", "init.h5 -o raw.h5 --quiet").status, 0);
+  ASSERT_EQ(run("rbc-average", "raw.h5 -o avg.json").status, 0);
+  write("seed2.toml", "[cells]\nhematocrit = 0.1\nseed = 2\n" + scene);
+  write("denser.toml", "[cells]\nhematocrit = 0.2\n" + scene);
+  for (const char* to_come : {"ok.toml", "seed2.toml"}) {
+    ASSERT_EQ(run("rbc-fit", std::string("hematocrit avg.json ") + to_come + " -o same.json --overwrite").status, 0) << to_come;
+    EXPECT_FALSE(nlohmann::json::parse(read("same.json")).contains("incomplete")) << to_come << ": " << read("same.json");
+  }
+  ASSERT_EQ(run("rbc-fit", "hematocrit avg.json denser.toml -o cut.json").status, 0);
+  const nlohmann::json cut = nlohmann::json::parse(read("cut.json"));
+  ASSERT_TRUE(cut.contains("incomplete")) << read("cut.json");
+  EXPECT_EQ(cut["incomplete"][0]["why"].get<std::string>().rfind("pending at phi 0.", 0), 0u) << cut["incomplete"];
+  EXPECT_TRUE(cut["groups"].empty());
+}
+
 // Every stage against every kind of bad input (issue 8): malformed TOML, unknown keys,
 // out-of-range and NaN values, truncated and foreign HDF5 files, JSON that is broken or lacks
 // fields. Each gets a one-line reason and a non-zero exit, is not killed by a signal (nor,
