@@ -212,7 +212,11 @@ Verdict shear_thinning(const Judged& j) {
       if (eps > 0 && hi_ca == top && has_zero) {
         const Measured gap = relative_change(high, by_eps.at(0.0).at(top));
         const Interval i = interval(gap);
-        const bool apart = compare(high, by_eps.at(0.0).at(top)) != 0, apart_big = apart && !within_bias(std::abs(gap.mean), bias);
+        // Apart: the interval lies wholly outside the merging margin (so a curve is never both
+        // merged and apart), by more than the bias.
+        const bool apart = compare(high, by_eps.at(0.0).at(top)) != 0;
+        const bool outside = i.lo > c.merge_tolerance || i.hi < -c.merge_tolerance;
+        const bool apart_big = outside && !within_bias(std::abs(gap.mean), bias);
         if (lambda == 1.0) {
           ++adhesive1;
           merged += i.lo >= -c.merge_tolerance && i.hi <= c.merge_tolerance;
@@ -234,8 +238,8 @@ Verdict shear_thinning(const Judged& j) {
   Verdict v{7, s, measured,
             fmt::format("at {:.0f} %: reproduced if every curve falls significantly and by more than the bias of eta_eff (bounded by that of [eta]) from the smallest to the largest Ca, "
                         "every lambda = 1 adhesive curve's interval at the largest Ca lies within {:.0f} % of the curve without adhesion, "
-                        "and some lambda = 10 adhesive curve lies significantly apart from it by more than the bias; "
-                        "not reproduced if a curve rises significantly by more than the bias, or a lambda = 1 adhesive curve lies apart at the largest Ca by more than the bias",
+                        "and some lambda = 10 adhesive curve's interval lies beyond that margin, by more than the bias; "
+                        "not reproduced if a curve rises significantly by more than the bias, or a lambda = 1 adhesive curve's interval at the largest Ca lies beyond that margin, by more than the bias",
                         100 * confidence, 100 * c.merge_tolerance),
             Outcome::not_resolved, {}, {}};
   // Points still to come: every curve is not shown yet, and where a lambda's largest Ca is among

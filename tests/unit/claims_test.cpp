@@ -605,6 +605,27 @@ TEST(ClaimSeven, AMergingNotShownWithinItsMarginIsNotResolved) {
   EXPECT_EQ(v.outcome, Outcome::not_resolved) << v.measured;
 }
 
+// Merged and apart exclude each other: a lambda = 1 curve 3 % above the curve without adhesion,
+// shown within the 5 % margin, is merged and not apart, even with no bias to exceed; a lambda =
+// 10 curve significantly but only 2 % apart is not shown apart.
+TEST(ClaimSeven, ACurveWithinTheMarginIsNeverApart) {
+  auto ends = thinning();
+  ends[{1.0, 220.91}] = {2.3, 1.545};
+  ends[{10.0, 220.91}] = {3.2, 1.9};
+  Evidence e = evidence();
+  e.capillary_runs = capillary_sweep(ends);
+  Verdict v = judged(e, 7);
+  EXPECT_EQ(v.outcome, Outcome::not_resolved) << v.measured;
+  EXPECT_NE(v.would_change.find("1 of 1 lambda = 1 curves shown merged"), std::string::npos) << v.would_change;
+  ends[{10.0, 220.91}] = {3.2, 1.94};
+  e.capillary_runs = capillary_sweep(ends);
+  v = judged(e, 7);
+  EXPECT_EQ(v.outcome, Outcome::not_resolved) << v.measured;
+  ends[{10.0, 220.91}] = {3.2, 2.6};
+  e.capillary_runs = capillary_sweep(ends);
+  EXPECT_EQ(judged(e, 7).outcome, Outcome::reproduced);
+}
+
 // Points still to come: every curve is not shown, so it cannot read reproduced; a curve that
 // thickens still refutes; curves apart at Ca = 25 do not while Ca = 90 is to come.
 TEST(ClaimSeven, PointsStillToComeBlockWhatTheyCouldChange) {
