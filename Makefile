@@ -20,7 +20,8 @@
 #   make study-NAME     what study/NAME.toml declares it makes (its [[product]] entries: tables,
 #                       figures, claims); `make help` lists the studies and what each makes
 #   make top-up         after the runs: more seeds for the points whose seeds disagree beyond the
-#                       profile's [replicas] target_error (up to max_seeds; runs/PROFILE/seeds.json)
+#                       profile's [replicas] target_error, and for those the verdicts ask more of
+#                       (up to max_seeds; runs/PROFILE/seeds.json)
 #   make adaptive       make validate and make top-up in turn until no point needs more seeds
 #   make submit         the runs of `make validate` as a SLURM job array, then one job for the
 #                       fits, figures and claims (SBATCH_OPTIONS: account, time, partition)

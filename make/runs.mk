@@ -49,15 +49,18 @@ $(RUNS)/%.mk: study/%.toml $(PROFILE_FILE) $(SEEDS_READ) $(wildcard $(BIN)/rbc-s
 $(RUNS)/%.cases: ;
 
 # Points whose finished seeds disagree beyond the profile's target get more seeds
-# (study/top_up.hpp); the next `make figures` or `make validate` runs only those. Studies in
-# turn, so one writer at a time. TOP_UP_STUDIES=adhesion-range tops up that study's points
-# instead (then `make adhesion-range` runs them).
+# (study/top_up.hpp), and so do the points the claims ask more of (FIG_DIR/*.asks.json, written
+# with the verdicts: make validate's, or with SO_FAR=1 make verdicts'); the next `make figures`
+# or `make validate` runs only those. Studies in turn, so one writer at a time.
+# TOP_UP_STUDIES=adhesion-range tops up that study's points instead (then `make adhesion-range`
+# runs them).
 TOP_UP_STUDIES ?= $(FIGURE_STUDIES)
 top-up: | build
 	@mkdir -p $(RUNS)
 	@[ -f $(SEEDS_FILE) ] || [ ! -f $(ARCHIVE)/seeds.json ] || cp $(ARCHIVE)/seeds.json $(SEEDS_FILE)
 	@for s in $(TOP_UP_STUDIES); do \
-	  $(BIN)/rbc-study study/$$s.toml --profile $(PROFILE_FILE) --runs $(RUNS) --seeds $(SEEDS_FILE) --top-up || exit 1; \
+	  $(BIN)/rbc-study study/$$s.toml --profile $(PROFILE_FILE) --runs $(RUNS) --seeds $(SEEDS_FILE) --top-up \
+	    $(addprefix --asks ,$(wildcard $(FIG_DIR)/*.asks.json)) || exit 1; \
 	done
 
 # Until a top-up adds nothing: each round runs the new seeds and remakes what depends on them.

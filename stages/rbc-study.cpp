@@ -3,7 +3,8 @@
 // A scene file is rewritten only when its content changes, so Make reruns exactly the cases
 // whose physics changed. With --seeds FILE the points FILE names run its number of seeds;
 // --top-up instead writes no scenes but adds to FILE the points whose finished seeds disagree
-// beyond the profile's target_error (study/top_up.hpp), one line per point on stdout.
+// beyond the profile's target_error, or that the claims ask more of (--asks, rbc-validate's),
+// within max_seeds (study/top_up.hpp), one line per point on stdout.
 #include <unistd.h>
 
 #include <filesystem>
@@ -15,6 +16,7 @@
 #include <fmt/format.h>
 
 #include "io/text_file.hpp"
+#include "results/seed_ask_file.hpp"
 #include "run/stage.hpp"
 #include "study/products.hpp"
 #include "study/study.hpp"
@@ -52,6 +54,7 @@ void write_if_changed(const fs::path& p, const std::string& text) {
 int main(int argc, char** argv) {
   CLI::App app{"Expands a study under a profile into one scene.toml per case."};
   std::string study_path, profile, runs, make_fragment, cases_file, seeds_file;
+  std::vector<std::string> ask_files;
   bool top_up = false;
   app.add_option("study", study_path, "study file (study/<figure>.toml)")
       ->required()->check(CLI::ExistingFile);
@@ -67,17 +70,30 @@ int main(int argc, char** argv) {
                  "seeds per point beyond the profile's (runs/<profile>/seeds.json; may be absent)");
   app.add_flag("--top-up", top_up,
                "write no scenes: add to --seeds the points whose finished seeds need more");
+  app.add_option("--asks", ask_files, "with --top-up: the claims' seed asks (rbc-validate --asks) to grant as well")
+      ->check(CLI::ExistingFile);
   return rbc::run::stage_main("rbc-study", argc, argv, app, [&] {
     if (top_up && (seeds_file.empty() || !make_fragment.empty() || !cases_file.empty()))
       throw std::invalid_argument("--top-up needs --seeds and takes no --make or --cases");
+    if (!ask_files.empty() && !top_up) throw std::invalid_argument("--asks goes with --top-up");
+    std::vector<rbc::results::SeedAsk> asks;
+    for (const std::string& f : ask_files)
+      for (const rbc::results::SeedAsk& a : rbc::results::read_seed_asks(f)) asks.push_back(a);
     rbc::study::ExtraSeeds extra;
     if (!seeds_file.empty() && fs::exists(seeds_file))
       extra = rbc::study::parse_extra_seeds(rbc::io::read_text_file(seeds_file), seeds_file);
     const rbc::study::Study study = rbc::study::expand(study_path, profile, extra);
     if (top_up) {
-      for (const auto& t : rbc::study::top_up(study, runs, extra))
-        std::cout << fmt::format("{}: {} -> {} seeds (Qc/Q0 pooled error {:.1f} %)\n", t.point, t.from, t.to,
-                                 100 * t.relative_error);
+      for (const auto& t : rbc::study::top_up(study, runs, extra, asks)) {
+        if (!t.granted)
+          std::cout << fmt::format("{}: claim {} asks {} seeds, beyond max_seeds {}: not granted\n", t.point, t.claim, t.to,
+                                   study.replicas.max_seeds);
+        else if (t.claim > 0)
+          std::cout << fmt::format("{}: {} -> {} seeds (claim {} asks them)\n", t.point, t.from, t.to, t.claim);
+        else
+          std::cout << fmt::format("{}: {} -> {} seeds (Qc/Q0 pooled error {:.1f} %)\n", t.point, t.from, t.to,
+                                   100 * t.relative_error);
+      }
       write_if_changed(seeds_file, rbc::study::extra_seeds_text(extra));
       return;
     }

@@ -10,13 +10,14 @@
 #include "io/output_file.hpp"
 #include "results/average_file.hpp"
 #include "results/optimum_fit_file.hpp"
+#include "results/seed_ask_file.hpp"
 #include "run/pending_runs.hpp"
 #include "run/stage.hpp"
 #include "study/profile_accuracy.hpp"
 
 int main(int argc, char** argv) {
   CLI::App app{"Judges the seed's ten claims on fits and averages (docs/analysis.md, the claims judge)."};
-  std::string flux_fit, adhesion_fit, viscosity_fit, lambda10_fit, profile = "quick", accuracy, criteria, title, out;
+  std::string flux_fit, adhesion_fit, viscosity_fit, lambda10_fit, profile = "quick", accuracy, criteria, title, out, asks_out;
   std::vector<std::string> flux_runs, lambda10_runs, dense_runs, capillary_runs;
   std::vector<int> only;
   bool overwrite = false;
@@ -40,6 +41,8 @@ int main(int argc, char** argv) {
       ->check(CLI::Range(1, 10));
   app.add_option("--title", title, "heading of the table (default: the seed's claims at the profile)");
   app.add_option("-o,--output", out, "Markdown table to write")->required();
+  app.add_option("--asks", asks_out,
+                 "also write the seeds the verdicts ask of their points, where more would show what they turn on (make top-up grants them)");
   app.add_flag("--overwrite", overwrite, "replace an existing output");
   return rbc::run::stage_main("rbc-validate", argc, argv, app, [&] {
     // An option not given is an empty fit: its claims come out "not resolved". A file given
@@ -71,6 +74,11 @@ int main(int argc, char** argv) {
     const std::string md = rbc::claims::markdown(verdicts, profile, e.bias, e.criteria, title);
     rbc::io::OutputFile output(out, overwrite);
     std::ofstream(output.partial()) << md;
+    if (!asks_out.empty()) {
+      rbc::io::OutputFile asks(asks_out, overwrite);
+      std::ofstream(asks.partial()) << rbc::results::to_json(rbc::claims::seed_asks(verdicts)).dump(2) << "\n";
+      asks.commit();
+    }
     output.commit();
     // One line: where the table went and how the verdicts fell.
     std::map<std::string, int> tally;

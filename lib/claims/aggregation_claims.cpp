@@ -152,7 +152,7 @@ Verdict lambda_ten_aggregates_persist(const Judged& j) {
                         irreversible, n, reversible, worst, lower, pairs, higher),
             threshold_criterion(c) + "; reproduced if every adhesive lambda = 10 point is irreversible and max Qc/Q0 is significantly lower at lambda = 10 for most eps_bar; "
                                     "not reproduced if a point is reversible or max Qc/Q0 is significantly higher at lambda = 10 for some eps_bar",
-            Outcome::not_resolved, {}, {}};
+            Outcome::not_resolved, {}, {}, {}};
   // Adhesive points still to come, or lambda = 10 groups left out of its fit: "every point" and
   // "most eps_bar" are not shown yet; a reversible point or a higher flux refutes regardless.
   std::vector<const results::Average*> to_come = points_to_come(j.runs.lambda10_runs, j.runs.lambda10_pending);
@@ -219,7 +219,7 @@ Verdict reversible_aggregation(const Judged& j) {
             threshold_criterion(c) + fmt::format("; judged at the seed's cases and at phi = {} (the physiological eps_bar and the largest run); "
                                                 "reproduced if every case present is what the seed says; not reproduced if one is significantly the other",
                                                 c.dense_hematocrit),
-            Outcome::not_resolved, {}, {}};
+            Outcome::not_resolved, {}, {}, {}};
   // A case still to come (no run finished: the seed's cases, or a dense energy above the largest
   // judged): "every case" is not shown yet; a contradicted case refutes regardless.
   std::vector<const results::Average*> to_come = points_to_come(j.runs.dense_runs, j.runs.dense_pending);

@@ -31,4 +31,10 @@ Verdict missing(int claim, const std::string& seed_says, const std::string& what
 bool within_bias(double relative_effect, const analysis::BiasRange& bias);
 std::string bias_text(const char* quantity, const analysis::BiasRange& bias);
 
+/// Asks `seeds` (seeds_needed's projection: nothing for 0, already shown, or -1, never) of a
+/// hematocrit group's point at phi = x, of every point of the group, or of a pooled point.
+void ask(Verdict& v, const results::FitGroup& group, double x, int seeds);
+void ask(Verdict& v, const results::FitGroup& group, int seeds);
+void ask(Verdict& v, const results::Average& point, int seeds);
+
 }  // namespace rbc::claims

@@ -23,7 +23,7 @@ std::string Verdict::verdict() const {
 }
 
 Verdict missing(int claim, const std::string& seed_says, const std::string& what) {
-  Verdict v{claim, seed_says, "no data: " + what, "", Outcome::not_resolved, {}, {}};
+  Verdict v{claim, seed_says, "no data: " + what, "", Outcome::not_resolved, {}, {}, {}};
   v.would_change = "the runs: " + what;
   return v;
 }
@@ -76,6 +76,9 @@ std::vector<Verdict> check_claims(const Evidence& runs) {
       v[k].qualifier.clear();
       v[k].would_change = fmt::format("runs with at least {} steady strain units (the shortest has {:.3g})", c.min_steady_strain, shortest);
     }
+    // Seeds are asked only where seeds are what is missing: not of a verdict reached, nor of one
+    // the resolution bias or too short runs hold open.
+    if (v[k].outcome != Outcome::not_resolved || !v[k].qualifier.empty()) v[k].asks.clear();
   }
   return v;
 }

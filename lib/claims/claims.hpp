@@ -13,6 +13,7 @@
 #include "claims/criteria.hpp"
 #include "results/average.hpp"
 #include "results/optimum_fit.hpp"
+#include "results/seed_ask.hpp"
 
 namespace rbc::claims {
 
@@ -44,11 +45,17 @@ struct Verdict {
   Outcome outcome = Outcome::not_resolved;
   std::string qualifier;     ///< e.g. "at this resolution" (appended to the verdict)
   std::string would_change;  ///< what would change it, with the number
+  /// Where more seeds would show the effect it turns on, if it stayed as measured: the seeds
+  /// its points would need (none unless it is not resolved for want of seeds).
+  std::vector<results::SeedAsk> asks;
   /// "reproduced", "not reproduced", "not resolved[ <qualifier>]" or "no verdict".
   std::string verdict() const;
 };
 
 std::vector<Verdict> check_claims(const Evidence& e);
+
+/// The verdicts' asks, one per point: the most seeds any claim asks of it (and that claim).
+std::vector<results::SeedAsk> seed_asks(const std::vector<Verdict>& verdicts);
 
 /// The verdicts as a Markdown table (figures/validation.md) under `title` (by default "The
 /// seed's claims at profile `<profile>`"), with the level and the bias it allowed for.

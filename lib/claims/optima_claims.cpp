@@ -34,6 +34,12 @@ Verdict optimal_hematocrit_exists(const Judged& j) {
   int shown = 0, beyond = 0, monotonic = 0, total = 0, needed = 0;
   std::string weakest;
   double weakest_excess = INFINITY;
+  struct Unshown {
+    const results::FitGroup* group;
+    double best_x;
+    int seeds;  // that its best inner point would need
+  };
+  std::vector<Unshown> unshown;
   for (const results::FitGroup& x : *g) {
     ++total;
     const Extremum e = extremum_of(curve_of(x), +1);
@@ -43,6 +49,7 @@ Verdict optimal_hematocrit_exists(const Judged& j) {
     if (!e.shown && e.best_candidate.ok()) {
       const int n = seeds_needed(e.best_candidate.mean, e.best_candidate.err, seeds_of(fit_dof(x)));
       needed = n < 0 || needed < 0 ? -1 : std::max(needed, n);
+      unshown.push_back({&x, e.best_x, n});
     }
     const double excess = e.shown ? e.excess : -INFINITY;
     if (excess < weakest_excess) {
@@ -58,7 +65,7 @@ Verdict optimal_hematocrit_exists(const Judged& j) {
             fmt::format("reproduced if every group's data show a maximum (an inner point above both end points at {:.0f} %) exceeding the nearer end by more than the bias of Qc/Q0; "
                         "not reproduced if some group's end point lies significantly above every other point by more than the bias",
                         100 * confidence),
-            Outcome::not_resolved, {}, {}};
+            Outcome::not_resolved, {}, {}, {}};
   // A group whose runs do not cover the fit's phi values is not judged (fit/optima.hpp); while
   // one is missing, "every group" cannot be shown.
   const auto cut = left_out(j.runs.flux_fit, [](const results::GroupCase&) { return true; });
@@ -71,6 +78,9 @@ Verdict optimal_hematocrit_exists(const Judged& j) {
     v.would_change = "a finer R0: " + bias_text("Qc/Q0", bias);
   } else
     v.would_change = fmt::format("{} groups show no maximum; their best inner points would need {}", total - shown, seeds_phrase(needed));
+  // Its best inner point above both ends: those three points.
+  for (const Unshown& u : unshown)
+    for (const double x : {u.group->data.front().x, u.best_x, u.group->data.back().x}) ask(v, *u.group, x, u.seeds);
   return v;
 }
 
@@ -100,7 +110,7 @@ Verdict optimal_hematocrit_moves(const Judged& j) {
                         "not reproduced if significantly lower (or falling from the smallest phi). phi* is where the data peak: the vertex of the parabola through the highest inner point and its two neighbours, "
                         "its interval bootstrapped (not the fit's vertex, which the model's shape sets); the resolution bias of phi* is not measured and not allowed for",
                         100 * confidence),
-            Outcome::not_resolved, {}, {}};
+            Outcome::not_resolved, {}, {}, {}};
   if (!e0.shown || !p0.ok()) {
     v.would_change = "a maximum shown at eps_bar = 0 (claim 1)";
     return v;
@@ -121,8 +131,10 @@ Verdict optimal_hematocrit_moves(const Judged& j) {
   v.outcome = sign > 0 ? Outcome::reproduced : sign < 0 ? Outcome::not_reproduced : Outcome::not_resolved;
   if (sign == 0 && e1.shown && p1.ok()) {
     const Measured d = difference(p1, p0);
-    v.would_change = fmt::format("the shift {} would need {}", show(d),
-                                 seeds_phrase(seeds_needed(d.mean, d.err, seeds_of(std::min(fit_dof(g0), fit_dof(g1))))));
+    const int n = seeds_needed(d.mean, d.err, seeds_of(std::min(fit_dof(g0), fit_dof(g1))));
+    v.would_change = fmt::format("the shift {} would need {}", show(d), seeds_phrase(n));
+    ask(v, g0, n);
+    ask(v, g1, n);
   }
   return v;
 }
@@ -177,7 +189,7 @@ Verdict optimal_adhesion_exists(const Judged& j) {
                         "not reproduced if some Ca's max Qc/Q0 is significantly monotonic in eps_bar by more than the bias, or eps_bar* falls significantly from one Ca to the next; "
                         "an eps_bar* whose fit misses its data (chi^2 beyond its {:.0f} % quantile) is the model's and not compared",
                         100 * confidence, 100 * confidence),
-            Outcome::not_resolved, {}, {}};
+            Outcome::not_resolved, {}, {}, {}};
   if (beyond == n && grows && cut.empty()) v.outcome = Outcome::reproduced;
   else if (monotonic > 0 || falls) v.outcome = Outcome::not_reproduced;
   else if (!cut.empty()) v.would_change = fmt::format("the runs that complete the {} Ca left out", cut.size());
@@ -261,7 +273,7 @@ Verdict adhesion_lifts_flux(const Judged& j) {
                         100 * confidence, c.smallest_max_tolerance, c.smallest_max_flux, 100 * c.gain_introduction, 100 * c.gain_results,
                         c.gain_capillary, c.gain_adhesion, 100 * (c.best_adhesive_max_flux / c.smallest_max_flux - 1),
                         100 * c.gain_tolerance, 100 * c.gain_tolerance),
-            Outcome::not_resolved, {}, {}};
+            Outcome::not_resolved, {}, {}, {}};
   // The smallest maximum and the best adhesive one range over every group: none may be missing.
   const auto cut = left_out(j.runs.flux_fit, [](const results::GroupCase&) { return true; });
   v.measured += left_out_text(cut, "phi");
@@ -271,10 +283,13 @@ Verdict adhesion_lifts_flux(const Judged& j) {
   else if (level_excluded_raw || all_excluded_raw || (level_consistent && consistent_but_bias)) {
     v.qualifier = "at this resolution";
     v.would_change = "a finer R0: " + bias_text("Qc/Q0", bias);
-  } else
+  } else {
+    const int n = seeds_needed(c.gain_tolerance, gain.err, seeds_of(gain.dof));
     v.would_change = fmt::format("the Ca = {} gain's error {:.0f} points would need {} to fall below the {:.0f}-point tolerance",
-                                 c.gain_capillary, 100 * gain.err,
-                                 seeds_phrase(seeds_needed(c.gain_tolerance, gain.err, seeds_of(gain.dof))), 100 * c.gain_tolerance);
+                                 c.gain_capillary, 100 * gain.err, seeds_phrase(n), 100 * c.gain_tolerance);
+    ask(v, *ca25->second.at(0.0), n);
+    ask(v, *near, n);
+  }
   return v;
 }
 

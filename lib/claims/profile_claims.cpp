@@ -151,7 +151,7 @@ Verdict concentration_peaks(const Judged& j) {
                         "not reproduced if eps_bar = 0 shows more than {} significant peaks or fewer than {} local maxima at all, or the largest eps_bar keeps {} significant peaks or a significantly smaller central share",
                         c.smoothing_half_width, 100 * confidence, c.profile_peaks, c.profile_peaks, c.profile_peaks, c.profile_peaks,
                         c.profile_peaks),
-            Outcome::not_resolved, {}, {}};
+            Outcome::not_resolved, {}, {}, {}};
   // A larger energy still to come is the claim's "large eps_bar": the end judged is not it yet,
   // and only eps_bar = 0's own peaks can refute.
   std::vector<const results::Average*> larger = points_to_come(j.runs.dense_runs, j.runs.dense_pending);

@@ -80,7 +80,7 @@ Verdict adhesion_lowers_then_raises_viscosity(const Judged& j) {
                         "or the largest dip's interval, widened by the bias width, lies more than {:.0f} points below {:.0f} %",
                         100 * confidence, 100 * c.wide_share, 100 * c.gap_tolerance, 100 * c.viscosity_gap, 100 * c.wide_share,
                         100 * c.gap_tolerance, 100 * c.viscosity_gap),
-            Outcome::not_resolved, {}, {}};
+            Outcome::not_resolved, {}, {}, {}};
   // The largest dip is every point's largest: a point left out may hold a deeper one.
   const bool gap_short = cut.empty() && gap.ok() && interval(gap).hi + w < c.viscosity_gap - c.gap_tolerance;
   if (monotonic >= c.wide_share * points || gap_short) v.outcome = Outcome::not_reproduced;
@@ -135,7 +135,7 @@ Verdict dense_viscosity_minimum(const Judged& j) {
                         "(eps_bar* where the data dip: the vertex, in ln eps_bar, of the parabola through the lowest inner point and its two neighbours, its interval bootstrapped); "
                         "not reproduced if some Ca's [eta] is significantly monotonic in eps_bar (an end below every other point) by more than the bias",
                         100 * confidence),
-            Outcome::not_resolved, {}, {}};
+            Outcome::not_resolved, {}, {}, {}};
   if (beyond == count && differs && cut.empty()) v.outcome = Outcome::reproduced;
   else if (monotonic > 0) v.outcome = Outcome::not_reproduced;
   else if (!cut.empty()) v.would_change = fmt::format("the runs that complete the {} Ca left out", cut.size());
@@ -183,10 +183,19 @@ Verdict shear_thinning(const Judged& j) {
   const Criteria& c = j.runs.criteria;
   const std::string s = "Shear thinning: eta_eff falls with Ca; at lambda = 1 the curves for different eps_bar merge at high Ca, at lambda = 10 they do not";
   std::map<double, std::map<double, std::map<double, Measured>>> m;  // lambda -> eps_bar -> Ca
+  std::map<double, std::map<double, std::map<double, const results::Average*>>> point;  // the same, its pooled point
   for (const results::Average& r : j.pooled.capillary_runs) {
     const Measured v = of_average(r, r.relative_viscosity);
-    if (v.ok()) m[contrast(r)][adhesion(r)][capillary(r)] = v;
+    if (v.ok()) m[contrast(r)][adhesion(r)][capillary(r)] = v, point[contrast(r)][adhesion(r)][capillary(r)] = &r;
   }
+  // Seeds that would show what is not shown yet, if it stayed as measured: a curve's fall, a
+  // lambda = 1 curve's merging (its interval within the margin); of the two points compared.
+  std::vector<std::pair<const results::Average*, int>> wanted;
+  const auto want = [&](const results::Average* a, const results::Average* b, double effect, double err) {
+    const int n = seeds_needed(effect, err, static_cast<int>(std::min(a->seeds.size(), b->seeds.size())));
+    wanted.emplace_back(a, n);
+    wanted.emplace_back(b, n);
+  };
   if (!m.count(1.0)) return missing(7, s, "the Ca sweep for lambda = 1");
   const analysis::BiasRange& bias = j.runs.bias.viscosity;
   int curves = 0, thinning = 0, thinning_beyond = 0, thickening = 0, merged = 0, adhesive1 = 0, apart1 = 0, apart10 = 0, apart10_any = 0;
@@ -209,6 +218,11 @@ Verdict shear_thinning(const Judged& j) {
       values += fmt::format("{}eps_bar {}: {} at Ca = {} to {} at Ca = {}", values.empty() ? "" : ", ", eps, show(low), lo_ca, show(high), hi_ca);
       const Measured fall = paired(j.runs.capillary_runs, {lambda, eps, lo_ca}, {lambda, eps, hi_ca});
       if (fall.ok()) values += fmt::format(" (fall paired by seed {})", show(fall));
+      const results::Average *low_point = point[lambda][eps][lo_ca], *high_point = point[lambda][eps][hi_ca];
+      if (cmp == 0) {
+        const Measured d = difference(low, high);  // as compared (the paired fall is shown, not judged)
+        want(low_point, high_point, d.mean, d.err);
+      }
       if (eps > 0 && hi_ca == top && has_zero) {
         const Measured gap = relative_change(high, by_eps.at(0.0).at(top));
         const Interval i = interval(gap);
@@ -219,8 +233,11 @@ Verdict shear_thinning(const Judged& j) {
         const bool apart_big = outside && !within_bias(std::abs(gap.mean), bias);
         if (lambda == 1.0) {
           ++adhesive1;
-          merged += i.lo >= -c.merge_tolerance && i.hi <= c.merge_tolerance;
+          const bool merges = i.lo >= -c.merge_tolerance && i.hi <= c.merge_tolerance;
+          merged += merges;
           apart1 += apart_big;
+          if (!merges && !outside && std::abs(gap.mean) < c.merge_tolerance)
+            want(high_point, point[lambda][0.0][top], c.merge_tolerance - std::abs(gap.mean), gap.err);
         } else {
           apart10 += apart_big;
           apart10_any += apart;
@@ -241,7 +258,7 @@ Verdict shear_thinning(const Judged& j) {
                         "and some lambda = 10 adhesive curve's interval lies beyond that margin, by more than the bias; "
                         "not reproduced if a curve rises significantly by more than the bias, or a lambda = 1 adhesive curve's interval at the largest Ca lies beyond that margin, by more than the bias",
                         100 * confidence, 100 * c.merge_tolerance),
-            Outcome::not_resolved, {}, {}};
+            Outcome::not_resolved, {}, {}, {}};
   // Points still to come: every curve is not shown yet, and where a lambda's largest Ca is among
   // them, the curves are compared at a Ca that is not the largest.
   const auto to_come = points_to_come(j.runs.capillary_runs, j.runs.capillary_pending);
@@ -253,6 +270,7 @@ Verdict shear_thinning(const Judged& j) {
     top_to_come = top_to_come || capillary(*p) > top;
   }
   v.measured += to_come_text(to_come);
+  for (const auto& [a, n] : wanted) ask(v, *a, n);
   const bool merge1 = adhesive1 > 0 && merged == adhesive1;
   if (thinning_beyond == curves && merge1 && apart10 > 0 && to_come.empty()) v.outcome = Outcome::reproduced;
   else if (thickening > 0 || (apart1 > 0 && !top_to_come)) v.outcome = Outcome::not_reproduced;

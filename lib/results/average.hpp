@@ -36,6 +36,7 @@ struct Case {
   double tau_out = 0;
   long seed = 1;      ///< the placement seed; 0 in a pooled point (see Average::seeds)
   double strain = 0;  ///< the run length asked for
+  bool operator==(const Case&) const = default;
 };
 
 /// A profile across the channel: y / W at cell centres, the value and its standard error.

@@ -124,11 +124,7 @@ Average average_from_json(const json& j, const std::string& origin) {
   Average a;
   a.strain = r.number("strain");
   const Reader c = r.at("case");
-  a.case_ = {c.number("capillary"),      c.number("viscosity_contrast"), c.number("adhesion_energy"),
-             c.number("reynolds"),       c.number("radius_lattice"),     c.integer("width"),
-             c.integer("length"),        c.text("collision"),            c.text("kernel"),
-             c.number("tau_out"),        c.has("seed") ? c.integer("seed") : 1,
-             c.has("strain") ? c.number("strain") : a.strain};
+  a.case_ = read_case(c, 1, a.strain);
   if (j.contains("seeds")) {
     for (const double s : r.numbers("seeds")) a.seeds.push_back(static_cast<long>(s));
     a.case_.seed = 0;

@@ -98,4 +98,14 @@ class Reader {
   std::string path_;
 };
 
+/// A case as avg.json writes it (results/average_file.hpp); `seed` and `strain` where the
+/// document may lack them (files written before those keys existed), else both required.
+inline Case read_case(const Reader& c, std::optional<long> seed, std::optional<double> strain) {
+  return {c.number("capillary"),      c.number("viscosity_contrast"), c.number("adhesion_energy"),
+          c.number("reynolds"),       c.number("radius_lattice"),     c.integer("width"),
+          c.integer("length"),        c.text("collision"),            c.text("kernel"),
+          c.number("tau_out"),        seed && !c.has("seed") ? *seed : c.integer("seed"),
+          strain && !c.has("strain") ? *strain : c.number("strain")};
+}
+
 }  // namespace rbc::results

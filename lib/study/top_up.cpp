@@ -20,7 +20,8 @@ int seeds_needed(int n, double error, double target, int max_seeds) {
   return needed >= max_seeds ? max_seeds : std::max(n, static_cast<int>(needed));
 }
 
-std::vector<TopUp> top_up(const Study& study, const std::filesystem::path& runs, ExtraSeeds& extra) {
+std::vector<TopUp> top_up(const Study& study, const std::filesystem::path& runs, ExtraSeeds& extra,
+                          const std::vector<results::SeedAsk>& asks) {
   std::vector<TopUp> added;
   if (!study.replicated || study.replicas.max_seeds <= study.replicas.seeds) return added;
   // Each point's cases in expansion order; a point is judged once all of them have finished.
@@ -32,26 +33,30 @@ std::vector<TopUp> top_up(const Study& study, const std::filesystem::path& runs,
   }
   for (const std::string& point : order) {
     std::vector<double> means, errors;
-    bool finished = true;
+    std::vector<results::Average> seeds;
     for (const Case* c : points[point]) {
       const std::filesystem::path file = runs / c->name / "avg.json";
-      if (!std::filesystem::exists(file)) {
-        finished = false;
-        break;
-      }
-      const results::Average avg = results::read_average(file.string());
-      if (!avg.flux_ratio) throw std::invalid_argument(file.string() + ": no flux_ratio estimate");
-      means.push_back(avg.flux_ratio->mean);
-      errors.push_back(avg.flux_ratio->stderr_);
+      if (!std::filesystem::exists(file)) break;
+      seeds.push_back(results::read_average(file.string()));
+      if (!seeds.back().flux_ratio) throw std::invalid_argument(file.string() + ": no flux_ratio estimate");
+      means.push_back(seeds.back().flux_ratio->mean);
+      errors.push_back(seeds.back().flux_ratio->stderr_);
     }
-    if (!finished || means.size() < 2) continue;
+    if (seeds.size() < points[point].size() || means.size() < 2) continue;
     const analysis::Pooled p = analysis::pool_estimate(means, errors);
     const double relative = p.error / std::abs(p.mean);
     const int n = static_cast<int>(means.size());
-    const int want = seeds_needed(n, relative, study.replicas.target_error, study.replicas.max_seeds);
-    if (want <= n || (extra.contains(point) && extra[point] >= want)) continue;
-    extra[point] = want;
-    added.push_back({point, n, want, relative});
+    TopUp t{point, n, seeds_needed(n, relative, study.replicas.target_error, study.replicas.max_seeds), relative};
+    TopUp beyond{point, n, 0, relative, 0, false};  // the largest ask above max_seeds, said once
+    for (const results::SeedAsk& a : asks) {
+      if (!results::asks_of(a, seeds.front())) continue;
+      TopUp& to = a.seeds > study.replicas.max_seeds ? beyond : t;
+      if (a.seeds > std::max(to.to, n)) to.to = a.seeds, to.claim = a.claim;
+    }
+    if (beyond.to > 0) added.push_back(beyond);
+    if (t.to <= n || (extra.contains(point) && extra[point] >= t.to)) continue;
+    extra[point] = t.to;
+    added.push_back(t);
   }
   return added;
 }

@@ -7,11 +7,13 @@
 // that error needs, within the profile's max_seeds. The numbers go into runs/<profile>/seeds.json,
 // which the next expansion reads (study::expand's `extra`): so `make top-up` followed by `make
 // figures` runs only the new seeds' cases, and a point's seeds are never lowered (nothing that
-// ran is dropped).
+// ran is dropped). The claims' asks (results/seed_ask.hpp) are granted alike, within max_seeds:
+// seeds where a verdict turns on an effect that more of them would show.
 #include <filesystem>
 #include <string>
 #include <vector>
 
+#include "results/seed_ask.hpp"
 #include "study/study.hpp"
 
 namespace rbc::study {
@@ -25,11 +27,15 @@ struct TopUp {
   std::string point;
   int from = 0, to = 0;
   double relative_error = 0;  ///< the pooled relative error of Qc/Q0 with `from` seeds
+  int claim = 0;              ///< the claim whose ask set `to`; 0 where the error did
+  bool granted = true;        ///< false: a claim asked `to`, beyond max_seeds, and got nothing
 };
 
 /// The points of `study` that need more seeds, judged from the avg.json of their runs in
-/// runs/<case>/; points with an unfinished seed are left for later. `extra` gains them.
-std::vector<TopUp> top_up(const Study& study, const std::filesystem::path& runs, ExtraSeeds& extra);
+/// runs/<case>/ and from the claims' `asks`; points with an unfinished seed are left for later.
+/// `extra` gains those granted.
+std::vector<TopUp> top_up(const Study& study, const std::filesystem::path& runs, ExtraSeeds& extra,
+                          const std::vector<results::SeedAsk>& asks = {});
 
 /// runs/<profile>/seeds.json: {"seeds": {"<point>": n, ...}}. Throws std::invalid_argument
 /// naming `origin` if it is malformed.

@@ -1,6 +1,9 @@
 // rbc-study as `make -j` runs it: several expansions at once into one runs directory.
 #include <string>
 
+#include <fmt/format.h>
+#include <nlohmann/json.hpp>
+
 #include "../unit/average_fixture.hpp"
 #include "pipeline_fixture.hpp"
 
@@ -102,6 +105,53 @@ TEST_F(Pipeline, TopUpAddsSeedsWhereFinishedSeedsDisagree) {
                            "/work' BUILD='" RBC_BUILD_DIR "' top-up > '" + dir.string() + "/make.log' 2>&1";
   ASSERT_EQ(std::system(make.c_str()), 0) << read("make.log");
   EXPECT_EQ(read("work/runs/smoke/seeds.json"), "{\n  \"seeds\": {}\n}\n");
+}
+
+// Seeds the claims ask: rbc-validate --asks names the points of a maximum the seeds do not yet
+// show (claim 1: two seeds a point scatter by 0.03 about a peak 0.09 above the nearer end), and
+// rbc-study --top-up --asks grants them within max_seeds, as `make top-up` chains the two.
+TEST_F(Pipeline, TheClaimsAskSeedsAndTheTopUpGrantsThem) {
+  const std::string profile =
+      write("p.toml", "[numerics]\nradius_lattice = 3.0\n[replicas]\nseeds = 2\nmax_seeds = 6\ntarget_error = 0.5\n");
+  const std::string study = write("s.toml", "[study]\nname = \"s\"\nreplicated = true\n[sweep]\n"
+                                            "\"cells.hematocrit\" = [0.1, 0.2, 0.3]\n");
+  const std::string args = study + " --profile " + profile + " --runs runs --seeds runs/seeds.json";
+  ASSERT_EQ(run("rbc-study", args).status, 0);
+  std::string avgs;
+  for (const auto& [phi, flux] : {std::pair{0.1, 0.15}, std::pair{0.2, 0.25}, std::pair{0.3, 0.16}})
+    for (const int seed : {1, 2}) {
+      const std::string c = fmt::format("ca25_lam1_eps0_phi{}{}", phi, seed == 1 ? "" : "_seed2");
+      write("runs/" + c + "/avg.json",
+            testing::average_json({{"case", {{"seed", seed}}}, {"hematocrit", phi},
+                                   {"flux_ratio", {{"mean", flux + (seed == 1 ? 0.03 : -0.03)}, {"stderr", 0.001}}}}).dump());
+      avgs += " runs/" + c + "/avg.json";
+    }
+  ASSERT_EQ(run("rbc-fit", "hematocrit" + avgs + " -o fit.json").status, 0);
+  const auto judged = run("rbc-validate", "--criteria '" + source("study/seed/claims.toml") +
+                                              "' --claims 1 --flux-fit fit.json --flux-runs" + avgs + " -o v.md --asks asks.json");
+  ASSERT_EQ(judged.status, 0) << judged.err;
+  EXPECT_NE(read("v.md").find("not resolved"), std::string::npos);
+  const auto asks = nlohmann::json::parse(read("asks.json"));
+  ASSERT_EQ(asks["asks"].size(), 3u) << asks.dump();  // the ends and the inner point
+  const int wanted = asks["asks"][0]["seeds"].get<int>();
+  ASSERT_GT(wanted, 2);
+  ASSERT_LE(wanted, 6);
+  const auto topped = run("rbc-study", args + " --top-up --asks asks.json");
+  ASSERT_EQ(topped.status, 0) << topped.err;
+  for (const char* phi : {"0.1", "0.2", "0.3"})
+    EXPECT_NE(topped.out.find(fmt::format("ca25_lam1_eps0_phi{}: 2 -> {} seeds (claim 1 asks them)", phi, wanted)), std::string::npos)
+        << topped.out;
+  EXPECT_EQ(nlohmann::json::parse(read("runs/seeds.json"))["seeds"]["ca25_lam1_eps0_phi0.2"], wanted);
+  // Beyond max_seeds: said, not granted; and --asks only goes with --top-up.
+  const std::string tight = write("tight.toml", "[numerics]\nradius_lattice = 3.0\n[replicas]\nseeds = 2\nmax_seeds = " +
+                                                    std::to_string(wanted - 1) + "\ntarget_error = 0.5\n");
+  fs::remove(dir / "runs/seeds.json");
+  const auto refused = run("rbc-study", study + " --profile " + tight + " --runs runs --seeds runs/seeds.json --top-up --asks asks.json");
+  ASSERT_EQ(refused.status, 0) << refused.err;
+  EXPECT_NE(refused.out.find(fmt::format("claim 1 asks {} seeds, beyond max_seeds {}: not granted", wanted, wanted - 1)), std::string::npos)
+      << refused.out;
+  EXPECT_EQ(read("runs/seeds.json"), "{\n  \"seeds\": {}\n}\n");
+  EXPECT_NE(run("rbc-study", args + " --asks asks.json").status, 0);
 }
 
 }  // namespace

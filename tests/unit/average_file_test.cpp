@@ -8,6 +8,7 @@
 
 #include "average_fixture.hpp"
 #include "results/average_file.hpp"
+#include "results/seed_ask_file.hpp"
 #include "temp_files.hpp"
 
 namespace rbc::results {
@@ -116,6 +117,43 @@ TEST(AverageFile, NamedParametersAndEstimatesAreTheFields) {
   EXPECT_THROW(parameter(a, "kernel"), std::invalid_argument);
   EXPECT_DOUBLE_EQ(estimate_named(a, "flux_ratio")->mean, 0.2);
   EXPECT_THROW(estimate_named(a, "quality"), std::invalid_argument);
+}
+
+// The judge's seed asks: read back as written, matched to a run by its case and phi alone;
+// a file that is not one is refused in one line naming the key.
+TEST(SeedAskFile, RoundTripsAndMatchesARunOfItsPoint) {
+  const Average run = testing::average({{"hematocrit", 0.195}});
+  Case c = run.case_;
+  c.seed = 0;
+  const std::vector<SeedAsk> asks = {{c, 0.195, 6, 1}, {c, 0.4, 8, 7}};
+  const std::vector<SeedAsk> back = seed_asks_from_json(to_json(asks), "asks.json");
+  ASSERT_EQ(back.size(), 2u);
+  EXPECT_EQ(back[0].point, c);
+  EXPECT_EQ(back[1].seeds, 8);
+  EXPECT_EQ(back[1].claim, 7);
+  EXPECT_TRUE(asks_of(back[0], run));
+  EXPECT_FALSE(asks_of(back[1], run));  // another phi
+  Average other = run;
+  other.case_.reynolds = 2;
+  EXPECT_FALSE(asks_of(back[0], other));  // another case
+  other = run;
+  other.case_.seed = 5;
+  EXPECT_TRUE(asks_of(back[0], other));  // another seed of the point
+  nlohmann::json j = to_json(asks);
+  for (const auto& [bad, key] : std::vector<std::pair<nlohmann::json, std::string>>{
+           {nlohmann::json::array(), "not a seed-ask file"},
+           {{{"schema", 2}, {"asks", nlohmann::json::array()}}, "schema version 2"},
+           {[&] { auto b = j; b["asks"][0]["seeds"] = 1; return b; }(), "asks.0.seeds"},
+           {[&] { auto b = j; b["asks"][1].erase("hematocrit"); return b; }(), "asks.1.hematocrit"},
+           {[&] { auto b = j; b["asks"][0]["case"].erase("seed"); return b; }(), "asks.0.case.seed"}}) {
+    try {
+      seed_asks_from_json(bad, "asks.json");
+      ADD_FAILURE() << bad.dump();
+    } catch (const std::invalid_argument& e) {
+      EXPECT_NE(std::string(e.what()).find(key), std::string::npos) << e.what();
+      EXPECT_EQ(std::string(e.what()).rfind("asks.json: ", 0), 0u) << e.what();
+    }
+  }
 }
 
 }  // namespace

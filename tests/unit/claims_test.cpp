@@ -172,6 +172,55 @@ TEST(ClaimOne, TwoSeedsAreNotANormalError) {
   EXPECT_EQ(judged(of_flux(s), 1).outcome, Outcome::not_resolved);
 }
 
+// Seeds asked where they would show the maximum: of each group's ends and best inner point,
+// as many as the projection says; run that many, the verdict comes out reproduced. A verdict
+// reached asks nothing.
+TEST(ClaimOne, AsksTheSeedsThatWouldShowTheMaximumAndTheyDo) {
+  Sweep s = plain();
+  s.flux_spread = 0.05;
+  const Verdict v = judged(of_flux(s), 1);
+  ASSERT_EQ(v.outcome, Outcome::not_resolved) << v.measured;
+  const std::size_t groups = 9;
+  ASSERT_EQ(v.asks.size(), 3 * groups);
+  int most = 0;
+  for (const results::SeedAsk& a : v.asks) {
+    EXPECT_EQ(a.claim, 1);
+    EXPECT_EQ(a.point.seed, 0);
+    EXPECT_GT(a.seeds, s.seeds);
+    EXPECT_TRUE(std::abs(a.hematocrit - 0.1) < 1e-9 || std::abs(a.hematocrit - 0.3) < 1e-9 || std::abs(a.hematocrit - 0.46) < 1e-9)
+        << a.hematocrit;
+    most = std::max(most, a.seeds);
+  }
+  EXPECT_EQ(seed_asks({v}).size(), 3 * groups);  // one per point
+  s.seeds = most + most % 2;  // (an even count keeps the seeds' mean on the curve)
+  const Verdict more = judged(of_flux(s), 1);
+  EXPECT_EQ(more.outcome, Outcome::reproduced) << more.measured;
+  EXPECT_TRUE(more.asks.empty());
+}
+
+TEST(ClaimOne, AsksNothingOfAVerdictTheBiasHoldsOpen) {
+  Sweep s = plain();
+  s.optimum = [](double, double) { return std::pair{0.35, 0.30}; };
+  s.flux_spread = 0.001;
+  Evidence e = of_flux(s);
+  e.bias = quick_bias();
+  EXPECT_TRUE(judged(e, 1).asks.empty());
+}
+
+// Of two verdicts asking one point, the larger ask stands.
+TEST(SeedAsks, OnePerPointTheMostAsked) {
+  Verdict a, b;
+  results::Case c;
+  c.capillary = 9;
+  a.asks = {{c, 0.3, 6, 1}, {c, 0.4, 5, 1}};
+  b.asks = {{c, 0.3, 8, 2}};
+  const auto asks = seed_asks({a, b});
+  ASSERT_EQ(asks.size(), 2u);
+  EXPECT_EQ(asks[0].seeds, 8);
+  EXPECT_EQ(asks[0].claim, 2);
+  EXPECT_EQ(asks[1].seeds, 5);
+}
+
 // The inner point named for more seeds is the one nearest to significance, not the highest:
 // a high point whose seeds scatter widely needs more seeds than a lower one they agree on.
 TEST(ClaimOne, TheCandidateForMoreSeedsIsTheInnerPointNearestToSignificance) {
@@ -556,11 +605,12 @@ TEST(ClaimSix, NotResolvedWhenTheMinimaCannotBeTold) {
 
 // ---- Claim 7: shear thinning, merging at lambda = 1, apart at lambda = 10.
 
-std::vector<results::Average> capillary_sweep(std::map<std::pair<double, double>, std::pair<double, double>> ends, double spread = 0.005) {
+std::vector<results::Average> capillary_sweep(std::map<std::pair<double, double>, std::pair<double, double>> ends, double spread = 0.005,
+                                              int seeds = 4) {
   std::vector<results::Average> out;
   for (const auto& [key, values] : ends)
     for (const auto& [ca, value] : {std::pair{0.9, values.first}, std::pair{90.0, values.second}})
-      for (int s = 1; s <= 4; ++s) {
+      for (int s = 1; s <= seeds; ++s) {
         json a = run(ca, key.second, 0.4, s, key.first);
         a["relative_viscosity"] = estimate(value + jitter(s) * spread, 0.002);
         out.push_back(testing::average(a));
@@ -603,6 +653,30 @@ TEST(ClaimSeven, AMergingNotShownWithinItsMarginIsNotResolved) {
   e.capillary_runs = capillary_sweep(thinning(), 0.06);
   const Verdict v = judged(e, 7);
   EXPECT_EQ(v.outcome, Outcome::not_resolved) << v.measured;
+}
+
+// A curve that does not fall significantly asks seeds of its two ends, as many as would show
+// the fall as measured: the four-seed sweep with the same spread but that many seeds shows it.
+TEST(ClaimSeven, AsksTheSeedsThatWouldShowAFall) {
+  auto ends = thinning();
+  ends[{10.0, 0.0}] = {2.4, 2.3};
+  Evidence e = evidence();
+  e.capillary_runs = capillary_sweep(ends, 0.06);
+  const Verdict v = judged(e, 7);
+  ASSERT_EQ(v.outcome, Outcome::not_resolved) << v.measured;
+  const auto of_curve = [](const Verdict& x) {
+    int asked = 0;
+    for (const results::SeedAsk& a : x.asks)
+      if (a.point.viscosity_contrast == 10 && a.point.adhesion_energy == 0) {
+        EXPECT_TRUE(a.point.capillary == 0.9 || a.point.capillary == 90) << a.point.capillary;
+        asked = a.seeds;
+      }
+    return asked;
+  };
+  const int asked = of_curve(v);
+  ASSERT_GT(asked, 4);
+  e.capillary_runs = capillary_sweep(ends, 0.06, asked + asked % 2);
+  EXPECT_EQ(of_curve(judged(e, 7)), 0);  // shown now
 }
 
 // Merged and apart exclude each other: a lambda = 1 curve 3 % above the curve without adhesion,

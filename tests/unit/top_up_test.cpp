@@ -9,6 +9,7 @@
 #include <fstream>
 
 #include "average_fixture.hpp"
+#include "results/seed_ask.hpp"
 #include "study/study.hpp"
 #include "study/top_up.hpp"
 #include "temp_files.hpp"
@@ -19,9 +20,9 @@ namespace {
 namespace fs = std::filesystem;
 
 struct Files : rbc::testing::TempFiles {
-  void avg(const std::string& c, double flux, double stderr_) const {
+  void avg(const std::string& c, double flux, double stderr_, double phi = 0.3) const {
     write("runs/" + c + "/avg.json",
-          rbc::testing::average_json({{"flux_ratio", {{"mean", flux}, {"stderr", stderr_}}}}).dump());
+          rbc::testing::average_json({{"flux_ratio", {{"mean", flux}, {"stderr", stderr_}}}, {"hematocrit", phi}}).dump());
   }
 };
 
@@ -77,6 +78,41 @@ TEST(TopUp, OnlyFinishedPointsWhoseSeedsDisagreeGetMore) {
   const auto plain = f.write("plain.toml", "[study]\nname = \"plain\"\n[sweep]\n\"cells.hematocrit\" = [0.2]\n");
   EXPECT_TRUE(top_up(expand(plain, profile), f.dir / "runs", extra).empty());
   EXPECT_EQ(expand(plain, profile, {{"ca25_lam1_eps0_phi0.2", 4}}).cases.size(), 1u);
+}
+
+// A claim's ask is granted at its point (its case and achieved phi) once the point's seeds
+// have finished, within max_seeds; one beyond max_seeds is reported and not granted.
+TEST(TopUp, GrantsTheClaimsAsksWithinMaxSeeds) {
+  Files f;
+  const auto study = f.write("s.toml", "[study]\nname = \"s\"\nreplicated = true\n[sweep]\n"
+                                       "\"cells.hematocrit\" = [0.1, 0.2, 0.3]\n");
+  const auto profile = f.write("p.toml", "[replicas]\nseeds = 2\nmax_seeds = 6\ntarget_error = 0.05\n");
+  for (const char* seed : {"", "_seed2"}) {  // seeds that agree: no top-up of their own
+    f.avg(std::string("ca25_lam1_eps0_phi0.1") + seed, 0.200, 0.001, 0.098);
+    f.avg(std::string("ca25_lam1_eps0_phi0.2") + seed, 0.250, 0.001, 0.195);
+  }
+  f.avg("ca25_lam1_eps0_phi0.3", 0.30, 0.001, 0.293);  // its second seed has not finished
+  results::Case c = rbc::testing::average({}).case_;
+  c.seed = 0;
+  results::Case other = c;
+  other.capillary = 9;
+  const std::vector<results::SeedAsk> asks = {{c, 0.098, 5, 1}, {c, 0.195, 9, 2}, {other, 0.098, 6, 3}, {c, 0.1, 6, 4},
+                                              {c, 0.293, 6, 5}, {c, 0.195, 12, 6}, {c, 0.098, 3, 7}};
+  ExtraSeeds extra;
+  const auto added = top_up(expand(study, profile), f.dir / "runs", extra, asks);
+  ASSERT_EQ(added.size(), 2u);
+  EXPECT_EQ(added[0].point, "ca25_lam1_eps0_phi0.1");
+  EXPECT_EQ(added[0].to, 5);
+  EXPECT_EQ(added[0].claim, 1);
+  EXPECT_TRUE(added[0].granted);
+  EXPECT_EQ(added[1].point, "ca25_lam1_eps0_phi0.2");  // once, the largest ask beyond
+  EXPECT_EQ(added[1].to, 12);
+  EXPECT_EQ(added[1].claim, 6);
+  EXPECT_FALSE(added[1].granted);
+  EXPECT_EQ(extra, (ExtraSeeds{{"ca25_lam1_eps0_phi0.1", 5}}));
+  // Its new seeds not yet run, asked again: nothing new.
+  const auto again = top_up(expand(study, profile, extra), f.dir / "runs", extra, {asks[0]});
+  EXPECT_TRUE(again.empty());
 }
 
 TEST(TopUp, ProfileBoundsAndSeedsFilesAreChecked) {
