@@ -58,10 +58,11 @@ TOP_UP_STUDIES ?= $(FIGURE_STUDIES)
 top-up: | build
 	@mkdir -p $(RUNS)
 	@[ -f $(SEEDS_FILE) ] || [ ! -f $(ARCHIVE)/seeds.json ] || cp $(ARCHIVE)/seeds.json $(SEEDS_FILE)
+	@# (Studies share points: each line once.)
 	@for s in $(TOP_UP_STUDIES); do \
 	  $(BIN)/rbc-study study/$$s.toml --profile $(PROFILE_FILE) --runs $(RUNS) --seeds $(SEEDS_FILE) --top-up \
-	    $(addprefix --asks ,$(wildcard $(FIG_DIR)/*.asks.json)) || exit 1; \
-	done
+	    $(addprefix --asks ,$(wildcard $(FIG_DIR)/*.asks.json)) > $(RUNS)/top-up.$$s.out || { cat $(RUNS)/top-up.$$s.out; exit 1; }; \
+	done; cat $(TOP_UP_STUDIES:%=$(RUNS)/top-up.%.out) | awk '!seen[$$0]++'; rm -f $(TOP_UP_STUDIES:%=$(RUNS)/top-up.%.out)
 
 # Until a top-up adds nothing: each round runs the new seeds and remakes what depends on them.
 adaptive:
