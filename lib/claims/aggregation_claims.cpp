@@ -16,35 +16,46 @@ using Runs = std::vector<const results::Average*>;
 
 // The break-up rate of one point's runs (its seeds): the mean of the runs' rates N/S. Its error
 // is the larger of the seeds' own (their spread over sqrt(runs), dof runs - 1) and the counting
-// error (each run's Poisson sqrt(N)/S, no event counting as one: none in S strain units does
-// not exclude a rate of 1/S), pooled over the runs as every estimate (results/pool.hpp).
+// error of the point's count: the runs are replicas, so their counts add, and N break-ups in
+// all over S strain units in all bound the rate by the exact (Garwood) Poisson limit U(N)/S at
+// the judge's level; the error is the one that puts the interval's upper end there, (U(N) -
+// N)/(z S). None in S strain units does not exclude a rate of 3.7/S (U(0) at 97.5 %). Flooring
+// each run's count at one instead would count n events where none happened.
 struct BreakUps {
   Measured rate;
+  double spread = 0;  ///< the seeds' error of the mean rate (their sd over sqrt(runs))
   double events = 0, strain = 0, shortest = INFINITY;
+  bool aggregated = true;  ///< some run has aggregates (a measured aggregated fraction above zero)
   std::size_t runs = 0;
 };
+
+// The rate's estimate from its parts: the seeds' error where it exceeds the counting error.
+Measured rate_of(double mean, double spread, double runs, double events, double strain) {
+  const double counting = (poisson_upper(events) - events) / (t_quantile(INFINITY) * strain);
+  return spread > counting ? Measured{mean, spread, runs - 1} : Measured{mean, counting};
+}
 
 BreakUps breakups_of(const Runs& runs) {
   BreakUps b;
   std::vector<double> rates;
-  double counting = 0;
+  bool measured = false, any = false;
   for (const results::Average* a : runs) {
     const double S = a->steady_span(), r = *a->aggregation.breakups_per_strain;
-    const double N = std::round(r * S);  // the run's rate is its count over S (run/average.cpp)
+    if (const auto& f = a->aggregation.aggregated_fraction) measured = true, any = any || f->mean > 0;
     rates.push_back(r);
-    counting += std::max(N, 1.0) / (S * S);
-    b.events += N;
+    b.events += std::round(r * S);  // the run's rate is its count over S (run/average.cpp)
     b.strain += S;
     b.shortest = std::min(b.shortest, S);
   }
   b.runs = runs.size();
+  b.aggregated = !measured || any;
   if (runs.empty()) return b;
   const double n = static_cast<double>(runs.size());
   double mean = 0, var = 0;
   for (const double r : rates) mean += r / n;
   for (const double r : rates) var += n > 1 ? (r - mean) * (r - mean) / (n - 1) : 0;
-  const double counting_var = counting / n;  // the mean of the runs' counting variances
-  b.rate = var > counting_var ? Measured{mean, std::sqrt(var / n), n - 1} : Measured{mean, std::sqrt(counting_var / n)};
+  b.spread = std::sqrt(var / n);
+  b.rate = rate_of(mean, b.spread, n, b.events, b.strain);
   return b;
 }
 
@@ -72,12 +83,30 @@ Threshold threshold_for(const Criteria& c, const Runs& baseline) {
   if (baseline.empty())
     return {c.reversible_rate, c.rate_low, c.rate_high, fmt::format("fixed {} a strain unit", c.reversible_rate)};
   const BreakUps b = breakups_of(baseline);
+  // Without bonds nothing broke up (dilute cells that never met): a fraction of that is zero,
+  // and no rate could lie below it. The fixed threshold then holds.
+  if (b.events == 0)
+    return {c.reversible_rate, c.rate_low, c.rate_high,
+            fmt::format("fixed {} a strain unit: no break-up without bonds in {:.3g} strain units", c.reversible_rate, b.strain)};
   const Interval i = interval(b.rate);
   return {c.reversible_fraction * b.rate.mean, c.fraction_low * std::max(i.lo, 0.0), c.fraction_high * i.hi,
           fmt::format("1/{:.0f} of {:.3g} without bonds", 1 / c.reversible_fraction, b.rate.mean)};
 }
 
 enum class Kind { reversible, irreversible, open };
+
+// The seeds at which an open point's interval would clear the threshold's range on the side of
+// its central value the rate lies, if the rate, the seeds' spread and the count per seed stayed
+// as measured (the threshold taken as it is); -1 where no number up to 64 would.
+int seeds_to_decide(const BreakUps& b, const Threshold& t) {
+  const double n = static_cast<double>(b.runs);
+  for (int k = static_cast<int>(b.runs) + 1; k <= 64; ++k) {
+    const double f = k / n;
+    const Interval i = interval(rate_of(b.rate.mean, b.spread / std::sqrt(f), k, b.events * f, b.strain * f));
+    if (b.rate.mean < t.central ? i.hi < t.lo && b.aggregated : i.lo > t.hi) return k;
+  }
+  return -1;
+}
 
 struct Judgement {
   Kind kind = Kind::open;
@@ -89,20 +118,21 @@ struct Judgement {
 Judgement judge(const BreakUps& b, const Threshold& t) {
   const Interval i = interval(b.rate);
   Judgement j;
-  j.kind = i.lo > t.hi ? Kind::reversible : i.hi < t.lo ? Kind::irreversible : Kind::open;
+  // No break-up where no aggregate ever formed says nothing of their bonds: not irreversible.
+  j.kind = i.lo > t.hi ? Kind::reversible : i.hi < t.lo && b.aggregated ? Kind::irreversible : Kind::open;
   j.leans_reversible = j.kind == Kind::open && i.lo > t.central;
   j.leans_irreversible = j.kind == Kind::open && i.hi < t.central;
-  j.text = fmt::format("{} ({} break-ups in {:.3g} strain units, {} runs) against {:.3g} [{:.3g}, {:.3g}] ({})", show(b.rate), b.events,
-                       b.strain, b.runs, t.central, t.lo, t.hi, t.basis);
+  j.text = fmt::format("{} ({} break-ups in {:.3g} strain units, {} runs{}) against {:.3g} [{:.3g}, {:.3g}] ({})", show(b.rate), b.events,
+                       b.strain, b.runs, b.aggregated ? "" : ", no aggregate formed", t.central, t.lo, t.hi, t.basis);
   return j;
 }
 
 std::string threshold_criterion(const Criteria& c) {
   return fmt::format(
-      "a point is reversible when its break-up rate's interval lies above the threshold's plausible range, irreversible when below it: "
+      "a point is reversible when its break-up rate's interval lies above the threshold's plausible range, irreversible when below it and aggregates formed (a run's aggregated fraction above zero): "
       "the threshold is a constant we chose (the seed gives none), 1/{:.0f} of the rate at which clusters counted by the same threshold break up without bonds "
-      "(the point's eps_bar = 0 runs), plausible from 1/{:.0f} to 1/{:.0f} of that rate's interval, or {} [{}, {}] a strain unit without a baseline; "
-      "rates over each run's steady part (at least {} strain units), with the larger of the seeds' spread and the counting error (none counts as one), at {:.0f} %",
+      "(the point's eps_bar = 0 runs), plausible from 1/{:.0f} to 1/{:.0f} of that rate's interval, or {} [{}, {}] a strain unit without a baseline or where it has no break-up; "
+      "rates over each run's steady part (at least {} strain units), with the larger of the seeds' spread and the counting error of the point's count (its upper end the exact Poisson limit: none in S strain units in all allows 3.7/S), at {:.0f} %",
       1 / c.reversible_fraction, 1 / c.fraction_low, 1 / c.fraction_high, c.reversible_rate, c.rate_low, c.rate_high,
       c.min_steady_strain, 100 * confidence);
 }
@@ -122,11 +152,14 @@ Verdict lambda_ten_aggregates_persist(const Judged& j) {
   double shortest = INFINITY;
   std::string worst;
   double worst_lo = -INFINITY;
+  std::vector<std::pair<const results::Average*, int>> open;  // with the seeds that would decide them
   for (const auto& [key, runs] : points) {
     const results::Average& a = *runs.front();
     const BreakUps b = breakups_of(runs);
     shortest = std::min(shortest, b.shortest);
-    const Judgement k = judge(b, threshold_for(c, select(j.runs.lambda10_runs, capillary(a), contrast(a), phi_of(a), 0.0)));
+    const Threshold t = threshold_for(c, select(j.runs.lambda10_runs, capillary(a), contrast(a), phi_of(a), 0.0));
+    const Judgement k = judge(b, t);
+    if (k.kind == Kind::open) open.emplace_back(&a, seeds_to_decide(b, t));
     reversible += k.kind == Kind::reversible;
     irreversible += k.kind == Kind::irreversible;
     leaning += k.leans_reversible;
@@ -153,6 +186,7 @@ Verdict lambda_ten_aggregates_persist(const Judged& j) {
             threshold_criterion(c) + "; reproduced if every adhesive lambda = 10 point is irreversible and max Qc/Q0 is significantly lower at lambda = 10 for most eps_bar; "
                                     "not reproduced if a point is reversible or max Qc/Q0 is significantly higher at lambda = 10 for some eps_bar",
             Outcome::not_resolved, {}, {}, {}};
+  for (const auto& [a, seeds] : open) ask(v, *a, seeds);
   // Adhesive points still to come, or lambda = 10 groups left out of its fit: "every point" and
   // "most eps_bar" are not shown yet; a reversible point or a higher flux refutes regardless.
   std::vector<const results::Average*> to_come = points_to_come(j.runs.lambda10_runs, j.runs.lambda10_pending);
@@ -198,13 +232,16 @@ Verdict reversible_aggregation(const Judged& j) {
   int agree = 0, contradict = 0, judged = 0, reversible_present = 0, irreversible_present = 0, leaning = 0;
   double shortest = INFINITY;
   std::string measured;
+  std::vector<std::pair<const results::Average*, int>> open;  // with the seeds that would decide them
   for (const Case& k : cases) {
     const Runs runs = select(*k.runs, ca, 1.0, k.phi, k.eps);
     if (runs.empty()) continue;
     ++judged;
     const BreakUps b = breakups_of(runs);
     shortest = std::min(shortest, b.shortest);
-    const Judgement r = judge(b, threshold_for(c, select(*k.runs, ca, 1.0, k.phi, 0.0)));
+    const Threshold t = threshold_for(c, select(*k.runs, ca, 1.0, k.phi, 0.0));
+    const Judgement r = judge(b, t);
+    if (r.kind == Kind::open) open.emplace_back(runs.front(), seeds_to_decide(b, t));
     const Kind expected = k.reversible ? Kind::reversible : Kind::irreversible;
     agree += r.kind == expected;
     contradict += r.kind != expected && r.kind != Kind::open;
@@ -220,6 +257,7 @@ Verdict reversible_aggregation(const Judged& j) {
                                                 "reproduced if every case present is what the seed says; not reproduced if one is significantly the other",
                                                 c.dense_hematocrit),
             Outcome::not_resolved, {}, {}, {}};
+  for (const auto& [a, seeds] : open) ask(v, *a, seeds);
   // A case still to come (no run finished: the seed's cases, or a dense energy above the largest
   // judged): "every case" is not shown yet; a contradicted case refutes regardless.
   std::vector<const results::Average*> to_come = points_to_come(j.runs.dense_runs, j.runs.dense_pending);

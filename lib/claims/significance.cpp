@@ -42,6 +42,10 @@ int compare(const Measured& a, const Measured& b) {
 
 int compare(const Measured& a, double b) { return compare(a, Measured{b, 0.0}); }
 
+double poisson_upper(double count) {
+  return 0.5 * gsl_cdf_chisq_Pinv(1 - (1 - confidence) / 2, 2 * (count + 1));
+}
+
 int seeds_needed(double effect, double err, int seeds, int cap) {
   if (!(err > 0) || seeds < 1) return -1;
   for (int n = std::max(seeds, 2); n <= cap; ++n)

@@ -45,6 +45,10 @@ int compare(const Measured& a, const Measured& b);
 /// The same against an exact number.
 int compare(const Measured& a, double b);
 
+/// The exact (Garwood) upper limit of a Poisson mean, given `count` events, at the two-sided
+/// `confidence`: 3.69 for none.
+double poisson_upper(double count);
+
 /// The number of seeds at which an effect of this size, measured with error `err` on `seeds`
 /// seeds, would become significant, if the error falls as 1/sqrt(seeds) and the effect stays;
 /// 0 where it already is, -1 where no number up to `cap` makes it.

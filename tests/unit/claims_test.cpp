@@ -778,14 +778,15 @@ TEST(ClaimTen, NotReproducedWhenStrongAggregatesBreakOften) {
 }
 
 TEST(ClaimTen, NotResolvedInsideTheThresholdsPlausibleRange) {
-  // 5 a run: 0.05 +- 0.011 against 0.05 [0.0225, 0.11].
+  // 5 a run: 0.05 +- 0.014 (20 in 400 strain units: U(20) = 30.9) against 0.05 [0.0225, 0.11].
   const Verdict v = judged(dense(5, 0), 10);
   EXPECT_EQ(v.outcome, Outcome::not_resolved) << v.measured;
 }
 
 TEST(ClaimTen, AVerdictThatFlipsWithinThePlausibleRangeSaysSo) {
-  // 8 a run: above the central 0.05, not above the range's 0.11.
-  const Verdict v = judged(dense(8, 0), 10);
+  // 9 a run: 0.09 +- 0.018 (36 in 400 strain units: U(36) = 49.8), above the central 0.05, not
+  // above the range's 0.11.
+  const Verdict v = judged(dense(9, 0), 10);
   EXPECT_EQ(v.outcome, Outcome::not_resolved);
   EXPECT_NE(v.would_change.find("1 on the seed's side of the central threshold"), std::string::npos) << v.would_change;
 }
@@ -800,6 +801,19 @@ TEST(ClaimTen, TheThresholdFollowsTheBondsFreeBaseline) {
   const Verdict v = judged(e, 10);
   EXPECT_EQ(v.outcome, Outcome::reproduced) << v.measured;
   EXPECT_NE(v.measured.find("fixed 0.05"), std::string::npos);
+}
+
+// A bonds-free baseline with no break-up (dilute cells that never meet) gives no threshold: a
+// fraction of zero that no rate could lie below. The fixed one holds instead, so the seed's
+// irreversible cases can be shown.
+TEST(ClaimTen, ABaselineWithoutBreakUpsFallsBackToTheFixedThreshold) {
+  Evidence e = dense(30, 0);
+  add(e.flux_runs, counted(25, 0.0, 0.2, 1.0, {0, 0, 0, 0}));
+  for (const double eps : shipped().seed_reversible) add(e.flux_runs, counted(25, eps, 0.2, 1.0, {30, 30, 30, 30}));
+  for (const double eps : shipped().seed_irreversible) add(e.flux_runs, counted(25, eps, 0.2, 1.0, {0, 0, 0, 0}));
+  const Verdict v = judged(e, 10);
+  EXPECT_EQ(v.outcome, Outcome::reproduced) << v.measured;
+  EXPECT_NE(v.measured.find("fixed 0.05 a strain unit: no break-up without bonds in 400 strain units"), std::string::npos) << v.measured;
 }
 
 TEST(ClaimTen, TheSeedsOwnCasesAreJudgedToo) {
@@ -833,6 +847,53 @@ TEST(ClaimTen, ACaseStillToComeBlocksReproducedOnly) {
   Evidence never = dense(0, 0);
   add(never.dense_pending, counted(25, 2120.74, 0.46, 1.0, {0}));
   EXPECT_EQ(judged(never, 10).outcome, Outcome::not_reproduced);
+}
+
+// No break-up in any seed: the seeds' counts add, so eight runs of 28 steady strain units bound
+// the rate by the Poisson limit of none in 224 (3.69/224 = 0.0165), below the threshold's
+// 0.0225; four such runs (3.69/112 = 0.033) do not. Flooring each run's count at one would put
+// eight runs' upper end at 0.025 and never show it.
+TEST(ClaimTen, NoBreakUpInManySeedsIsOneCountOfNone) {
+  const auto strong = [](int runs) {
+    Evidence e = evidence();
+    add(e.dense_runs, counted(25, 0.0, 0.46, 1.0, std::vector<int>(4, 100)));
+    add(e.dense_runs, counted(25, 36.81, 0.46, 1.0, std::vector<int>(4, 30)));
+    add(e.dense_runs, counted(25, 1060.37, 0.46, 1.0, std::vector<int>(static_cast<std::size_t>(runs), 0), 38));
+    return judged(e, 10);
+  };
+  const Verdict eight = strong(8);
+  EXPECT_EQ(eight.outcome, Outcome::reproduced) << eight.measured;
+  EXPECT_NE(eight.measured.find("0 ± 0.0084"), std::string::npos) << eight.measured;  // 3.689 / (1.96 * 224)
+  const Verdict four = strong(4);
+  EXPECT_EQ(four.outcome, Outcome::not_resolved) << four.measured;
+  // It asks the seeds that would show it: 3.69 / (28 n) below 0.0225 from n = 6, which do.
+  ASSERT_EQ(four.asks.size(), 1u);
+  EXPECT_EQ(four.asks[0].point.adhesion_energy, 1060.37);
+  EXPECT_EQ(four.asks[0].seeds, 6);
+  EXPECT_EQ(strong(6).outcome, Outcome::reproduced);
+  EXPECT_EQ(strong(5).outcome, Outcome::not_resolved);
+}
+
+// No break-up where no aggregate formed (every run's aggregated fraction zero) says nothing of
+// the bonds: not irreversible, and no seeds asked for it.
+TEST(ClaimTen, NoBreakUpWithoutAggregatesIsNotIrreversible) {
+  const auto strong = [](double fraction) {
+    Evidence e = evidence();
+    add(e.dense_runs, counted(25, 0.0, 0.46, 1.0, std::vector<int>(4, 100)));
+    add(e.dense_runs, counted(25, 36.81, 0.46, 1.0, std::vector<int>(4, 30)));
+    for (results::Average a : counted(25, 1060.37, 0.46, 1.0, std::vector<int>(8, 0), 38)) {
+      a.aggregation.aggregated_fraction = results::Estimate{fraction, 0.01, std::nullopt};
+      e.dense_runs.push_back(a);
+    }
+    return judged(e, 10);
+  };
+  EXPECT_EQ(strong(0.9).outcome, Outcome::reproduced);
+  const Verdict none = strong(0.0);
+  EXPECT_EQ(none.outcome, Outcome::not_resolved) << none.measured;
+  EXPECT_NE(none.measured.find("8 runs, no aggregate formed"), std::string::npos) << none.measured;
+  EXPECT_TRUE(none.asks.empty());
+  EXPECT_NEAR(poisson_upper(0), 3.6889, 1e-4);
+  EXPECT_NEAR(poisson_upper(10), 18.390, 1e-3);  // Garwood's table
 }
 
 TEST(ClaimTen, ShortRunsGiveNoVerdict) {
