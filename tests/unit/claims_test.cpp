@@ -281,6 +281,22 @@ TEST(ClaimTwo, NotResolvedWhenTheShiftIsWithinTheInterval) {
   EXPECT_EQ(v.outcome, Outcome::not_resolved) << v.measured;
 }
 
+// An open shift asks its seeds of every point of the two groups it compares (Ca = 0.9, eps_bar 0
+// and the largest), as many as would show it; a shift shown asks none.
+TEST(ClaimTwo, AsksSeedsOfBothGroupsItCompares) {
+  Sweep s = moving(0.32);
+  s.flux_spread = 0.01;
+  const Verdict v = judged(of_flux(s), 2);
+  ASSERT_EQ(v.outcome, Outcome::not_resolved) << v.measured;
+  ASSERT_EQ(v.asks.size(), 2 * phis.size()) << v.measured << " | " << v.would_change;
+  for (const results::SeedAsk& a : v.asks) {
+    EXPECT_EQ(a.point.capillary, 0.9);
+    EXPECT_TRUE(a.point.adhesion_energy == 0 || a.point.adhesion_energy == 220.91) << a.point.adhesion_energy;
+    EXPECT_GT(a.seeds, s.seeds);
+  }
+  EXPECT_TRUE(judged(of_flux(moving(0.38)), 2).asks.empty());
+}
+
 // A peak sharper than the cubic can follow (a tent, at phi = 0.3 without adhesion and 0.22 at
 // the largest eps_bar): the cubic misses the data (chi^2/dof in the hundreds); phi* comes from
 // the data about the peak, 0.3 and 0.2125 (the vertex through the highest point and its
@@ -492,6 +508,21 @@ TEST(ClaimFour, NotResolvedWhenTheGainsIntervalIsWide) {
   s.flux_spread = 0.08;
   const Verdict v = judged(of_flux(s), 4);
   EXPECT_EQ(v.outcome, Outcome::not_resolved) << v.measured;
+  EXPECT_TRUE(v.asks.empty()) << v.would_change;  // more than 64 seeds: none asked
+}
+
+// Where fewer would do, it asks them of the two Ca = 25 groups of its gain, eps_bar 0 and the
+// one nearest 220.91.
+TEST(ClaimFour, AsksTheSeedsThatWouldNarrowTheGain) {
+  Sweep s = lifted(0.37);
+  s.flux_spread = 0.06;
+  const Verdict v = judged(of_flux(s), 4);
+  ASSERT_EQ(v.outcome, Outcome::not_resolved) << v.measured;
+  ASSERT_EQ(v.asks.size(), 2 * phis.size()) << v.would_change;
+  for (const results::SeedAsk& a : v.asks) {
+    EXPECT_EQ(a.point.capillary, 25);
+    EXPECT_TRUE(a.point.adhesion_energy == 0 || a.point.adhesion_energy == 220.91) << a.point.adhesion_energy;
+  }
 }
 
 TEST(ClaimFour, ASmallestMaximumFarFromPointThreeIsNotReproduced) {
