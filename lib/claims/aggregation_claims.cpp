@@ -127,6 +127,18 @@ Judgement judge(const BreakUps& b, const Threshold& t) {
   return j;
 }
 
+// "; the nearest to a verdict would need N seeds (its point)" over the open points and the seeds
+// each would need (-1: more than 64).
+std::string nearest_text(const std::vector<std::pair<const results::Average*, int>>& open) {
+  const std::pair<const results::Average*, int>* best = nullptr;
+  for (const auto& p : open)
+    if (p.second > 0 && (!best || p.second < best->second)) best = &p;
+  if (!best) return open.empty() ? "" : "; none would be decided by 64 seeds a point at this run length";
+  const results::Average& a = *best->first;
+  return fmt::format("; the nearest to a verdict, Ca {}, eps_bar {}, phi {:.2f}, would need {} seeds", capillary(a), adhesion(a), phi_of(a),
+                     best->second);
+}
+
 std::string threshold_criterion(const Criteria& c) {
   return fmt::format(
       "a point is reversible when its break-up rate's interval lies above the threshold's plausible range, irreversible when below it and aggregates formed (a run's aggregated fraction above zero): "
@@ -201,8 +213,8 @@ Verdict lambda_ten_aggregates_persist(const Judged& j) {
   else if (waits) v.would_change = "the lambda = 10 runs still to come";
   else
     v.would_change = fmt::format("{} points neither side of the threshold's range ({} above its central value: the verdict flips within the constant's plausible range); "
-                                 "longer runs or more seeds narrow their intervals",
-                                 n - irreversible - reversible, leaning);
+                                 "longer runs or more seeds narrow their intervals{}",
+                                 n - irreversible - reversible, leaning, nearest_text(open));
   return v;
 }
 
@@ -280,8 +292,8 @@ Verdict reversible_aggregation(const Judged& j) {
   else if (!to_come.empty()) v.would_change = fmt::format("the {} cases still to come", to_come.size());
   else
     v.would_change = fmt::format("{} of {} cases open ({} on the seed's side of the central threshold: the verdict flips within the constant's plausible range); "
-                                 "longer runs or more seeds narrow their intervals",
-                                 judged - agree, judged, leaning);
+                                 "longer runs or more seeds narrow their intervals{}",
+                                 judged - agree, judged, leaning, nearest_text(open));
   return v;
 }
 

@@ -898,6 +898,8 @@ TEST(ClaimTen, NoBreakUpInManySeedsIsOneCountOfNone) {
   const Verdict four = strong(4);
   EXPECT_EQ(four.outcome, Outcome::not_resolved) << four.measured;
   // It asks the seeds that would show it: 3.69 / (28 n) below 0.0225 from n = 6, which do.
+  EXPECT_NE(four.would_change.find("the nearest to a verdict, Ca 25, eps_bar 1060.37, phi 0.46, would need 6 seeds"), std::string::npos)
+      << four.would_change;
   ASSERT_EQ(four.asks.size(), 1u);
   EXPECT_EQ(four.asks[0].point.adhesion_energy, 1060.37);
   EXPECT_EQ(four.asks[0].seeds, 6);
