@@ -74,9 +74,10 @@ int main(int argc, char** argv) {
     const std::string md = rbc::claims::markdown(verdicts, profile, e.bias, e.criteria, title);
     rbc::io::OutputFile output(out, overwrite);
     std::ofstream(output.partial()) << md;
+    const std::vector<rbc::results::SeedAsk> asked = rbc::claims::seed_asks(verdicts);
     if (!asks_out.empty()) {
       rbc::io::OutputFile asks(asks_out, overwrite);
-      std::ofstream(asks.partial()) << rbc::results::to_json(rbc::claims::seed_asks(verdicts)).dump(2) << "\n";
+      std::ofstream(asks.partial()) << rbc::results::to_json(asked).dump(2) << "\n";
       asks.commit();
     }
     output.commit();
@@ -85,6 +86,8 @@ int main(int argc, char** argv) {
     for (const auto& v : verdicts) ++tally[v.verdict()];
     std::string counts;
     for (const auto& [verdict, n] : tally) counts += (counts.empty() ? "" : ", ") + std::to_string(n) + " " + verdict;
-    std::cout << out << ": " << counts << "\n";
+    std::cout << out << ": " << counts;
+    if (!asks_out.empty() && !asked.empty()) std::cout << "; more seeds asked of " << asked.size() << " points (" << asks_out << ", make top-up)";
+    std::cout << "\n";
   });
 }

@@ -131,6 +131,7 @@ TEST_F(Pipeline, TheClaimsAskSeedsAndTheTopUpGrantsThem) {
                                               "' --claims 1 --flux-fit fit.json --flux-runs" + avgs + " -o v.md --asks asks.json");
   ASSERT_EQ(judged.status, 0) << judged.err;
   EXPECT_NE(read("v.md").find("not resolved"), std::string::npos);
+  EXPECT_NE(judged.out.find("more seeds asked of 3 points (asks.json, make top-up)"), std::string::npos) << judged.out;
   const auto asks = nlohmann::json::parse(read("asks.json"));
   ASSERT_EQ(asks["asks"].size(), 3u) << asks.dump();  // the ends and the inner point
   const int wanted = asks["asks"][0]["seeds"].get<int>();
