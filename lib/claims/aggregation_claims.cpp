@@ -83,12 +83,14 @@ Threshold threshold_for(const Criteria& c, const Runs& baseline) {
   if (baseline.empty())
     return {c.reversible_rate, c.rate_low, c.rate_high, fmt::format("fixed {} a strain unit", c.reversible_rate)};
   const BreakUps b = breakups_of(baseline);
-  // Without bonds nothing broke up (dilute cells that never met): a fraction of that is zero,
-  // and no rate could lie below it. The fixed threshold then holds.
-  if (b.events == 0)
-    return {c.reversible_rate, c.rate_low, c.rate_high,
-            fmt::format("fixed {} a strain unit: no break-up without bonds in {:.3g} strain units", c.reversible_rate, b.strain)};
   const Interval i = interval(b.rate);
+  // A bonds-free rate not significantly above zero (dilute cells that rarely meet) fixes no
+  // fraction of itself: the range would reach zero, and no rate could lie below it. The fixed
+  // threshold then holds.
+  if (!(i.lo > 0))
+    return {c.reversible_rate, c.rate_low, c.rate_high,
+            fmt::format("fixed {} a strain unit: the bonds-free rate, {} break-ups in {:.3g} strain units, is not significantly above zero",
+                        c.reversible_rate, b.events, b.strain)};
   return {c.reversible_fraction * b.rate.mean, c.fraction_low * std::max(i.lo, 0.0), c.fraction_high * i.hi,
           fmt::format("1/{:.0f} of {:.3g} without bonds", 1 / c.reversible_fraction, b.rate.mean)};
 }
@@ -143,7 +145,7 @@ std::string threshold_criterion(const Criteria& c) {
   return fmt::format(
       "a point is reversible when its break-up rate's interval lies above the threshold's plausible range, irreversible when below it and aggregates formed (a run's aggregated fraction above zero): "
       "the threshold is a constant we chose (the seed gives none), 1/{:.0f} of the rate at which clusters counted by the same threshold break up without bonds "
-      "(the point's eps_bar = 0 runs), plausible from 1/{:.0f} to 1/{:.0f} of that rate's interval, or {} [{}, {}] a strain unit without a baseline or where it has no break-up; "
+      "(the point's eps_bar = 0 runs), plausible from 1/{:.0f} to 1/{:.0f} of that rate's interval, or {} [{}, {}] a strain unit without a baseline or where it is not significantly above zero; "
       "rates over each run's steady part (at least {} strain units), with the larger of the seeds' spread and the counting error of the point's count (its upper end the exact Poisson limit: none in S strain units in all allows 3.7/S), at {:.0f} %",
       1 / c.reversible_fraction, 1 / c.fraction_low, 1 / c.fraction_high, c.reversible_rate, c.rate_low, c.rate_high,
       c.min_steady_strain, 100 * confidence);

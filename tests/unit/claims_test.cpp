@@ -834,9 +834,9 @@ TEST(ClaimTen, TheThresholdFollowsTheBondsFreeBaseline) {
   EXPECT_NE(v.measured.find("fixed 0.05"), std::string::npos);
 }
 
-// A bonds-free baseline with no break-up (dilute cells that never meet) gives no threshold: a
-// fraction of zero that no rate could lie below. The fixed one holds instead, so the seed's
-// irreversible cases can be shown.
+// A bonds-free baseline not significantly above zero (dilute cells that rarely meet) gives no
+// threshold: a range reaching zero that no rate could lie below. The fixed one holds instead,
+// so the seed's irreversible cases can be shown.
 TEST(ClaimTen, ABaselineWithoutBreakUpsFallsBackToTheFixedThreshold) {
   Evidence e = dense(30, 0);
   add(e.flux_runs, counted(25, 0.0, 0.2, 1.0, {0, 0, 0, 0}));
@@ -844,7 +844,16 @@ TEST(ClaimTen, ABaselineWithoutBreakUpsFallsBackToTheFixedThreshold) {
   for (const double eps : shipped().seed_irreversible) add(e.flux_runs, counted(25, eps, 0.2, 1.0, {0, 0, 0, 0}));
   const Verdict v = judged(e, 10);
   EXPECT_EQ(v.outcome, Outcome::reproduced) << v.measured;
-  EXPECT_NE(v.measured.find("fixed 0.05 a strain unit: no break-up without bonds in 400 strain units"), std::string::npos) << v.measured;
+  EXPECT_NE(v.measured.find("fixed 0.05 a strain unit: the bonds-free rate, 0 break-ups in 400 strain units, is not significantly above zero"),
+            std::string::npos)
+      << v.measured;
+  // One break-up in all is not significantly above zero either; eight are, and set the threshold.
+  std::erase_if(e.flux_runs, [](const results::Average& a) { return a.case_.adhesion_energy == 0.0; });
+  add(e.flux_runs, counted(25, 0.0, 0.2, 1.0, {1, 0, 0, 0}));
+  EXPECT_NE(judged(e, 10).measured.find("the bonds-free rate, 1 break-ups in 400"), std::string::npos);
+  std::erase_if(e.flux_runs, [](const results::Average& a) { return a.case_.adhesion_energy == 0.0; });
+  add(e.flux_runs, counted(25, 0.0, 0.2, 1.0, {2, 2, 2, 2}));
+  EXPECT_NE(judged(e, 10).measured.find("1/20 of 0.02 without bonds"), std::string::npos) << judged(e, 10).measured;
 }
 
 TEST(ClaimTen, TheSeedsOwnCasesAreJudgedToo) {
