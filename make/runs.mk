@@ -49,9 +49,9 @@ $(RUNS)/%.mk: study/%.toml $(PROFILE_FILE) $(SEEDS_READ) $(wildcard $(BIN)/rbc-s
 $(RUNS)/%.cases: ;
 
 # Points whose finished seeds disagree beyond the profile's target get more seeds
-# (study/top_up.hpp), and so do the points the claims ask more of (FIG_DIR/*.asks.json, written
-# with the verdicts: make validate's, or with SO_FAR=1 make verdicts'); the next `make figures`
-# or `make validate` runs only those. Studies in turn, so one writer at a time.
+# (study/top_up.hpp), and so do the points the claims ask more of (each verdict table's
+# TABLE.asks.json, the newer of make validate's and make verdicts'); the next `make figures` or
+# `make validate` runs only those. Studies in turn, so one writer at a time.
 # TOP_UP_STUDIES=adhesion-range tops up that study's points instead (then `make adhesion-range`
 # runs them).
 TOP_UP_STUDIES ?= $(FIGURE_STUDIES)
@@ -59,9 +59,11 @@ top-up: | build
 	@mkdir -p $(RUNS)
 	@[ -f $(SEEDS_FILE) ] || [ ! -f $(ARCHIVE)/seeds.json ] || cp $(ARCHIVE)/seeds.json $(SEEDS_FILE)
 	@# (Studies share points: each line once.)
-	@for s in $(TOP_UP_STUDIES); do \
+	@asks=$$(for f in $(sort $(notdir $(wildcard $(FIG_DIR)/*.asks.json $(FIG_DIR)/so-far/*.asks.json))); do \
+	  ls -t $(FIG_DIR)/$$f $(FIG_DIR)/so-far/$$f 2>/dev/null | head -1 | sed 's/^/--asks /'; done); \
+	for s in $(TOP_UP_STUDIES); do \
 	  $(BIN)/rbc-study study/$$s.toml --profile $(PROFILE_FILE) --runs $(RUNS) --seeds $(SEEDS_FILE) --top-up \
-	    $(addprefix --asks ,$(wildcard $(FIG_DIR)/*.asks.json)) > $(RUNS)/top-up.$$s.out || { cat $(RUNS)/top-up.$$s.out; exit 1; }; \
+	    $$asks > $(RUNS)/top-up.$$s.out || { cat $(RUNS)/top-up.$$s.out; exit 1; }; \
 	done; cat $(TOP_UP_STUDIES:%=$(RUNS)/top-up.%.out) | awk '!seen[$$0]++'; rm -f $(TOP_UP_STUDIES:%=$(RUNS)/top-up.%.out)
 
 # Until a top-up adds nothing: each round runs the new seeds and remakes what depends on them.
