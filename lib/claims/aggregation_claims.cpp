@@ -162,7 +162,7 @@ Verdict lambda_ten_aggregates_persist(const Judged& j) {
     if (adhesion(*runs.front()) > 0 && counted(*runs.front())) points[key] = runs;
   if (!l10.count(c.gain_capillary) || !l1.count(c.gain_capillary) || points.empty())
     return missing(8, s, fmt::format("lambda = 10 runs and fits at Ca = {}", c.gain_capillary));
-  int reversible = 0, irreversible = 0, leaning = 0;
+  int reversible = 0, irreversible = 0, leaning = 0, unaggregated = 0;
   double shortest = INFINITY;
   std::string worst;
   double worst_lo = -INFINITY;
@@ -171,6 +171,11 @@ Verdict lambda_ten_aggregates_persist(const Judged& j) {
     const results::Average& a = *runs.front();
     const BreakUps b = breakups_of(runs);
     shortest = std::min(shortest, b.shortest);
+    // A point where no aggregate formed has no bonds to judge: not one of "every point".
+    if (!b.aggregated && b.events == 0) {
+      ++unaggregated;
+      continue;
+    }
     const Threshold t = threshold_for(c, select(j.runs.lambda10_runs, capillary(a), contrast(a), phi_of(a), 0.0));
     const Judgement k = judge(b, t);
     if (k.kind == Kind::open) open.emplace_back(&a, seeds_to_decide(b, t));
@@ -192,11 +197,13 @@ Verdict lambda_ten_aggregates_persist(const Judged& j) {
     lower += compare(a, b) < 0;
     higher += compare(a, b) > 0;
   }
-  const auto n = static_cast<int>(points.size());
+  const auto n = static_cast<int>(points.size()) - unaggregated;
   Verdict v{8, s,
-            fmt::format("{} of {} adhesive lambda = 10 points irreversible, {} reversible; the most break-ups: {}; "
+            fmt::format("{} of {} adhesive lambda = 10 points irreversible, {} reversible{}; the most break-ups: {}; "
                         "max Qc/Q0 at lambda = 10 significantly below lambda = 1 for {} of {} eps_bar (above for {})",
-                        irreversible, n, reversible, worst, lower, pairs, higher),
+                        irreversible, n, reversible,
+                        unaggregated > 0 ? fmt::format(" ({} more without an aggregate, not judged)", unaggregated) : "", worst, lower,
+                        pairs, higher),
             threshold_criterion(c) + "; reproduced if every adhesive lambda = 10 point is irreversible and max Qc/Q0 is significantly lower at lambda = 10 for most eps_bar; "
                                     "not reproduced if a point is reversible or max Qc/Q0 is significantly higher at lambda = 10 for some eps_bar",
             Outcome::not_resolved, {}, {}, {}};
@@ -210,7 +217,7 @@ Verdict lambda_ten_aggregates_persist(const Judged& j) {
   if (shortest < c.min_steady_strain) {
     v.outcome = Outcome::no_verdict;
     v.would_change = fmt::format("runs with at least {} steady strain units (the shortest has {:.3g})", c.min_steady_strain, shortest);
-  } else if (irreversible == n && 2 * lower > pairs && !waits) v.outcome = Outcome::reproduced;
+  } else if (n > 0 && irreversible == n && 2 * lower > pairs && !waits) v.outcome = Outcome::reproduced;
   else if (reversible > 0 || higher > 0) v.outcome = Outcome::not_reproduced;
   else if (waits) v.would_change = "the lambda = 10 runs still to come";
   else

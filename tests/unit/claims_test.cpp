@@ -971,6 +971,19 @@ TEST(ClaimEight, ReproducedWhenNoLambdaTenAggregateBreaksAndTheFluxDrops) {
   EXPECT_EQ(v.outcome, Outcome::reproduced) << v.measured;
 }
 
+// A point where no aggregate formed (aggregated fraction zero in every run) has no bonds to
+// judge: it is left out of "every point", neither irreversible nor open.
+TEST(ClaimEight, APointWithoutAggregatesIsNotJudged) {
+  Evidence e = lambda_ten(0);
+  for (results::Average& a : e.lambda10_runs)
+    a.aggregation.aggregated_fraction = results::Estimate{a.hematocrit == 0.1 && a.case_.adhesion_energy > 0 ? 0.0 : 0.8, 0.01, std::nullopt};
+  const Verdict v = judged(e, 8);
+  EXPECT_EQ(v.outcome, Outcome::reproduced) << v.measured;
+  EXPECT_NE(v.measured.find("16 of 16 adhesive lambda = 10 points irreversible, 0 reversible (4 more without an aggregate, not judged)"),
+            std::string::npos)
+      << v.measured;
+}
+
 TEST(ClaimEight, NotReproducedWhenThePhysiologicalAggregatesBreakUp) {
   EXPECT_EQ(judged(lambda_ten(30), 8).outcome, Outcome::not_reproduced);
 }
