@@ -122,28 +122,44 @@ FitGroup fit_group(const GroupCase& key, std::vector<FitPoint> points, const std
   return g;
 }
 
-// The values of the fitted variable that runs still to finish will add to each group (by its
-// key's text), where no finished run of the group has them: while they are missing the group's
-// curve is cut, and it is left out.
-using Waiting = std::map<std::string, std::pair<GroupCase, std::set<double>>>;
+// What runs still to finish will add to each group (by its key's text): values of the fitted
+// variable no finished run of the group has, which cut its curve, and values where one seed has
+// finished and more are to come: one run's error is its block error, no estimate of the seeds'
+// spread (several times larger, docs/accuracy.md), so such a point is not yet a point of a
+// replicated study. Either way the group is left out. A point of two finished seeds or more
+// stands while its further seeds run.
+struct Wait {
+  GroupCase key;
+  std::set<double> missing, one_seed;
+};
+using Waiting = std::map<std::string, Wait>;
 
 void wait_for(Waiting& waiting, const Groups& groups, const GroupCase& key, double x) {
   const std::string name = results::to_json(key).dump();
+  bool one_seed = false;
   if (const auto g = groups.find(name); g != groups.end())
     for (const FitPoint& p : g->second.second)
-      if (std::abs(p.x - x) <= 1e-9 * std::abs(x)) return;  // finished at x (seeds may still run)
-  auto& [k, xs] = waiting[name];
-  k = key;
-  xs.insert(x);
+      if (std::abs(p.x - x) <= 1e-9 * std::abs(x)) {
+        if (p.seeds.size() >= 2) return;  // finished at x, its further seeds still running
+        one_seed = true;
+      }
+  Wait& w = waiting[name];
+  w.key = key;
+  (one_seed ? w.one_seed : w.missing).insert(x);
 }
 
 // Moves the waiting groups out of `groups` into the fit's incomplete list.
 void leave_out_waiting(Groups& groups, const Waiting& waiting, const char* variable, int digits, OptimumFit& out) {
-  for (const auto& [name, w] : waiting) {
+  const auto list = [&](const std::set<double>& xs) {
     std::string at;
-    for (const double x : w.second) at += fmt::format("{}{:.{}g}", at.empty() ? "" : ", ", x, digits);
+    for (const double x : xs) at += fmt::format("{}{:.{}g}", at.empty() ? "" : ", ", x, digits);
+    return at;
+  };
+  for (const auto& [name, w] : waiting) {
     const bool started = groups.erase(name) > 0;
-    out.incomplete.push_back({w.first, started ? fmt::format("pending at {} {}", variable, at) : "no run finished"});
+    std::string why = w.missing.empty() ? "" : fmt::format("pending at {} {}", variable, list(w.missing));
+    if (!w.one_seed.empty()) why += fmt::format("{}one seed so far at {} {}", why.empty() ? "" : "; ", variable, list(w.one_seed));
+    out.incomplete.push_back({w.key, started ? why : "no run finished"});
   }
 }
 

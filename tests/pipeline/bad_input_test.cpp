@@ -66,21 +66,27 @@ TEST_F(Pipeline, RbcFitFitsTheTableAndRefusesWrongInputs) {
 }
 
 // make verdicts hands rbc-fit the scenes of runs still to finish: such a scene is keyed as the
-// average its run gives (case, achieved phi), so a further seed of a finished point leaves the
-// group standing, and a hematocrit no run has finished leaves it out, named.
+// average its run gives (case, achieved phi), so a further seed of a point of two finished
+// seeds leaves the group standing; the second seed of a point of one, or a hematocrit no run
+// has finished, leaves it out, named.
 TEST_F(Pipeline, RbcFitTellsARunStillToComeFromAFinishedOne) {
   const std::string scene = "[run]\nstrain = 0.5\noutput_every = 0.01\nsnapshot_every = 0.1\n[numerics]\nradius_lattice = 4.0\n";
-  write("ok.toml", "[cells]\nhematocrit = 0.1\n" + scene);
-  ASSERT_EQ(run("rbc-init", "ok.toml -o init.h5").status, 0);
-  ASSERT_EQ(run("rbc-simulate", "init.h5 -o raw.h5 --quiet").status, 0);
-  ASSERT_EQ(run("rbc-average", "raw.h5 -o avg.json").status, 0);
-  write("seed2.toml", "[cells]\nhematocrit = 0.1\nseed = 2\n" + scene);
-  write("denser.toml", "[cells]\nhematocrit = 0.2\n" + scene);
-  for (const char* to_come : {"ok.toml", "seed2.toml"}) {
-    ASSERT_EQ(run("rbc-fit", std::string("hematocrit avg.json ") + to_come + " -o same.json --overwrite").status, 0) << to_come;
-    EXPECT_FALSE(nlohmann::json::parse(read("same.json")).contains("incomplete")) << to_come << ": " << read("same.json");
+  for (const char* seed : {"1", "2"}) {
+    const std::string s = seed;
+    write("s" + s + ".toml", "[cells]\nhematocrit = 0.1\nseed = " + s + "\n" + scene);
+    ASSERT_EQ(run("rbc-init", "s" + s + ".toml -o init" + s + ".h5").status, 0);
+    ASSERT_EQ(run("rbc-simulate", "init" + s + ".h5 -o raw" + s + ".h5 --quiet").status, 0);
+    ASSERT_EQ(run("rbc-average", "raw" + s + ".h5 -o avg" + s + ".json").status, 0);
   }
-  ASSERT_EQ(run("rbc-fit", "hematocrit avg.json denser.toml -o cut.json").status, 0);
+  write("seed3.toml", "[cells]\nhematocrit = 0.1\nseed = 3\n" + scene);
+  write("denser.toml", "[cells]\nhematocrit = 0.2\n" + scene);
+  ASSERT_EQ(run("rbc-fit", "hematocrit avg1.json avg2.json seed3.toml -o same.json").status, 0);
+  EXPECT_FALSE(nlohmann::json::parse(read("same.json")).contains("incomplete")) << read("same.json");
+  ASSERT_EQ(run("rbc-fit", "hematocrit avg1.json s2.toml -o one.json").status, 0);
+  const nlohmann::json one = nlohmann::json::parse(read("one.json"));
+  ASSERT_TRUE(one.contains("incomplete")) << read("one.json");
+  EXPECT_EQ(one["incomplete"][0]["why"].get<std::string>().rfind("one seed so far at phi 0.", 0), 0u) << one["incomplete"];
+  ASSERT_EQ(run("rbc-fit", "hematocrit avg1.json avg2.json denser.toml -o cut.json").status, 0);
   const nlohmann::json cut = nlohmann::json::parse(read("cut.json"));
   ASSERT_TRUE(cut.contains("incomplete")) << read("cut.json");
   EXPECT_EQ(cut["incomplete"][0]["why"].get<std::string>().rfind("pending at phi 0.", 0), 0u) << cut["incomplete"];

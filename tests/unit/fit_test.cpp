@@ -155,8 +155,9 @@ TEST(OptimalHematocrit, AGroupCutShortOfTheRangeIsLeftOutAndNamed) {
 
 // A run still to finish (make verdicts) at a hematocrit its group has no finished run at cuts
 // the group's curve, inner values too: the group is left out and named with what it waits for.
-// One at a finished point (a seed more) leaves it standing; a group with nothing finished is
-// named too, and so the fit can tell a group not run yet from one not declared.
+// One at a point of two finished seeds (a seed more) leaves it standing; one at a point of a
+// single finished seed leaves it out (one run's block error is no spread); a group with nothing
+// finished is named too, and so the fit can tell a group not run yet from one not declared.
 TEST(OptimalHematocrit, AGroupWaitingForRunsIsLeftOutAndNamed) {
   const auto at = [](double ca, double eps, double phi, long seed) {
     results::Average a = average(ca, eps, phi, phi * (1 - 1.2 * phi), 0.002);
@@ -164,9 +165,10 @@ TEST(OptimalHematocrit, AGroupWaitingForRunsIsLeftOutAndNamed) {
     return a;
   };
   std::vector<results::Average> runs, pending;
-  for (const double phi : {0.1, 0.2, 0.3, 0.4, 0.46}) runs.push_back(at(25, 0, phi, 1));
+  for (const double phi : {0.1, 0.2, 0.3, 0.4, 0.46})
+    for (const long seed : {1, 2}) runs.push_back(at(25, 0, phi, seed));
   for (const double phi : {0.1, 0.2, 0.4, 0.46}) runs.push_back(at(9, 0, phi, 1));
-  pending.push_back(at(25, 0, 0.3, 2));  // a second seed of a finished point
+  pending.push_back(at(25, 0, 0.3, 3));  // a third seed of a finished point
   pending.push_back(at(9, 0, 0.3, 1));   // Ca 9's phi 0.3: its maximum may lie there
   pending.push_back(at(9, 0, 0.3, 2));
   pending.push_back(at(90, 0, 0.2, 1));  // nothing of Ca 90 finished
@@ -177,6 +179,11 @@ TEST(OptimalHematocrit, AGroupWaitingForRunsIsLeftOutAndNamed) {
   EXPECT_EQ(fit.groups[0].key.case_.capillary, 25.0);
   EXPECT_EQ(left_out(fit), (std::vector<std::string>{"Ca 9, lambda 1, eps_bar 0: pending at phi 0.3",
                                                       "Ca 90, lambda 1, eps_bar 0: no run finished"}));
+  pending.push_back(at(9, 0, 0.1, 2));  // the second seed of a point of one
+  EXPECT_EQ(left_out(optimal_hematocrit(runs, pending))[0], "Ca 9, lambda 1, eps_bar 0: pending at phi 0.3; one seed so far at phi 0.1");
+  pending = {at(9, 0, 0.1, 2)};
+  runs.push_back(at(9, 0, 0.3, 1));
+  EXPECT_EQ(left_out(optimal_hematocrit(runs, pending)), std::vector<std::string>{"Ca 9, lambda 1, eps_bar 0: one seed so far at phi 0.1"});
 }
 
 // The eps_bar fits: a viscosity point waiting for an eps_bar is left out; the adhesion fit
