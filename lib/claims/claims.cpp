@@ -4,6 +4,8 @@
 
 #include <algorithm>
 #include <cmath>
+#include <map>
+#include <set>
 
 #include "claims/checks.hpp"
 #include "claims/criteria.hpp"
@@ -37,7 +39,28 @@ std::string bias_text(const char* quantity, const analysis::BiasRange& bias) {
                      100 * bias.width(), quantity, 100 * bias.lo, 100 * bias.hi);
 }
 
-std::vector<Verdict> check_claims(const Evidence& runs) {
+namespace {
+
+// A point of one finished seed with more to come is held back, still to come: one run's block
+// error would pass for the seeds' spread, several times larger (the fits leave its group out
+// alike, fit/optima.hpp). A point of two finished seeds or more is judged while the rest run.
+void hold_back_lone_seeds(std::vector<results::Average>& finished, const std::vector<results::Average>& pending) {
+  std::map<std::string, int> seeds;
+  for (const results::Average& a : finished) ++seeds[results::point_key(a)];
+  std::set<std::string> held;
+  for (const results::Average& a : pending)
+    if (const auto it = seeds.find(results::point_key(a)); it != seeds.end() && it->second == 1) held.insert(it->first);
+  std::erase_if(finished, [&](const results::Average& a) { return held.contains(results::point_key(a)); });
+}
+
+}  // namespace
+
+std::vector<Verdict> check_claims(const Evidence& given) {
+  Evidence runs = given;
+  hold_back_lone_seeds(runs.flux_runs, runs.flux_pending);
+  hold_back_lone_seeds(runs.lambda10_runs, runs.lambda10_pending);
+  hold_back_lone_seeds(runs.dense_runs, runs.dense_pending);
+  hold_back_lone_seeds(runs.capillary_runs, runs.capillary_pending);
   Judged j{runs, runs};
   const Criteria& c = runs.criteria;
   for (std::vector<results::Average>* r : {&j.pooled.flux_runs, &j.pooled.lambda10_runs, &j.pooled.dense_runs, &j.pooled.capillary_runs})

@@ -710,6 +710,23 @@ TEST(ClaimSeven, AsksTheSeedsThatWouldShowAFall) {
   EXPECT_EQ(of_curve(judged(e, 7)), 0);  // shown now
 }
 
+// A point of one finished seed with more to come is still to come, not judged on its block
+// error; of two finished seeds it is judged while the rest run.
+TEST(ClaimSeven, APointOfOneSeedWithMoreToComeIsStillToCome) {
+  const auto with_pending = [](long finished) {
+    Evidence e = evidence();
+    e.capillary_runs = capillary_sweep(thinning());
+    still_to_come(e.capillary_runs, e.capillary_pending, [finished](const results::Average& a) {
+      return a.case_.viscosity_contrast == 1 && a.case_.adhesion_energy == 220.91 && a.case_.capillary == 90 && a.case_.seed > finished;
+    });
+    return judged(e, 7);
+  };
+  const Verdict one = with_pending(1);
+  EXPECT_EQ(one.outcome, Outcome::not_resolved) << one.measured;
+  EXPECT_NE(one.measured.find("1 points still to come: Ca 90, lambda 1, eps_bar 220.91, phi 0.40"), std::string::npos) << one.measured;
+  EXPECT_EQ(with_pending(2).outcome, Outcome::reproduced) << with_pending(2).measured;
+}
+
 // Merged and apart exclude each other: a lambda = 1 curve 3 % above the curve without adhesion,
 // shown within the 5 % margin, is merged and not apart, even with no bias to exceed; a lambda =
 // 10 curve significantly but only 2 % apart is not shown apart.
