@@ -22,8 +22,14 @@ Verdict adhesion_lowers_then_raises_viscosity(const Judged& j) {
                                     100 * c.viscosity_gap);
   // [eta] per (Ca, phi) and eps_bar.
   std::map<std::pair<double, double>, std::map<double, Measured>> eta;
-  for (const results::Average& a : j.pooled.flux_runs)
+  std::map<std::pair<double, double>, std::map<double, const results::Average*>> point;  // the same, its pooled point
+  for (const results::Average& a : j.pooled.flux_runs) {
     eta[{capillary(a), std::round(a.hematocrit * 100) / 100}][adhesion(a)] = of_average(a, a.normalized_viscosity);
+    point[{capillary(a), std::round(a.hematocrit * 100) / 100}][adhesion(a)] = &a;
+  }
+  // Seeds that would show a dip the means draw (the lowest adhesive [eta] below eps_bar = 0,
+  // the largest above it) but the seeds do not: the weaker of its two steps, of its three points.
+  std::vector<std::pair<const results::Average*, int>> wanted;
   const analysis::BiasRange& bias = j.runs.bias.viscosity;
   // A point some of whose eps_bar are still to come (the viscosity fit left its group out) is
   // not judged: its dip or its monotonic rise may be a cut range's.
@@ -45,6 +51,18 @@ Verdict adhesion_lowers_then_raises_viscosity(const Judged& j) {
     for (const auto& [eps, v] : by_eps)
       if (eps > 0 && v.mean < low.mean) low = v;
     const bool dips = compare(low, zero) < 0 && compare(last, low) > 0;
+    if (!dips && low.mean < zero.mean && last.mean > low.mean) {
+      const auto& at = point[key];
+      const results::Average* lowest = nullptr;
+      for (const auto& [eps, v] : by_eps)
+        if (eps > 0 && v.mean == low.mean && !lowest) lowest = at.at(eps);
+      const results::Average *first = at.at(0.0), *end = at.rbegin()->second;
+      const Measured down = difference(zero, low), up = difference(last, low);
+      const int seeds = static_cast<int>(std::min({first->seeds.size(), lowest->seeds.size(), end->seeds.size()}));
+      const int n1 = seeds_needed(down.mean, down.err, seeds), n2 = seeds_needed(up.mean, up.err, seeds);
+      const int n = n1 < 0 || n2 < 0 ? -1 : std::max(n1, n2);
+      for (const results::Average* a : {first, lowest, end}) wanted.emplace_back(a, n);
+    }
     const Measured depth{-relative_change(low, zero).mean, relative_change(low, zero).err, relative_change(low, zero).dof};
     pattern += dips;
     pattern_beyond += dips && !within_bias(depth.mean, bias);
@@ -93,6 +111,7 @@ Verdict adhesion_lowers_then_raises_viscosity(const Judged& j) {
   } else
     v.would_change = fmt::format("{} of the {} points needed show the dip; more seeds", pattern,
                                  static_cast<int>(std::ceil(c.wide_share * judged)));
+  for (const auto& [a, n] : wanted) ask(v, *a, n);
   return v;
 }
 

@@ -584,6 +584,23 @@ TEST(ClaimFive, NotResolvedWhenTheSeedsScatter) {
   EXPECT_EQ(v.outcome, Outcome::not_resolved) << v.measured;
 }
 
+// A dip the means draw but the seeds do not show asks seeds of its three points (eps_bar = 0,
+// the lowest, the largest); that many seeds show it.
+TEST(ClaimFive, AsksTheSeedsThatWouldShowTheDipAndTheyDo) {
+  Sweep s = viscous([](double e) { return e == 0 ? 4.0 : e < 100 ? 2.0 : 5.0; }, 1.5);
+  const Verdict v = judged(of_flux(s), 5);
+  ASSERT_EQ(v.outcome, Outcome::not_resolved) << v.measured;
+  ASSERT_EQ(v.asks.size(), 3 * phis.size()) << v.would_change;
+  int most = 0;
+  for (const results::SeedAsk& a : v.asks) {
+    EXPECT_TRUE(a.point.adhesion_energy == 0 || a.point.adhesion_energy == 36.81 || a.point.adhesion_energy == 220.91)
+        << a.point.adhesion_energy;
+    most = std::max(most, a.seeds);
+  }
+  s.seeds = most + most % 2;
+  EXPECT_EQ(judged(of_flux(s), 5).outcome, Outcome::reproduced) << judged(of_flux(s), 5).measured;
+}
+
 // ---- Claim 6: a minimum of [eta](eps_bar) at phi = 0.46 that moves with Ca.
 
 Sweep dense_minimum(std::map<double, double> eps_star, double depth = 1.0, double spread = 0.02) {
