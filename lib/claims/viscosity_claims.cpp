@@ -123,10 +123,27 @@ Verdict dense_viscosity_minimum(const Judged& j) {
   std::vector<std::pair<double, Measured>> minima;
   std::string measured;
   int count = 0, shown = 0, beyond = 0, monotonic = 0;
+  // A minimum not shown asks seeds of its group's ends and its inner point nearest to being
+  // shown (as claim 1's maximum), as many as would show it: the group's points are the pooled
+  // points at its Ca, lambda and phi.
+  std::vector<std::pair<const results::Average*, int>> wanted;
+  const auto pooled_at = [&](const results::FitGroup& g, double eps) -> const results::Average* {
+    for (const results::Average& a : j.pooled.flux_runs)
+      if (capillary(a) == capillary(g) && contrast(a) == contrast(g) && std::abs(adhesion(a) - eps) <= 1e-9 * eps &&
+          std::abs(a.hematocrit - *g.key.hematocrit) < 5e-4)
+        return &a;
+    return nullptr;
+  };
   for (const results::FitGroup& x : fit.groups) {
       if (!x.key.hematocrit || std::abs(*x.key.hematocrit - c.dense_hematocrit) > 0.01) continue;
       ++count;
       const Extremum e = extremum_of(curve_of(x), -1);
+      if (!e.shown && e.best_candidate.ok()) {
+        const double dof = fit_dof(x);
+        const int n = seeds_needed(e.best_candidate.mean, e.best_candidate.err, std::isfinite(dof) ? static_cast<int>(dof) + 1 : 1);
+        for (const double eps : {x.data.front().x, e.best_x, x.data.back().x})
+          if (const results::Average* a = pooled_at(x, eps)) wanted.emplace_back(a, n);
+      }
       // Where the data dip, not the fit's vertex: a well narrower than the quadratic in ln eps_bar
       // puts that vertex where the model's shape does (as claim 2's phi*).
       const Measured star = of_data_star(x);
@@ -163,6 +180,7 @@ Verdict dense_viscosity_minimum(const Judged& j) {
     v.would_change = "a finer R0: " + bias_text("[eta]", bias);
   } else
     v.would_change = fmt::format("{} of {} Ca show a minimum{}; more seeds", shown, count, differs ? "" : ", no two eps_bar* apart");
+  for (const auto& [a, n] : wanted) ask(v, *a, n);
   return v;
 }
 

@@ -651,6 +651,29 @@ TEST(ClaimSix, NotResolvedWhenTheMinimaCannotBeTold) {
   EXPECT_EQ(v.outcome, Outcome::not_resolved) << v.measured;
 }
 
+// A minimum not shown asks seeds of its ends and its inner point nearest to being shown, at
+// phi = 0.46; that many seeds show it.
+TEST(ClaimSix, AsksTheSeedsThatWouldShowAMinimumAndTheyDo) {
+  Sweep s = dense_minimum({{9.0, 53.0}, {25.0, 147.0}}, 1.0, 0.9);
+  const Verdict v = judged(of_flux(s), 6);
+  ASSERT_EQ(v.outcome, Outcome::not_resolved) << v.measured;
+  ASSERT_FALSE(v.asks.empty()) << v.measured << " | " << v.would_change;
+  int most = 0;
+  std::set<double> asked;
+  for (const results::SeedAsk& a : v.asks) {
+    EXPECT_NEAR(a.hematocrit, 0.46, 1e-9);
+    most = std::max(most, a.seeds);
+    asked.insert(a.point.capillary);
+  }
+  // Ca 9's well is deep enough for a few more seeds; Ca 25's, its minimum near the largest
+  // eps_bar, would need more than 64 and asks none.
+  EXPECT_EQ(asked, std::set<double>{9.0});
+  EXPECT_NE(v.measured.find("Ca 9: 53 ± 14 [12.5, 93.5] (no minimum shown by the data)"), std::string::npos) << v.measured;
+  s.seeds = most + most % 2;
+  const Verdict more = judged(of_flux(s), 6);
+  EXPECT_NE(more.measured.find("Ca 9: 53 ± 3.5 [42.4, 63.6] (minimum 14 % below the nearer end)"), std::string::npos) << more.measured;
+}
+
 // ---- Claim 7: shear thinning, merging at lambda = 1, apart at lambda = 10.
 
 std::vector<results::Average> capillary_sweep(std::map<std::pair<double, double>, std::pair<double, double>> ends, double spread = 0.005,
