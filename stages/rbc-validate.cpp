@@ -4,6 +4,7 @@
 #include <fstream>
 #include <iostream>
 #include <map>
+#include <optional>
 
 #include "claims/claims.hpp"
 #include "io/json_file.hpp"
@@ -45,6 +46,10 @@ int main(int argc, char** argv) {
                  "also write the seeds the verdicts ask of their points, where more would show what they turn on (make top-up grants them)");
   app.add_flag("--overwrite", overwrite, "replace an existing output");
   return rbc::run::stage_main("rbc-validate", argc, argv, app, [&] {
+    // The outputs refused (existing, or no such directory) before any input is read.
+    rbc::io::OutputFile output(out, overwrite);
+    std::optional<rbc::io::OutputFile> asks;
+    if (!asks_out.empty()) asks.emplace(asks_out, overwrite);
     // An option not given is an empty fit: its claims come out "not resolved". A file given
     // must be the rbc-fit output its option names.
     using rbc::results::OptimumKind;
@@ -72,13 +77,11 @@ int main(int argc, char** argv) {
     if (!only.empty())
       std::erase_if(verdicts, [&](const auto& v) { return std::find(only.begin(), only.end(), v.claim) == only.end(); });
     const std::string md = rbc::claims::markdown(verdicts, profile, e.bias, e.criteria, title);
-    rbc::io::OutputFile output(out, overwrite);
     std::ofstream(output.partial()) << md;
     const std::vector<rbc::results::SeedAsk> asked = rbc::claims::seed_asks(verdicts);
-    if (!asks_out.empty()) {
-      rbc::io::OutputFile asks(asks_out, overwrite);
-      std::ofstream(asks.partial()) << rbc::results::to_json(asked).dump(2) << "\n";
-      asks.commit();
+    if (asks) {
+      std::ofstream(asks->partial()) << rbc::results::to_json(asked).dump(2) << "\n";
+      asks->commit();
     }
     output.commit();
     // One line: where the table went and how the verdicts fell.

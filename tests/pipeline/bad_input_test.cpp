@@ -184,6 +184,7 @@ TEST_F(Pipeline, EveryStageRefusesEveryKindOfBadInput) {
       {"rbc-validate", "--flux-fit broken.json -o out.md", "out.md"},
       {"rbc-validate", "--flux-fit lacking.json -o out.md", "out.md"},
       {"rbc-validate", "--flux-runs lacking.json -o out.md", "out.md"},
+      {"rbc-validate", "-o out.md --asks nodir/asks.json", "out.md"},  // nowhere to write the asks
       {"rbc-report", "poiseuille --cost missing.md -o out.html", "out.html"},
       {"rbc-archive", "field raw.h5 -o out.h5", "out.h5"},  // a run that wrote no field
       {"rbc-archive", "tally --runs tally --archive tally --profile p flux", ""},
