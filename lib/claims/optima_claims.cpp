@@ -150,10 +150,19 @@ Verdict optimal_adhesion_exists(const Judged& j) {
   std::vector<std::pair<double, Measured>> stars;
   int shown = 0, beyond = 0, monotonic = 0, rejected = 0;
   std::string measured;
+  // A peak in eps_bar not shown asks seeds of the hematocrit groups its maxima come from: the
+  // two ends and the inner eps_bar nearest to being shown (as claim 1).
+  const auto hematocrit_groups = by_ca_eps(j.pooled.flux_fit);
+  std::vector<std::pair<const results::FitGroup*, int>> wanted;
   for (const results::FitGroup& x : *g) {
     const double ca = capillary(x);
     const Curve maxima = curve_of(x);
     const Extremum e = extremum_of(maxima, +1);
+    if (!e.shown && e.best_candidate.ok() && hematocrit_groups.count(ca)) {
+      const int needed = seeds_needed(e.best_candidate.mean, e.best_candidate.err, seeds_of(fit_dof(x)));
+      for (const double eps : {maxima.x.front(), e.best_x, maxima.x.back()})
+        if (const auto it = hematocrit_groups.at(ca).find(eps); it != hematocrit_groups.at(ca).end()) wanted.emplace_back(it->second, needed);
+    }
     const Measured star = of_star(x);
     const bool misses = fit_misses_its_data(x);
     shown += e.shown;
@@ -200,6 +209,7 @@ Verdict optimal_adhesion_exists(const Judged& j) {
     v.would_change = fmt::format("a fit that follows the data about the peak at {} Ca", rejected);
   else
     v.would_change = fmt::format("{} of {} Ca show a maximum; more seeds or more eps_bar points at the others", shown, n);
+  for (const auto& [group, needed] : wanted) ask(v, *group, needed);
   return v;
 }
 

@@ -452,6 +452,26 @@ TEST(ClaimThree, NotResolvedWhenThePeakIsInTheNoise) {
   EXPECT_EQ(v.outcome, Outcome::not_resolved) << v.measured;
 }
 
+// A peak in eps_bar not shown asks seeds of every point of the hematocrit groups whose maxima
+// it compares (its ends and the inner eps_bar nearest to being shown), at that Ca; that many
+// show the peak.
+TEST(ClaimThree, AsksTheSeedsThatWouldShowThePeak) {
+  Sweep s = adhesive({{9.0, 53.0}, {25.0, 120.0}}, 0.03);
+  s.flux_spread = 0.03;
+  const Verdict v = judged(of_flux(s), 3);
+  ASSERT_EQ(v.outcome, Outcome::not_resolved) << v.measured;
+  ASSERT_FALSE(v.asks.empty()) << v.measured << " | " << v.would_change;
+  int most = 0;
+  for (const results::SeedAsk& a : v.asks) {
+    EXPECT_EQ(a.claim, 3);
+    most = std::max(most, a.seeds);
+  }
+  EXPECT_EQ(v.asks.size() % phis.size(), 0u);  // whole groups
+  s.seeds = most + most % 2;
+  const Verdict more = judged(of_flux(s), 3);
+  EXPECT_EQ(more.measured.find("no peak shown"), std::string::npos) << more.measured;
+}
+
 // ---- Claim 4: the seed's numbers, under each reading.
 
 // No adhesion: max 0.30 at every Ca; at Ca = 25 the eps_bar nearest 200 reaches `with`.
