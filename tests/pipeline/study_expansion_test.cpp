@@ -1,4 +1,5 @@
 // rbc-study as `make -j` runs it: several expansions at once into one runs directory.
+#include <chrono>
 #include <string>
 
 #include <fmt/format.h>
@@ -105,6 +106,20 @@ TEST_F(Pipeline, TopUpAddsSeedsWhereFinishedSeedsDisagree) {
                            "/work' BUILD='" RBC_BUILD_DIR "' top-up > '" + dir.string() + "/make.log' 2>&1";
   ASSERT_EQ(std::system(make.c_str()), 0) << read("make.log");
   EXPECT_EQ(read("work/runs/smoke/seeds.json"), "{\n  \"seeds\": {}\n}\n");
+  // Of a table's asks it reads the newer, make validate's or make verdicts': an older broken
+  // one is not read, a newer broken one is, and refused by name.
+  fs::create_directories(dir / "work/figures/smoke/so-far");
+  write("work/figures/smoke/validation.asks.json", "not json");
+  write("work/figures/smoke/so-far/validation.asks.json", "{\"schema\": 1, \"asks\": []}");
+  const auto age = [&](const char* f, int hours) {
+    fs::last_write_time(dir / f, fs::file_time_type::clock::now() - std::chrono::hours(hours));
+  };
+  age("work/figures/smoke/validation.asks.json", 2);
+  age("work/figures/smoke/so-far/validation.asks.json", 1);
+  ASSERT_EQ(std::system(make.c_str()), 0) << read("make.log");
+  age("work/figures/smoke/so-far/validation.asks.json", 3);
+  EXPECT_NE(std::system(make.c_str()), 0);
+  EXPECT_NE(read("make.log").find("figures/smoke/validation.asks.json"), std::string::npos) << read("make.log");
 }
 
 // Seeds the claims ask: rbc-validate --asks names the points of a maximum the seeds do not yet
