@@ -1,6 +1,5 @@
 #include "results/seed_ask_file.hpp"
 
-#include <cmath>
 #include <stdexcept>
 
 #include "io/json_file.hpp"
@@ -8,13 +7,6 @@
 #include "results/json_reader.hpp"
 
 namespace rbc::results {
-
-bool asks_of(const SeedAsk& ask, const Average& run) {
-  Case c = run.case_;
-  c.seed = 0;
-  // Both come from avg.json files (the ask's through a pooled point): equal as written.
-  return c == ask.point && std::abs(run.hematocrit - ask.hematocrit) <= 1e-9 * std::abs(ask.hematocrit);
-}
 
 nlohmann::json to_json(const std::vector<SeedAsk>& asks) {
   json list = json::array();
