@@ -74,7 +74,7 @@ struct FitProvenance {
 /// the one asked about.
 struct IncompleteGroup {
   GroupCase key;
-  std::string why;  ///< e.g. "phi 0.1-0.3 of 0.1-0.46", "pending at phi 0.35, 0.4"
+  std::string why;  ///< e.g. "phi 0.1-0.3 of 0.1-0.46", "pending at phi 0.35, 0.4", "one seed so far at phi 0.1"
 };
 
 struct OptimumFit {
