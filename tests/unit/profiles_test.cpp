@@ -1,6 +1,6 @@
-// The shipped profiles against the shipped figure studies (and adhesion-range, shear-thinning and
-// reversibility, beyond the seed's figures): every case `make figures`, `make study-adhesion-range`,
-// `make study-shear-thinning` or `make study-reversibility` runs under smoke, quick or paper
+// The shipped profiles against the shipped figure studies (and the studies beyond the seed's
+// figures): every case `make figures` or a `make study-NAME` beyond them (adhesion-range,
+// shear-thinning, reversibility, reversibility-long, ...) runs under smoke, quick or paper
 // derives to lattice parameters (Mach, tau, cells: units::derive refuses the impossible), and
 // its membrane springs stay within the stiffness that was measured stable
 // at its resolution. The explicit coupling bounds k_l / nu0 (units/lattice_parameters.hpp):
