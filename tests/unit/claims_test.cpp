@@ -1015,6 +1015,38 @@ TEST(ClaimTen, NoBreakUpWithoutAggregatesIsNotIrreversible) {
   EXPECT_NEAR(poisson_upper(10), 18.390, 1e-3);  // Garwood's table
 }
 
+// Seeds that disagree: the physiological point breaks up 10, 30, 10, 30 times over 100 steady
+// strain units each. Their spread (0.2 ± 0.058, sd 0.115 over two) outweighs the counting error
+// of 80 in 400 (0.025), so the interval is Student's t at 3 dof: [0.016, 0.38], not above the
+// threshold's 0.11 (1/10 of the bonds-free 1.0's upper end 1.10). The seeds it asks are those at
+// which that spread's t interval clears 0.11: t(k - 1) 0.115 / sqrt(k) < 0.09 from k = 9
+// (2.306 / 3 = 0.769 against 0.777; at 8, 2.365 / 2.83 = 0.836), the counting error there (180
+// in 900: 0.016) still the smaller.
+TEST(ClaimTen, ScatteredSeedsAskWhatTheirSpreadNeeds) {
+  Evidence e = evidence();
+  add(e.dense_runs, counted(25, 0.0, 0.46, 1.0, std::vector<int>(4, 100)));
+  add(e.dense_runs, counted(25, 36.81, 0.46, 1.0, {10, 30, 10, 30}));
+  add(e.dense_runs, counted(25, 1060.37, 0.46, 1.0, std::vector<int>(4, 0)));
+  const Verdict v = judged(e, 10);
+  EXPECT_EQ(v.outcome, Outcome::not_resolved) << v.measured;
+  EXPECT_NE(v.measured.find("0.2 ± 0.058 [0.0163, 0.384] (80 break-ups in 400 strain units, 4 runs)"), std::string::npos) << v.measured;
+  ASSERT_EQ(v.asks.size(), 1u);
+  EXPECT_EQ(v.asks[0].point.adhesion_energy, 36.81);
+  EXPECT_EQ(v.asks[0].seeds, 9);
+  // Run with the mean kept and about that spread: eight seeds of 9 and 31 (sd 0.118) reach down
+  // to 0.2 - 2.365 0.118 / sqrt(8) = 0.102, below 0.11; nine with a 20 among them (sd 0.110) to
+  // 0.2 - 2.306 0.110 / 3 = 0.115, above it: reversible, and the claim reproduced.
+  const auto physiological = [&](std::vector<int> events) {
+    Evidence f = evidence();
+    add(f.dense_runs, counted(25, 0.0, 0.46, 1.0, std::vector<int>(4, 100)));
+    add(f.dense_runs, counted(25, 36.81, 0.46, 1.0, events));
+    add(f.dense_runs, counted(25, 1060.37, 0.46, 1.0, std::vector<int>(4, 0)));
+    return judged(f, 10).outcome;
+  };
+  EXPECT_EQ(physiological({9, 31, 9, 31, 9, 31, 9, 31}), Outcome::not_resolved);
+  EXPECT_EQ(physiological({9, 31, 9, 31, 9, 31, 9, 31, 20}), Outcome::reproduced);
+}
+
 TEST(ClaimTen, ShortRunsGiveNoVerdict) {
   const Verdict v = judged(dense(30, 0, 100, 25), 10);
   EXPECT_EQ(v.outcome, Outcome::no_verdict);
