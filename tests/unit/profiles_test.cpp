@@ -5,10 +5,10 @@
 // its membrane springs stay within the stiffness that was measured stable
 // at its resolution. The explicit coupling bounds k_l / nu0 (units/lattice_parameters.hpp):
 // dense adhesive suspensions at R0 = 5 went unstable from 1.75 (docs/validation.md); at R0 = 6
-// (smoke) 1.45 held and 2.9 did not (make study-reynolds PROFILE=smoke); at R0 = 8 (quick) and 15
+// (smoke) 1.45 held and 2.9 did not (make study-reynolds PROFILE=smoke); at R0 = 8 and 15
 // (paper) 2.9 held in dense adhesive suspensions (make study-reynolds; by hand at R0 = 15,
-// docs/accuracy.md). A profile or study edit that raises Re past these fails
-// here before hours of runs stop on a guard.
+// docs/accuracy.md), at R0 = 12 6.6 (make study-profile-choice and by hand). A profile or study
+// edit that raises Re past these fails here before hours of runs stop on a guard.
 #include <gtest/gtest.h>
 
 #include <algorithm>
@@ -28,10 +28,14 @@ namespace fs = std::filesystem;
 
 /// Largest k_l / nu0 measured stable at a lattice radius, rounded up in the third digit (the
 /// measurements above: 1.4545 at R0 = 6, Ca = 0.9, eps_bar = 220.91, Re = 0.4; twice that at
-/// Re = 0.8 from R0 = 8; at R0 = 15 5.8 in that case at tau_out = 1.5, Re = 0.8, and 5.9 in
-/// every corner of make study-profile-choice at Re = 5, tau_out = 1.5).
+/// Re = 0.8 from R0 = 8; at R0 = 12, tau_out = 1.5 6.6 in every corner of make
+/// study-profile-choice at Re = 5 and in that case at Re = 0.91; at R0 = 15 5.8 in that case at
+/// tau_out = 1.5, Re = 0.8, and 5.9 in every corner of make study-profile-choice at Re = 5,
+/// tau_out = 1.5).
 double measured_stable_spring_ratio(double radius_lattice) {
-  return radius_lattice < 8 ? 1.46 : radius_lattice < 15 ? 2.91 : 5.8;
+  if (radius_lattice < 8) return 1.46;
+  if (radius_lattice < 12) return 2.91;
+  return radius_lattice < 15 ? 6.6 : 5.8;
 }
 
 /// The studies of `make figures` and of the studies beyond the seed: all but the
